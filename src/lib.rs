@@ -3,12 +3,24 @@
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
 
+pub mod collision;
+pub mod error;
 pub mod math;
+pub mod nn;
+pub mod planner;
 pub mod rng;
+pub mod space;
+pub mod tree;
 
+pub use collision::{KeepOut, MotionCheck, Sphere, Validity};
+pub use error::{BufferTooSmall, ConfigError, PathError};
 pub use math::dual_quat::{DecoupledPath, DualQuat, Pose, Screw, ScrewPath, UnitDualQuat};
 pub use math::metric::Metric;
 pub use math::quat::Quat;
 pub use math::real::Real;
 pub use math::vec3::Vec3;
+pub use nn::{Linear, NearestIndex, Neighbour, Neighbours};
+pub use planner::{Config, Planner, Problem, Progress, Rewire};
 pub use rng::Rng;
+pub use space::{Bounds, Edge, GoalTolerance, Steering};
+pub use tree::{Arena, Node, NodeId, Tree};

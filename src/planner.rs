@@ -1,0 +1,652 @@
+//! The RRT* planner over SE(3) with screw (ScLERP) or decoupled steering.
+//!
+//! Heads up: read [`Planner::step`] first; it is one RRT* iteration
+//! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
+//! 1. sample a pose (the goal with probability `goal_bias`);
+//! 2. find the nearest node in the metric; steer toward the sample by at most
+//!    `max_step`;
+//! 3. gather the neighbours within the rewire radius (the closest
+//!    `max_neighbours`), sort them by the cost they would give the new node,
+//!    and take the first whose edge is collision-free as the parent;
+//! 4. rewire: every neighbour that the new node would make cheaper, and whose
+//!    edge from the new node is free, is moved under it; the cost change is
+//!    propagated to its subtree;
+//! 5. keep the cheapest node inside the goal region.
+//!
+//! When the arena is full, step 3 and 4 run on the existing node nearest the
+//! sample instead of a new node ("rewire only"), so the tree still improves.
+//!
+//! # Worst-case work of one iteration
+//! With `n` nodes, `K = max_neighbours`, `Z` keep-out zones, `E` checked poses
+//! per edge (at most `ceil(pi/2 * r / (w_t * edge_resolution))` for an edge of
+//! metric length `r`; a helix is at most `pi/2` times its chord): one sample,
+//! two index queries (O(n) for [`Linear`]), at most `2K + 1` edge checks of
+//! `E * Z` sphere tests each, and cost propagation over at most `n` nodes.
+//! Nothing else loops; nothing allocates; nothing recurses.
+//!
+//! # Why rewiring never makes a cycle
+//! A neighbour `x` is moved under the new node `v` only when
+//! `cost(v) + d(v, x) < cost(x)`. If `x` were an ancestor of `v`, then
+//! `cost(v) >= cost(x)` (edge costs are non-negative and float addition of a
+//! non-negative number never decreases), so the test fails.
+
+use crate::collision::{KeepOut, MotionCheck, Sphere, Validity};
+use crate::error::{ConfigError, PathError};
+use crate::math::dual_quat::Pose;
+use crate::math::metric::Metric;
+use crate::math::quat::Quat;
+use crate::math::real::Real;
+use crate::nn::{Linear, NearestIndex, Neighbour, Neighbours};
+use crate::rng::Rng;
+use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
+use crate::tree::{Node, NodeId, Tree};
+
+/// How the neighbourhood radius is chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Rewire<R> {
+    /// A fixed radius in metric units (the scenario files' `rewire_radius`).
+    Fixed(R),
+    /// The shrinking RRT* radius `min(gamma (ln n / n)^(1/6), max_step)`.
+    Shrinking {
+        /// Scale of the radius.
+        gamma: R,
+    },
+}
+
+/// Planner settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Config<R> {
+    /// Longest extension, in metric units.
+    pub max_step: R,
+    /// Probability of sampling the goal pose, in `[0, 1]`.
+    pub goal_bias: R,
+    /// Metric weight of the translation distance (positive).
+    pub w_t: R,
+    /// Metric weight of the half rotation angle (non-negative).
+    pub w_r: R,
+    /// Longest arc length (m) between two collision checks along an edge.
+    pub edge_resolution: R,
+    /// Neighbourhood radius rule.
+    pub rewire: Rewire<R>,
+    /// Most neighbours considered for choose-parent and rewiring (at most the
+    /// planner's `K`).
+    pub max_neighbours: u32,
+    /// PRNG seed: the same seed gives the same path.
+    pub seed: u64,
+    /// Edge interpolation.
+    pub steering: Steering,
+}
+
+impl<R: Real> Config<R> {
+    /// The settings of the scenario files (`max_step` 8, bias 0.05,
+    /// `w_t` 1, `w_r` 10, resolution 0.5, fixed radius 20, 64 neighbours,
+    /// seed 1, screw steering).
+    pub fn scenario_defaults() -> Self {
+        Self {
+            max_step: R::from_f64(8.0),
+            goal_bias: R::from_f64(0.05),
+            w_t: R::ONE,
+            w_r: R::from_f64(10.0),
+            edge_resolution: R::HALF,
+            rewire: Rewire::Fixed(R::from_f64(20.0)),
+            max_neighbours: 64,
+            seed: 1,
+            steering: Steering::Screw,
+        }
+    }
+
+    /// The metric these weights define.
+    pub fn metric(&self) -> Metric<R> {
+        Metric::new(self.w_t, self.w_r)
+    }
+}
+
+/// A planning problem. The keep-out zones are borrowed for the planner's
+/// lifetime.
+#[derive(Clone, Copy, Debug)]
+pub struct Problem<'a, R> {
+    /// Translation sampling box (an axis with `min == max` is fixed).
+    pub bounds: Bounds<R>,
+    /// Start pose (the root).
+    pub start: Pose<R>,
+    /// Goal pose (sampled with `goal_bias`).
+    pub goal: Pose<R>,
+    /// Goal region around `goal`.
+    pub goal_tolerance: GoalTolerance<R>,
+    /// Keep-out spheres.
+    pub keep_out: &'a [Sphere<R>],
+}
+
+/// What a call to [`Planner::step`] or [`Planner::run`] reports.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Progress<R> {
+    /// Iterations run since the planner was made (or reset).
+    pub iterations: u32,
+    /// Nodes in the tree.
+    pub nodes: u32,
+    /// Cost of the best path, infinite while unsolved.
+    pub best_cost: R,
+    /// `true` once a node reached the goal region.
+    pub solved: bool,
+    /// `true` when the arena is full (iterations then only rewire).
+    pub full: bool,
+}
+
+/// A bound on the fixed-axis wobble of planar screw motions.
+fn planar_tolerance<R: Real>(b: &Bounds<R>) -> R {
+    let scale = R::ONE + b.diagonal();
+    scale * R::EPSILON * R::from_f64(64.0)
+}
+
+/// The RRT* planner.
+///
+/// `I` is the nearest-neighbour index ([`Linear`] or
+/// [`Grid`](crate::nn::Grid)); `K` the neighbour scratch capacity (a
+/// `[Neighbour; K]` inside the planner, so visible in `size_of`).
+pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64> {
+    problem: Problem<'a, R>,
+    config: Config<R>,
+    metric: Metric<R>,
+    check: MotionCheck<R>,
+    planar_normal: Option<crate::math::vec3::Vec3<R>>,
+    root_tight: bool,
+    tree: Tree<'a, R>,
+    index: I,
+    rng: Rng,
+    iterations: u32,
+    best: Option<NodeId>,
+    first_solution_iteration: Option<u32>,
+    nbrs: Neighbours<R, K>,
+}
+
+impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
+    /// Validates everything and makes a planner whose tree holds the start.
+    ///
+    /// `nodes` is the arena (its length is the capacity); `index` is reset
+    /// here. On error nothing is built and the storage is untouched.
+    pub fn new(
+        problem: Problem<'a, R>,
+        config: Config<R>,
+        nodes: &'a mut [Node<R>],
+        mut index: I,
+    ) -> Result<Self, ConfigError> {
+        validate(&problem, &config, nodes.len(), K)?;
+        let problem = Problem {
+            start: Pose::try_new(problem.start.translation, problem.start.rotation)
+                .ok_or(ConfigError::StartInvalid)?,
+            goal: Pose::try_new(problem.goal.translation, problem.goal.rotation)
+                .ok_or(ConfigError::GoalInvalid)?,
+            ..problem
+        };
+        let metric = config.metric();
+        index.reset(&problem.bounds, &metric, nodes.len())?;
+        let check = MotionCheck {
+            resolution: config.edge_resolution,
+            bounds: problem.bounds,
+            planar_tol: planar_tolerance(&problem.bounds),
+        };
+        let world = KeepOut::new(problem.keep_out);
+        let root_tight = !world.is_clear(&problem.start, config.edge_resolution * R::HALF);
+        let tree = Tree::with_root(nodes, problem.start).ok_or(ConfigError::ZeroCapacity)?;
+        index.insert(0, &problem.start);
+        let mut p = Self {
+            problem,
+            config,
+            metric,
+            check,
+            planar_normal: problem.bounds.planar_normal(),
+            root_tight,
+            tree,
+            index,
+            rng: Rng::new(config.seed),
+            iterations: 0,
+            best: None,
+            first_solution_iteration: None,
+            nbrs: Neighbours::new(config.max_neighbours as usize),
+        };
+        p.consider_goal(0);
+        Ok(p)
+    }
+
+    /// Forgets the tree (keeping the problem and configuration) and restarts
+    /// the random stream from the seed: the next steps repeat the first run.
+    pub fn reset(&mut self) {
+        self.tree.truncate_to_root();
+        // cannot fail: the same bounds and capacity were accepted by `new`
+        let _ = self.index.reset(&self.problem.bounds, &self.metric, self.tree.capacity());
+        self.index.insert(0, &self.problem.start);
+        self.rng = Rng::new(self.config.seed);
+        self.iterations = 0;
+        self.best = None;
+        self.first_solution_iteration = None;
+        self.consider_goal(0);
+    }
+
+    /// Runs `n` iterations (bounded work; see the module docs) and reports.
+    pub fn run(&mut self, n: u32) -> Progress<R> {
+        for _ in 0..n {
+            self.iterate();
+        }
+        self.progress()
+    }
+
+    /// Runs one iteration and reports.
+    pub fn step(&mut self) -> Progress<R> {
+        self.iterate();
+        self.progress()
+    }
+
+    /// The current state.
+    pub fn progress(&self) -> Progress<R> {
+        Progress {
+            iterations: self.iterations,
+            nodes: self.tree.len(),
+            best_cost: self.best_cost().unwrap_or(R::INFINITY),
+            solved: self.best.is_some(),
+            full: self.tree.len() as usize >= self.tree.capacity(),
+        }
+    }
+
+    /// Cost of the best path, `None` while unsolved.
+    pub fn best_cost(&self) -> Option<R> {
+        self.best.map(|b| self.tree.get(b).cost())
+    }
+
+    /// The iteration (1-based) in which the goal region was first reached;
+    /// `Some(0)` when the start already lies in it.
+    pub fn first_solution_iteration(&self) -> Option<u32> {
+        self.first_solution_iteration
+    }
+
+    /// The tree's live nodes (read-only; for checking and drawing).
+    pub fn nodes(&self) -> &[Node<R>] {
+        self.tree.nodes()
+    }
+
+    /// The node in the goal region with the lowest cost.
+    pub fn best_node(&self) -> Option<NodeId> {
+        self.best
+    }
+
+    /// The problem (with start and goal normalised).
+    pub fn problem(&self) -> &Problem<'a, R> {
+        &self.problem
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &Config<R> {
+        &self.config
+    }
+
+    /// Number of poses in the best path (start and goal node included).
+    pub fn path_len(&self) -> Option<usize> {
+        self.best.map(|b| self.tree.depth(b))
+    }
+
+    /// Copies the best path's node poses, start first, into `out`; returns
+    /// how many were written.
+    pub fn path(&self, out: &mut [Pose<R>]) -> Result<usize, PathError> {
+        let b = self.best.ok_or(PathError::NoSolution)?;
+        let needed = self.tree.depth(b);
+        if out.len() < needed {
+            return Err(PathError::BufferTooSmall { needed });
+        }
+        Ok(self.tree.write_path(b, out))
+    }
+
+    /// Number of poses [`dense_path`](Self::dense_path) writes for `spacing`.
+    pub fn dense_path_len(&self, spacing: R) -> Result<usize, PathError> {
+        if !(spacing > R::ZERO && spacing.is_finite()) {
+            return Err(PathError::SpacingInvalid);
+        }
+        let b = self.best.ok_or(PathError::NoSolution)?;
+        let mut total: usize = 1;
+        let mut c = b;
+        while let Some(p) = self.tree.get(c).parent() {
+            total = total.saturating_add(self.edge_pieces(p, c, spacing) as usize);
+            c = p;
+        }
+        Ok(total)
+    }
+
+    fn edge_pieces(&self, from: NodeId, to: NodeId, spacing: R) -> u32 {
+        let e = Edge::new(self.config.steering, self.tree.get(from).pose(), self.tree.get(to).pose());
+        let n = (e.translation_length() / spacing).ceil();
+        if n >= R::ONE { n.to_u32_saturating() } else { 1 }
+    }
+
+    /// Writes the best path sampled along its edges (the actual screw or
+    /// decoupled motion), consecutive translations at most `spacing` apart
+    /// in arc length, start first and every node included.
+    pub fn dense_path(&self, spacing: R, out: &mut [Pose<R>]) -> Result<usize, PathError> {
+        let needed = self.dense_path_len(spacing)?;
+        if out.len() < needed {
+            return Err(PathError::BufferTooSmall { needed });
+        }
+        let b = self.best.ok_or(PathError::NoSolution)?;
+        // walk from the goal node back, filling from the end
+        let mut i = needed;
+        let mut c = b;
+        while let Some(p) = self.tree.get(c).parent() {
+            let e = Edge::new(self.config.steering, self.tree.get(p).pose(), self.tree.get(c).pose());
+            let n = self.edge_pieces(p, c, spacing);
+            let nf = R::from_u32(n);
+            let mut k = n;
+            while k >= 1 && i > 0 {
+                i -= 1;
+                if let Some(slot) = out.get_mut(i) {
+                    *slot = if k == n { *self.tree.get(c).pose() } else { e.at(R::from_u32(k) / nf) };
+                }
+                k -= 1;
+            }
+            c = p;
+        }
+        if let Some(slot) = out.get_mut(0) {
+            *slot = *self.tree.get(0).pose();
+        }
+        Ok(needed)
+    }
+
+    fn radius(&self) -> R {
+        match self.config.rewire {
+            Rewire::Fixed(r) => r,
+            Rewire::Shrinking { gamma } => {
+                let n = R::from_u32(self.tree.len().max(1));
+                let r = gamma * (n.ln() / n).powf(R::ONE / R::from_f64(6.0));
+                r.min(self.config.max_step)
+            }
+        }
+    }
+
+    fn world(&self) -> KeepOut<'a, R> {
+        KeepOut::new(self.problem.keep_out)
+    }
+
+    /// Is the edge `from -> to` free (the motion check of the module docs)?
+    fn edge_free(&self, from: NodeId, from_pose: &Pose<R>, to: &Pose<R>) -> bool {
+        let e = Edge::new(self.config.steering, from_pose, to);
+        self.check.check(&self.world(), &e, from_pose, from == 0 && self.root_tight)
+    }
+
+    fn consider_goal(&mut self, id: NodeId) {
+        let n = self.tree.get(id);
+        if !self.problem.goal_tolerance.contains(&self.problem.goal, n.pose()) {
+            return;
+        }
+        let better = match self.best {
+            None => true,
+            Some(b) => n.cost() < self.tree.get(b).cost(),
+        };
+        if better {
+            self.best = Some(id);
+            if self.first_solution_iteration.is_none() {
+                self.first_solution_iteration = Some(self.iterations);
+            }
+        }
+    }
+
+    /// One RRT* iteration.
+    fn iterate(&mut self) {
+        self.iterations = self.iterations.saturating_add(1);
+        let target = space::sample(
+            &mut self.rng,
+            &self.problem.bounds,
+            self.planar_normal,
+            &self.problem.goal,
+            self.config.goal_bias,
+        );
+        let Some(near) = self.index.nearest(self.tree.nodes(), &self.metric, &target) else {
+            return;
+        };
+        if self.tree.len() as usize >= self.tree.capacity() {
+            self.rewire_existing(near.id);
+            return;
+        }
+        let near_pose = *self.tree.get(near.id).pose();
+        let new = space::steer(self.config.steering, self.config.max_step, &near_pose, &target, near.distance);
+        let Some(new) = Pose::try_new(new.translation, new.rotation) else {
+            return;
+        };
+        if !self.check.pose_ok(&self.world(), &new) {
+            return;
+        }
+        let radius = self.radius();
+        self.nbrs.reset(self.config.max_neighbours as usize);
+        self.index.within(self.tree.nodes(), &self.metric, &new, radius, &mut self.nbrs);
+        let Some((parent, cost)) = self.choose_parent(&new, Some(near)) else {
+            return;
+        };
+        let Ok(id) = self.tree.push(new, cost, parent) else {
+            return;
+        };
+        self.index.insert(id, &new);
+        self.consider_goal(id);
+        self.rewire_through(id);
+    }
+
+    /// Sorts the candidates (the neighbours, plus `near` when missing) by the
+    /// cost they give `pose`, and returns the first with a free edge.
+    fn choose_parent(&mut self, pose: &Pose<R>, near: Option<Neighbour<R>>) -> Option<(NodeId, R)> {
+        if let Some(n) = near {
+            if !self.nbrs.as_slice().iter().any(|x| x.id == n.id) {
+                // the nearest is always a candidate, even past the cap or radius
+                if !self.nbrs.push_unsorted(n.id, n.distance) {
+                    let last = self.nbrs.len().saturating_sub(1);
+                    if let Some(slot) = self.nbrs.as_mut_slice().get_mut(last) {
+                        *slot = n;
+                    }
+                }
+            }
+        }
+        // total cost via each candidate, stored in `distance`; sort by (cost, id)
+        let tree = &self.tree;
+        for c in self.nbrs.as_mut_slice().iter_mut() {
+            c.distance = tree.get(c.id).cost() + c.distance;
+        }
+        insertion_sort(self.nbrs.as_mut_slice());
+        for i in 0..self.nbrs.len() {
+            let Some(&c) = self.nbrs.as_slice().get(i) else { break };
+            let from = *self.tree.get(c.id).pose();
+            if self.edge_free(c.id, &from, pose) {
+                return Some((c.id, c.distance));
+            }
+        }
+        None
+    }
+
+    /// Moves every neighbour that `id` makes cheaper under `id`.
+    /// `self.nbrs` holds `(neighbour, cost via its own best)`, so the edge
+    /// length is recomputed here.
+    fn rewire_through(&mut self, id: NodeId) {
+        let pose = *self.tree.get(id).pose();
+        let base = self.tree.get(id).cost();
+        for i in 0..self.nbrs.len() {
+            let Some(&c) = self.nbrs.as_slice().get(i) else { break };
+            if c.id == id {
+                continue;
+            }
+            let old = self.tree.get(c.id).cost();
+            // lower bound first: cost(id) + translation term
+            let tt = self.metric.translation_term(&pose, self.tree.get(c.id).pose());
+            if !(base + tt < old) {
+                continue;
+            }
+            let d = tt + self.metric.rotation_term(&pose, self.tree.get(c.id).pose());
+            let new_cost = base + d;
+            if !(new_cost < old) {
+                continue;
+            }
+            let to = *self.tree.get(c.id).pose();
+            if !self.edge_free(id, &pose, &to) {
+                continue;
+            }
+            self.tree.reparent(c.id, id, new_cost);
+            self.consider_goal(c.id);
+            self.propagate(c.id);
+        }
+    }
+
+    /// After `top`'s cost fell: recompute its subtree and watch the goal.
+    fn propagate(&mut self, top: NodeId) {
+        let metric = self.metric;
+        let goal = self.problem.goal;
+        let tol = self.problem.goal_tolerance;
+        let mut best = self.best.map(|b| (b, self.tree.get(b).cost()));
+        let mut improved = false;
+        self.tree.propagate(
+            top,
+            |a, b| metric.distance(a, b),
+            |id, n| {
+                if tol.contains(&goal, n.pose()) && best.is_none_or(|(_, c)| n.cost() < c) {
+                    best = Some((id, n.cost()));
+                    improved = true;
+                }
+            },
+        );
+        if improved {
+            if let Some((b, _)) = best {
+                self.best = Some(b);
+            }
+        }
+        // the best node itself may sit in the subtree with a lower cost now
+        // (its id is unchanged, so nothing else to do)
+    }
+
+    /// Full arena: choose-parent and rewiring for the existing node `x`.
+    fn rewire_existing(&mut self, x: NodeId) {
+        if x == 0 {
+            return;
+        }
+        let pose = *self.tree.get(x).pose();
+        let radius = self.radius();
+        self.nbrs.reset(self.config.max_neighbours as usize);
+        self.index.within(self.tree.nodes(), &self.metric, &pose, radius, &mut self.nbrs);
+        // drop x itself from the candidates
+        let mut keep: Neighbours<R, K> = Neighbours::new(self.config.max_neighbours as usize);
+        for c in self.nbrs.as_slice() {
+            if c.id != x {
+                keep.push_unsorted(c.id, c.distance);
+            }
+        }
+        self.nbrs = keep.clone();
+        let old = self.tree.get(x).cost();
+        if let Some((p, cost)) = self.choose_parent(&pose, None) {
+            if cost < old && Some(p) != self.tree.get(x).parent() {
+                self.tree.reparent(x, p, cost);
+                self.consider_goal(x);
+                self.propagate(x);
+            }
+        }
+        self.nbrs = keep;
+        self.rewire_through(x);
+    }
+}
+
+/// Sorts by (distance, id): small lists, stable, no allocation.
+fn insertion_sort<R: Real>(v: &mut [Neighbour<R>]) {
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 {
+            let (a, b) = match (v.get(j - 1), v.get(j)) {
+                (Some(a), Some(b)) => (*a, *b),
+                _ => break,
+            };
+            if b.distance < a.distance || (b.distance == a.distance && b.id < a.id) {
+                v.swap(j - 1, j);
+                j -= 1;
+            } else {
+                break;
+            }
+        }
+    }
+}
+
+fn positive<R: Real>(x: R) -> bool {
+    x > R::ZERO && x.is_finite()
+}
+
+fn validate<R: Real>(p: &Problem<'_, R>, c: &Config<R>, capacity: usize, k: usize) -> Result<(), ConfigError> {
+    use ConfigError as E;
+    if capacity == 0 {
+        return Err(E::ZeroCapacity);
+    }
+    if capacity >= u32::MAX as usize {
+        return Err(E::CapacityTooLarge);
+    }
+    if !(positive(c.max_step)) {
+        return Err(E::MaxStepInvalid);
+    }
+    if !(c.goal_bias >= R::ZERO && c.goal_bias <= R::ONE) {
+        return Err(E::GoalBiasInvalid);
+    }
+    if !positive(c.w_t) {
+        return Err(E::TranslationWeightInvalid);
+    }
+    if !(c.w_r >= R::ZERO && c.w_r.is_finite()) {
+        return Err(E::RotationWeightInvalid);
+    }
+    if !positive(c.edge_resolution) {
+        return Err(E::EdgeResolutionInvalid);
+    }
+    let r = match c.rewire {
+        Rewire::Fixed(r) => r,
+        Rewire::Shrinking { gamma } => gamma,
+    };
+    if !(r >= R::ZERO && r.is_finite()) {
+        return Err(E::RewireRadiusInvalid);
+    }
+    if c.max_neighbours == 0 || c.max_neighbours as usize > k {
+        return Err(E::NeighbourCapInvalid);
+    }
+    let b = &p.bounds;
+    if !(b.min.is_finite() && b.max.is_finite()) {
+        return Err(E::BoundsNotFinite);
+    }
+    if !(b.min.x <= b.max.x && b.min.y <= b.max.y && b.min.z <= b.max.z) {
+        return Err(E::BoundsInverted);
+    }
+    // the longest possible edge (a helix is at most pi/2 its chord) must be
+    // countable in u32 checks, and the diagonal itself finite
+    let diag = b.diagonal();
+    if !diag.is_finite() || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(4.0e9)) {
+        return Err(E::ResolutionTooFine);
+    }
+    let t = &p.goal_tolerance;
+    if !(t.translation >= R::ZERO && t.translation.is_finite() && t.rotation >= R::ZERO && t.rotation.is_finite()) {
+        return Err(E::GoalToleranceInvalid);
+    }
+    if !p.keep_out.iter().all(Sphere::is_valid) {
+        return Err(E::KeepOutInvalid);
+    }
+    let start = Pose::try_new(p.start.translation, p.start.rotation).ok_or(E::StartInvalid)?;
+    let goal = Pose::try_new(p.goal.translation, p.goal.rotation).ok_or(E::GoalInvalid)?;
+    let tol = planar_tolerance(b);
+    if !b.contains(start.translation, tol) {
+        return Err(E::StartOutOfBounds);
+    }
+    if !b.contains(goal.translation, tol) {
+        return Err(E::GoalOutOfBounds);
+    }
+    let world = KeepOut::new(p.keep_out);
+    if !world.is_clear(&start, R::ZERO) {
+        return Err(E::StartInCollision);
+    }
+    if !world.is_clear(&goal, R::ZERO) {
+        return Err(E::GoalInCollision);
+    }
+    if let Some(n) = b.planar_normal() {
+        let off = |q: Quat<R>| {
+            // the rotation axis must be +-n: the vector part's component off n
+            let v = q.vector();
+            (v - n.scale(v.dot(n))).norm()
+        };
+        let lim = R::from_f64(1e-6);
+        if off(start.rotation) > lim || off(goal.rotation) > lim {
+            return Err(E::NotPlanar);
+        }
+    }
+    Ok(())
+}

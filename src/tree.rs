@@ -1,0 +1,341 @@
+//! The node arena: a fixed-capacity tree with index links.
+//!
+//! Each node holds its pose, its cost from the root, and three `u32` links:
+//! parent, first child and next sibling. The child lists make cost
+//! propagation a walk over the subtree, done **without recursion and without
+//! a stack**: down through first children, across through siblings, up
+//! through parents. The arena is caller memory (`&mut [Node]`); a full arena
+//! is reported by [`Tree::push`] returning `Err(Full)`, never a panic.
+//!
+//! Complexity: `push` O(1); `reparent` O(siblings of the old parent);
+//! `propagate` O(subtree); `path` O(depth).
+
+use crate::math::dual_quat::Pose;
+use crate::math::real::Real;
+
+/// The id of a node: its index in the arena. The root is 0.
+pub type NodeId = u32;
+
+/// The "no node" link.
+pub const NONE: NodeId = u32::MAX;
+
+/// One tree node.
+///
+/// # Storage
+/// `#[repr(C)]`: pose (7 scalars), cost, then `parent`, `first_child`,
+/// `next_sibling` as `u32`: 44 bytes in `f32`, 80 in `f64` (with padding).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[repr(C)]
+pub struct Node<R> {
+    pose: Pose<R>,
+    cost: R,
+    parent: NodeId,
+    first_child: NodeId,
+    next_sibling: NodeId,
+}
+
+impl<R: Real> Node<R> {
+    /// An unused slot (for initialising storage).
+    pub const EMPTY: Self = Self {
+        pose: Pose::IDENTITY,
+        cost: R::ZERO,
+        parent: NONE,
+        first_child: NONE,
+        next_sibling: NONE,
+    };
+
+    /// The node's pose.
+    #[inline]
+    pub fn pose(&self) -> &Pose<R> {
+        &self.pose
+    }
+
+    /// Cost from the root: the sum of the metric over the edges to it.
+    #[inline]
+    pub fn cost(&self) -> R {
+        self.cost
+    }
+
+    /// The parent's id, `None` for the root.
+    #[inline]
+    pub fn parent(&self) -> Option<NodeId> {
+        if self.parent == NONE { None } else { Some(self.parent) }
+    }
+}
+
+impl<R: Real> Default for Node<R> {
+    fn default() -> Self {
+        Self::EMPTY
+    }
+}
+
+/// Node storage with its capacity fixed at compile time, for a `static` or a
+/// stack planner: `Arena::<f32, 4096>::new()`.
+#[derive(Clone, Debug)]
+pub struct Arena<R, const N: usize> {
+    nodes: [Node<R>; N],
+}
+
+impl<R: Real, const N: usize> Arena<R, N> {
+    /// Empty storage for `N` nodes (`N = 0` is refused at compile time).
+    pub const fn new() -> Self {
+        const { assert!(N > 0 && N < u32::MAX as usize, "capacity must be in 1..u32::MAX") };
+        Self { nodes: [Node::EMPTY; N] }
+    }
+
+    /// The slots, to hand to [`Planner::new`](crate::Planner::new).
+    pub fn as_mut_slice(&mut self) -> &mut [Node<R>] {
+        &mut self.nodes
+    }
+}
+
+impl<R: Real, const N: usize> Default for Arena<R, N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A node capacity was reached.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Full;
+
+/// The tree over caller-provided node slots.
+#[derive(Debug)]
+pub struct Tree<'a, R> {
+    nodes: &'a mut [Node<R>],
+    len: u32,
+}
+
+impl<'a, R: Real> Tree<'a, R> {
+    /// A tree holding only the root. `nodes` must have between 1 and
+    /// `u32::MAX - 1` slots (checked by the planner).
+    pub(crate) fn with_root(nodes: &'a mut [Node<R>], root: Pose<R>) -> Option<Self> {
+        let slot = nodes.first_mut()?;
+        *slot = Node { pose: root, cost: R::ZERO, ..Node::EMPTY };
+        Some(Self { nodes, len: 1 })
+    }
+
+    /// Drops every node but the root.
+    pub(crate) fn truncate_to_root(&mut self) {
+        self.len = 1;
+        if let Some(r) = self.nodes.first_mut() {
+            r.first_child = NONE;
+        }
+    }
+
+    /// Number of nodes.
+    #[inline]
+    pub fn len(&self) -> u32 {
+        self.len
+    }
+
+    /// Never true: the root always exists.
+    #[inline]
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Slot count.
+    #[inline]
+    pub fn capacity(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The live nodes.
+    #[inline]
+    pub fn nodes(&self) -> &[Node<R>] {
+        self.nodes.get(..self.len as usize).unwrap_or(&[])
+    }
+
+    /// The node `id` (an id from this tree; out of range gives the root).
+    #[inline]
+    pub fn get(&self, id: NodeId) -> &Node<R> {
+        let n = self.nodes();
+        match n.get(id as usize) {
+            Some(x) => x,
+            None => &n[0],
+        }
+    }
+
+    #[inline]
+    fn get_mut(&mut self, id: NodeId) -> Option<&mut Node<R>> {
+        let len = self.len as usize;
+        self.nodes.get_mut(..len)?.get_mut(id as usize)
+    }
+
+    /// Appends a child of `parent`; `Err(Full)` when no slot is left.
+    pub fn push(&mut self, pose: Pose<R>, cost: R, parent: NodeId) -> Result<NodeId, Full> {
+        let id = self.len;
+        if id as usize >= self.nodes.len() || parent >= id {
+            return Err(Full);
+        }
+        let sibling = self.nodes.get(parent as usize).map_or(NONE, |p| p.first_child);
+        let slot = self.nodes.get_mut(id as usize).ok_or(Full)?;
+        *slot = Node { pose, cost, parent, first_child: NONE, next_sibling: sibling };
+        if let Some(p) = self.nodes.get_mut(parent as usize) {
+            p.first_child = id;
+        }
+        self.len += 1;
+        Ok(id)
+    }
+
+    /// Moves `child` under `new_parent` with cost `cost`. The caller
+    /// guarantees that `new_parent` is not in `child`'s subtree (RRT*'s strict
+    /// cost decrease does: see the planner).
+    pub(crate) fn reparent(&mut self, child: NodeId, new_parent: NodeId, cost: R) {
+        let old = self.get(child).parent;
+        if old == NONE || child == 0 {
+            return;
+        }
+        // unlink from the old parent's child list
+        let next = self.get(child).next_sibling;
+        if self.get(old).first_child == child {
+            if let Some(p) = self.get_mut(old) {
+                p.first_child = next;
+            }
+        } else {
+            let mut c = self.get(old).first_child;
+            let mut guard = self.len;
+            while c != NONE && guard > 0 {
+                let n = self.get(c).next_sibling;
+                if n == child {
+                    if let Some(x) = self.get_mut(c) {
+                        x.next_sibling = next;
+                    }
+                    break;
+                }
+                c = n;
+                guard -= 1;
+            }
+        }
+        let head = self.get(new_parent).first_child;
+        if let Some(x) = self.get_mut(child) {
+            x.parent = new_parent;
+            x.next_sibling = head;
+            x.cost = cost;
+        }
+        if let Some(p) = self.get_mut(new_parent) {
+            p.first_child = child;
+        }
+    }
+
+    /// Recomputes the cost of every node below `top` as its parent's cost plus
+    /// `edge_cost(parent pose, pose)`, and calls `visit` on each, in
+    /// pre-order. Iterative: O(subtree), no stack.
+    pub(crate) fn propagate(
+        &mut self,
+        top: NodeId,
+        mut edge_cost: impl FnMut(&Pose<R>, &Pose<R>) -> R,
+        mut visit: impl FnMut(NodeId, &Node<R>),
+    ) {
+        let mut cur = self.get(top).first_child;
+        let mut budget = self.len; // a tree has fewer edges than nodes
+        while cur != NONE && budget > 0 {
+            budget -= 1;
+            let parent = self.get(cur).parent;
+            let pc = self.get(parent).cost;
+            let c = pc + edge_cost(&self.get(parent).pose, &self.get(cur).pose);
+            if let Some(n) = self.get_mut(cur) {
+                n.cost = c;
+            }
+            visit(cur, self.get(cur));
+            // next in pre-order, not leaving the subtree of `top`
+            let fc = self.get(cur).first_child;
+            if fc != NONE {
+                cur = fc;
+                continue;
+            }
+            loop {
+                if cur == top {
+                    cur = NONE;
+                    break;
+                }
+                let ns = self.get(cur).next_sibling;
+                if ns != NONE {
+                    cur = ns;
+                    break;
+                }
+                cur = self.get(cur).parent;
+                if cur == NONE || cur == top {
+                    cur = NONE;
+                    break;
+                }
+            }
+        }
+    }
+
+    /// Number of nodes from the root to `id`, both included.
+    pub fn depth(&self, id: NodeId) -> usize {
+        let mut n = 0;
+        let mut c = id;
+        while c != NONE && n <= self.len as usize {
+            n += 1;
+            c = self.get(c).parent;
+        }
+        n
+    }
+
+    /// Writes the poses from the root to `id` into `out[..depth]`; the caller
+    /// checked `out.len() >= depth(id)`.
+    pub(crate) fn write_path(&self, id: NodeId, out: &mut [Pose<R>]) -> usize {
+        let d = self.depth(id);
+        let mut c = id;
+        let mut i = d;
+        while c != NONE && i > 0 {
+            i -= 1;
+            if let Some(slot) = out.get_mut(i) {
+                *slot = self.get(c).pose;
+            }
+            c = self.get(c).parent;
+        }
+        d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64) -> Pose<f64> {
+        let mut q = Pose::IDENTITY;
+        q.translation.x = x;
+        q
+    }
+
+    #[test]
+    fn push_until_full() {
+        let mut a = Arena::<f64, 3>::new();
+        let mut t = Tree::with_root(a.as_mut_slice(), p(0.0)).unwrap_or_else(|| unreachable!());
+        assert_eq!(t.push(p(1.0), 1.0, 0), Ok(1));
+        assert_eq!(t.push(p(2.0), 2.0, 1), Ok(2));
+        assert_eq!(t.push(p(3.0), 3.0, 2), Err(Full));
+        assert_eq!(t.len(), 3);
+    }
+
+    #[test]
+    fn reparent_and_propagate() {
+        let mut a = Arena::<f64, 8>::new();
+        let mut t = Tree::with_root(a.as_mut_slice(), p(0.0)).unwrap_or_else(|| unreachable!());
+        let n1 = t.push(p(5.0), 5.0, 0).unwrap_or(0); // 1 under root
+        let n2 = t.push(p(6.0), 6.0, n1).unwrap_or(0); // 2 under 1
+        let n3 = t.push(p(7.0), 7.0, n2).unwrap_or(0); // 3 under 2
+        let n4 = t.push(p(1.0), 1.0, 0).unwrap_or(0); // 4 under root
+        let cost = |a: &Pose<f64>, b: &Pose<f64>| (a.translation.x - b.translation.x).abs();
+        // move 2 under 4: cost 1 + 5
+        t.reparent(n2, n4, 6.0);
+        let mut seen = [false; 8];
+        t.propagate(n2, cost, |id, _| seen[id as usize] = true);
+        assert!(seen[n3 as usize] && !seen[n1 as usize]);
+        assert_eq!(t.get(n3).cost(), 7.0);
+        assert_eq!(t.get(n2).parent(), Some(n4));
+        assert_eq!(t.depth(n3), 4);
+        let mut out = [Pose::IDENTITY; 4];
+        assert_eq!(t.write_path(n3, &mut out), 4);
+        assert_eq!(out[1].translation.x, 1.0);
+        assert_eq!(out[3].translation.x, 7.0);
+        // node 1 lost its only child
+        assert_eq!(t.get(n1).first_child, NONE);
+    }
+}
