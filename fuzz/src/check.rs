@@ -1,0 +1,160 @@
+//! An independent re-check of a planned path: fine re-sampling of every edge
+//! with the pose math (`ScrewPath` / `DecoupledPath`), never the planner's
+//! own edge check, with every test done again in `f64`.
+//!
+//! Included by the fuzz crate and (with `#[path]`) by the library's tests,
+//! so it depends on nothing but `dqrrt`.
+
+#![allow(dead_code)]
+
+use dqrrt::{Bounds, DecoupledPath, GoalTolerance, Pose, Real, ScrewPath, Sphere, Steering};
+
+/// What a path must satisfy.
+#[derive(Clone, Copy, Debug)]
+pub struct PathSpec<'a, R> {
+    /// The sampling box (see [`check_path`] for the slack).
+    pub bounds: Bounds<R>,
+    /// The keep-out spheres: every sampled translation strictly outside.
+    pub spheres: &'a [Sphere<R>],
+    /// How edges interpolate.
+    pub steering: Steering,
+    /// The planner's edge resolution (sampling here is 4 times finer).
+    pub resolution: R,
+    /// The start pose (normalised): the first path pose, bit for bit.
+    pub start: Pose<R>,
+    /// The goal pose (normalised).
+    pub goal: Pose<R>,
+    /// The goal region.
+    pub tolerance: GoalTolerance<R>,
+}
+
+/// Why a path was rejected.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Violation {
+    /// No poses.
+    Empty,
+    /// Pose `index` has a non-finite number.
+    NotFinite { index: usize },
+    /// Pose `index` has a rotation of norm `norm`.
+    NotUnit { index: usize, norm: f64 },
+    /// The first pose is not the start.
+    StartMoved,
+    /// The last pose is `distance` m and `angle` rad from the goal.
+    GoalMissed { distance: f64, angle: f64 },
+    /// Edge `edge` leaves the box at parameter `s`, `by` metres.
+    OutOfBounds { edge: usize, s: f64, by: f64 },
+    /// Edge `edge` is `depth` m inside zone `zone` at parameter `s`.
+    InZone { edge: usize, s: f64, zone: usize, depth: f64 },
+    /// Two consecutive samples of edge `edge` are `gap` m apart (the sampling
+    /// was not fine enough to be a check).
+    Coarse { edge: usize, gap: f64 },
+}
+
+fn eps<R: Real>() -> f64 {
+    R::EPSILON.to_f64()
+}
+
+fn t64<R: Real>(p: &Pose<R>) -> [f64; 3] {
+    [p.translation.x.to_f64(), p.translation.y.to_f64(), p.translation.z.to_f64()]
+}
+
+fn q64<R: Real>(p: &Pose<R>) -> [f64; 4] {
+    p.rotation.to_array().map(Real::to_f64)
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// Full rotation angle between two unit quaternions, as rotations, in f64:
+/// `2 atan2(|vec(a* b)|, |a . b|)`, written out here.
+pub fn rot_angle(a: [f64; 4], b: [f64; 4]) -> f64 {
+    let [aw, ax, ay, az] = a;
+    let [bw, bx, by, bz] = b;
+    let w = aw * bw + ax * bx + ay * by + az * bz;
+    let x = aw * bx - ax * bw - (ay * bz - az * by);
+    let y = aw * by - ay * bw - (az * bx - ax * bz);
+    let z = aw * bz - az * bw - (ax * by - ay * bx);
+    2.0 * (x * x + y * y + z * z).sqrt().atan2(w.abs())
+}
+
+/// The amount by which `t` lies outside the box (0 inside).
+fn outside_by<R: Real>(b: &Bounds<R>, t: [f64; 3]) -> f64 {
+    let lo = [b.min.x.to_f64(), b.min.y.to_f64(), b.min.z.to_f64()];
+    let hi = [b.max.x.to_f64(), b.max.y.to_f64(), b.max.z.to_f64()];
+    (0..3).map(|i| (lo[i] - t[i]).max(t[i] - hi[i]).max(0.0)).fold(0.0, f64::max)
+}
+
+/// Checks a path pose by pose and edge by edge:
+/// - every pose finite with a unit rotation (`16 eps` slack);
+/// - the first pose is the start bit for bit; the last is in the goal region
+///   (recomputed in f64, with a rounding slack of `64 eps (1 + tol)`);
+/// - every edge, sampled at `ceil(4 L / resolution)` (at least 8) evenly
+///   spaced parameters, has every translation strictly outside every sphere
+///   (in f64) and within `resolution / 2` of the box (the planner checks the
+///   box only at its own samples, every point of the motion is within half a
+///   resolution of one); consecutive samples are at most `resolution / 2`
+///   apart, so the sampling is finer than the planner's.
+pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(), Violation> {
+    let first = path.first().ok_or(Violation::Empty)?;
+    for (index, p) in path.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(Violation::NotFinite { index });
+        }
+        let q = q64(p);
+        let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+        if (norm - 1.0).abs() > 16.0 * eps::<R>() {
+            return Err(Violation::NotUnit { index, norm });
+        }
+    }
+    if *first != spec.start {
+        return Err(Violation::StartMoved);
+    }
+    if let Some(last) = path.last() {
+        let slack = |tol: f64| tol + 64.0 * eps::<R>() * (1.0 + tol.abs());
+        let d = dist(t64(last), t64(&spec.goal));
+        let a = rot_angle(q64(last), q64(&spec.goal));
+        let scale = dist(t64(&spec.goal), [0.0; 3]);
+        let dist_ok = d <= slack(spec.tolerance.translation.to_f64()) + 64.0 * eps::<R>() * scale;
+        if !(dist_ok && a <= slack(spec.tolerance.rotation.to_f64())) {
+            return Err(Violation::GoalMissed { distance: d, angle: a });
+        }
+    }
+    let res = spec.resolution.to_f64();
+    for (edge, w) in path.windows(2).enumerate() {
+        let (a, b) = (w[0], w[1]);
+        let (len, at): (f64, Box<dyn Fn(R) -> Pose<R>>) = match spec.steering {
+            Steering::Screw => {
+                let p = ScrewPath::new(a.to_dual_quat(), b.to_dual_quat());
+                (p.translation_length().to_f64(), Box::new(move |s| p.at(s).to_pose()))
+            }
+            Steering::Decoupled => {
+                let p = DecoupledPath::new(a, b);
+                (p.translation_length().to_f64(), Box::new(move |s| p.at(s)))
+            }
+        };
+        let n = ((4.0 * len / res).ceil().max(8.0)) as u32;
+        let mut prev = t64(&a);
+        for i in 0..=n {
+            let s = f64::from(i) / f64::from(n);
+            let t = if i == 0 { t64(&a) } else { t64(&at(R::from_f64(s))) };
+            let gap = dist(prev, t);
+            if gap > 0.5 * res + 64.0 * eps::<R>() * (1.0 + len) {
+                return Err(Violation::Coarse { edge, gap });
+            }
+            prev = t;
+            let by = outside_by(&spec.bounds, t);
+            if by > 0.5 * res + 64.0 * eps::<R>() * (1.0 + dist(t, [0.0; 3])) {
+                return Err(Violation::OutOfBounds { edge, s, by });
+            }
+            for (zone, z) in spec.spheres.iter().enumerate() {
+                let c = [z.center.x.to_f64(), z.center.y.to_f64(), z.center.z.to_f64()];
+                let depth = z.radius.to_f64() - dist(t, c);
+                if depth >= 0.0 {
+                    return Err(Violation::InZone { edge, s, zone, depth });
+                }
+            }
+        }
+    }
+    Ok(())
+}

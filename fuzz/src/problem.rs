@@ -1,0 +1,297 @@
+//! The planner target's input: a whole problem and configuration decoded
+//! from bytes, and the run with its invariant checks.
+//!
+//! Layout (see [`crate::bytes`] for numbers): flags byte (bit 0 f32, bit 1
+//! shrinking radius, bit 2 decoupled steering), capacity byte (`% 65`),
+//! iterations byte, `max_neighbours` byte, seed `u64`, then 29 floats
+//! (bounds min, max; start t, q; goal t, q; tolerances; `max_step`,
+//! `goal_bias`, `w_t`, `w_r`, `edge_resolution`, rewire value), then a zone
+//! count byte (`% 65`) and 4 floats per zone. Truncated input reads zeros.
+
+use crate::bytes::{Bytes, Writer};
+use crate::check::{PathSpec, check_path};
+use dqrrt::{
+    Bounds, Config, GoalTolerance, Linear, Metric, Node, Planner, Pose, Problem, Quat, Real, Rewire, Sphere,
+    Steering, Vec3,
+};
+
+/// The planner's neighbour scratch capacity in the target (small, fast).
+pub const K: usize = 16;
+/// Most nodes.
+pub const MAX_CAPACITY: usize = 64;
+/// Most keep-out zones.
+pub const MAX_ZONES: usize = 64;
+/// Most checked poses per edge for which the planner is run (beyond it only
+/// construction is exercised, so that every input stays fast).
+pub const MAX_EDGE_SAMPLES: f64 = 2000.0;
+
+/// A decoded problem, in f64 (converted to the run's precision).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FuzzProblem {
+    pub f32: bool,
+    pub shrinking: bool,
+    pub decoupled: bool,
+    pub capacity: usize,
+    pub iterations: u32,
+    pub max_neighbours: u32,
+    pub seed: u64,
+    pub bounds: [f64; 6],
+    pub start: [f64; 7],
+    pub goal: [f64; 7],
+    pub tolerance: [f64; 2],
+    pub max_step: f64,
+    pub goal_bias: f64,
+    pub w_t: f64,
+    pub w_r: f64,
+    pub edge_resolution: f64,
+    pub rewire: f64,
+    pub zones: Vec<[f64; 4]>,
+}
+
+impl FuzzProblem {
+    /// Decodes any byte string.
+    pub fn decode(data: &[u8]) -> Self {
+        let mut b = Bytes::new(data);
+        let flags = b.u8();
+        let capacity = usize::from(b.u8()) % (MAX_CAPACITY + 1);
+        let iterations = u32::from(b.u8());
+        let max_neighbours = u32::from(b.u8());
+        let seed = b.u64();
+        let bounds = b.floats();
+        let start = b.floats();
+        let goal = b.floats();
+        let tolerance = b.floats();
+        let [max_step, goal_bias, w_t, w_r, edge_resolution, rewire] = b.floats();
+        let n = usize::from(b.u8()) % (MAX_ZONES + 1);
+        let mut zones = Vec::with_capacity(n);
+        for _ in 0..n {
+            if !b.has_more() {
+                break;
+            }
+            zones.push(b.floats());
+        }
+        Self {
+            f32: flags & 1 != 0,
+            shrinking: flags & 2 != 0,
+            decoupled: flags & 4 != 0,
+            capacity,
+            iterations,
+            max_neighbours,
+            seed,
+            bounds,
+            start,
+            goal,
+            tolerance,
+            max_step,
+            goal_bias,
+            w_t,
+            w_r,
+            edge_resolution,
+            rewire,
+            zones,
+        }
+    }
+
+    /// Encodes so that [`decode`](Self::decode) gives `self` back (capacity,
+    /// iterations, neighbours and zones clipped to what the format holds).
+    pub fn encode(&self) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.u8(u8::from(self.f32) | u8::from(self.shrinking) << 1 | u8::from(self.decoupled) << 2);
+        w.u8(self.capacity.min(MAX_CAPACITY) as u8);
+        w.u8(self.iterations.min(255) as u8);
+        w.u8(self.max_neighbours.min(255) as u8);
+        w.u64(self.seed);
+        w.floats(&self.bounds);
+        w.floats(&self.start);
+        w.floats(&self.goal);
+        w.floats(&self.tolerance);
+        w.floats(&[self.max_step, self.goal_bias, self.w_t, self.w_r, self.edge_resolution, self.rewire]);
+        let zones = &self.zones[..self.zones.len().min(MAX_ZONES)];
+        w.u8(zones.len() as u8);
+        for z in zones {
+            w.floats(z);
+        }
+        w.out
+    }
+
+    /// Runs in the decoded precision.
+    pub fn exercise(&self) {
+        if self.f32 { exercise::<f32>(self) } else { exercise::<f64>(self) }
+    }
+}
+
+fn v3<R: Real>(a: &[f64]) -> Vec3<R> {
+    let g = |i: usize| R::from_f64(a.get(i).copied().unwrap_or(0.0));
+    Vec3::new(g(0), g(1), g(2))
+}
+
+fn pose<R: Real>(a: &[f64; 7]) -> Pose<R> {
+    let f = |i: usize| R::from_f64(a[i]);
+    Pose { translation: v3(&a[..3]), rotation: Quat::new(f(3), f(4), f(5), f(6)) }
+}
+
+/// The longest edge the planner can check, in checked poses (the bound of
+/// the planner's module docs): translation at most `max(max_step, radius) /
+/// w_t` and at most the box diagonal, a helix at most `pi/2` its chord.
+pub fn edge_samples_bound<R: Real>(c: &Config<R>, b: &Bounds<R>) -> f64 {
+    let r = match c.rewire {
+        Rewire::Fixed(r) => r.to_f64(),
+        Rewire::Shrinking { gamma } => gamma.to_f64().min(c.max_step.to_f64()),
+    };
+    let reach = (c.max_step.to_f64().max(r) / c.w_t.to_f64()).min(b.diagonal().to_f64());
+    core::f64::consts::FRAC_PI_2 * reach / c.edge_resolution.to_f64()
+}
+
+/// Known library bugs whose symptom a long campaign may skip, to look for
+/// others: `DQRRT_FUZZ_TOLERATE=near-cost` (comma-separated ids). CI never
+/// sets it. `near-cost`: `choose_parent` prices the nearest node's edge with
+/// its distance to the *sample*, not to the steered pose, so a node's cost
+/// can exceed its parent's cost plus the edge (see
+/// `tests/fuzz_regressions.rs`).
+pub fn tolerated(id: &str) -> bool {
+    static T: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    T.get_or_init(|| std::env::var("DQRRT_FUZZ_TOLERATE").unwrap_or_default())
+        .split(',')
+        .any(|x| x == id)
+}
+
+/// Checks the tree's links and costs: every node's parent has a smaller
+/// depth (walking up ends at the root within `len` steps, so no cycle and
+/// everything reachable), and every cost is exactly its parent's cost plus
+/// the metric of the edge, recomputed here. The root has cost 0.
+pub fn check_tree<R: Real>(nodes: &[Node<R>], metric: &Metric<R>) {
+    let root = nodes.first().expect("a tree always has its root");
+    assert!(root.parent().is_none(), "root has a parent");
+    assert!(root.cost() == R::ZERO, "root cost {:?}", root.cost().to_f64());
+    for (i, n) in nodes.iter().enumerate().skip(1) {
+        let p = n.parent().unwrap_or_else(|| panic!("node {i} has no parent"));
+        let parent = nodes.get(p as usize).unwrap_or_else(|| panic!("node {i}: parent {p} out of range"));
+        let want = parent.cost() + metric.distance(parent.pose(), n.pose());
+        let ok = n.cost().to_bits_u64() == want.to_bits_u64() || (tolerated("near-cost") && n.cost() >= want);
+        assert!(
+            ok,
+            "node {i}: cost {:?} but parent {p} cost + edge = {:?}",
+            n.cost().to_f64(),
+            want.to_f64()
+        );
+        let mut c = i;
+        let mut steps = 0usize;
+        while let Some(up) = nodes[c].parent() {
+            c = up as usize;
+            steps += 1;
+            assert!(steps <= nodes.len(), "node {i}: cycle in the parent links");
+        }
+        assert!(c == 0, "node {i} does not lead to the root");
+    }
+}
+
+fn exercise<R: Real>(p: &FuzzProblem) {
+    let zones: Vec<Sphere<R>> =
+        p.zones.iter().map(|z| Sphere { center: v3(&z[..3]), radius: R::from_f64(z[3]) }).collect();
+    let problem = Problem {
+        bounds: Bounds::new(v3(&p.bounds[..3]), v3(&p.bounds[3..])),
+        start: pose(&p.start),
+        goal: pose(&p.goal),
+        goal_tolerance: GoalTolerance { translation: R::from_f64(p.tolerance[0]), rotation: R::from_f64(p.tolerance[1]) },
+        keep_out: &zones,
+    };
+    let f = R::from_f64;
+    let config = Config {
+        max_step: f(p.max_step),
+        goal_bias: f(p.goal_bias),
+        w_t: f(p.w_t),
+        w_r: f(p.w_r),
+        edge_resolution: f(p.edge_resolution),
+        rewire: if p.shrinking { Rewire::Shrinking { gamma: f(p.rewire) } } else { Rewire::Fixed(f(p.rewire)) },
+        max_neighbours: p.max_neighbours,
+        seed: p.seed,
+        steering: if p.decoupled { Steering::Decoupled } else { Steering::Screw },
+    };
+    let mut nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let before = nodes.clone();
+    let mut planner = match Planner::<R, Linear, K>::new(problem, config, &mut nodes, Linear) {
+        Ok(pl) => pl,
+        Err(_) => {
+            // an error leaves the storage untouched
+            assert!(nodes == before, "Planner::new failed but wrote to the storage");
+            return;
+        }
+    };
+    assert!(p.capacity >= 1, "accepted a zero capacity");
+    assert!(problem.bounds.min.is_finite() && problem.bounds.max.is_finite(), "accepted non-finite bounds");
+    assert!(zones.iter().all(|z| z.radius > R::ZERO), "accepted a non-positive radius");
+    if !(edge_samples_bound(&config, &problem.bounds) <= MAX_EDGE_SAMPLES) {
+        return;
+    }
+    let metric = config.metric();
+    let norm = *planner.problem();
+    let spec = PathSpec {
+        bounds: norm.bounds,
+        spheres: &zones,
+        steering: config.steering,
+        resolution: config.edge_resolution,
+        start: norm.start,
+        goal: norm.goal,
+        tolerance: norm.goal_tolerance,
+    };
+    // step by step: the best cost never rises, the counters are sane
+    let mut best = planner.progress().best_cost;
+    let mut costs = Vec::with_capacity(p.iterations as usize);
+    for i in 0..p.iterations {
+        let pr = planner.step();
+        assert!(pr.iterations == i + 1, "iteration counter {} after {} steps", pr.iterations, i + 1);
+        assert!(pr.nodes as usize <= p.capacity && pr.nodes >= 1, "node count {}", pr.nodes);
+        assert!(pr.full == (pr.nodes as usize == p.capacity), "full flag wrong");
+        assert!(!pr.best_cost.is_nan(), "best cost is NaN");
+        assert!(pr.solved == pr.best_cost.is_finite(), "solved flag and cost disagree");
+        assert!(!(pr.best_cost > best), "best cost rose from {:?} to {:?}", best.to_f64(), pr.best_cost.to_f64());
+        best = pr.best_cost;
+        costs.push(pr.best_cost.to_bits_u64());
+    }
+    check_tree(planner.nodes(), &metric);
+    // the path: copied out, re-checked independently
+    match planner.path_len() {
+        None => {
+            let mut out = [Pose::IDENTITY; 1];
+            assert!(planner.path(&mut out).is_err(), "path without a solution");
+        }
+        Some(n) => {
+            assert!(n >= 1 && n <= planner.nodes().len(), "path length {n}");
+            let mut short = vec![Pose::IDENTITY; n - 1];
+            assert!(planner.path(&mut short).is_err(), "path fit a buffer one short");
+            let mut out = vec![Pose::IDENTITY; n];
+            let w = planner.path(&mut out).unwrap_or_else(|e| panic!("path: {e:?}"));
+            assert!(w == n, "path wrote {w} of {n}");
+            if let Err(v) = check_path(&spec, &out) {
+                panic!("returned path fails the independent re-check: {v:?}");
+            }
+            // its cost is the best cost (summed along the path, as the tree does)
+            let mut c = R::ZERO;
+            for e in out.windows(2) {
+                c = c + metric.distance(&e[0], &e[1]);
+            }
+            let bc = planner.best_cost().unwrap_or(R::INFINITY);
+            let ok = c.to_bits_u64() == bc.to_bits_u64() || (tolerated("near-cost") && c <= bc);
+            assert!(ok, "path cost {:?} vs best {:?}", c.to_f64(), bc.to_f64());
+            // dense path at the edge resolution: finite, counted right
+            let sp = config.edge_resolution;
+            if let Ok(m) = planner.dense_path_len(sp) {
+                if m <= 1 << 16 {
+                    let mut dense = vec![Pose::IDENTITY; m];
+                    let got = planner.dense_path(sp, &mut dense).unwrap_or_else(|e| panic!("dense: {e:?}"));
+                    assert!(got == m, "dense path wrote {got} of {m}");
+                    assert!(dense.iter().all(|q| q.is_finite()), "dense path not finite");
+                    assert!(dense.first() == out.first() && dense.last() == out.last(), "dense ends differ");
+                }
+            }
+        }
+    }
+    // determinism: a reset repeats the run bit for bit
+    let snapshot: Vec<Node<R>> = planner.nodes().to_vec();
+    planner.reset();
+    for (i, &c) in costs.iter().enumerate() {
+        let pr = planner.step();
+        assert!(pr.best_cost.to_bits_u64() == c, "after reset, step {i} differs");
+    }
+    assert!(planner.nodes() == &snapshot[..], "after reset the tree differs");
+}
