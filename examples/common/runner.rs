@@ -38,14 +38,24 @@ pub struct RunOptions {
 }
 
 /// Runs the scenario with index `I` (made by `make_index`).
-pub fn run<R: Real, I: NearestIndex<R>>(s: &Scenario, o: RunOptions, index: I) -> Result<RunResult<R>, String> {
+pub fn run<R: Real, I: NearestIndex<R>>(
+    s: &Scenario,
+    o: RunOptions,
+    index: I,
+) -> Result<RunResult<R>, String> {
     let zones = s.spheres::<R>();
     let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
-    let problem = Problem { bounds, start, goal, goal_tolerance, keep_out: &zones };
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
     let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
     let config = s.config::<R>(o.steering, o.seed);
-    let mut planner: Planner<'_, R, I> =
-        Planner::new(problem, config, &mut nodes, index).map_err(|e| format!("invalid problem: {e}"))?;
+    let mut planner: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
+        .map_err(|e| format!("invalid problem: {e}"))?;
     let t0 = Instant::now();
     let mut first_ms = None;
     let mut trace = Vec::new();
@@ -68,7 +78,8 @@ pub fn run<R: Real, I: NearestIndex<R>>(s: &Scenario, o: RunOptions, index: I) -
         path = vec![Pose::IDENTITY; n];
         planner.path(&mut path).map_err(|e| e.to_string())?;
     }
-    let bytes = core::mem::size_of::<Planner<'_, R, I>>() + s.planner.max_nodes * core::mem::size_of::<Node<R>>();
+    let bytes = core::mem::size_of::<Planner<'_, R, I>>()
+        + s.planner.max_nodes * core::mem::size_of::<Node<R>>();
     Ok(RunResult {
         solved: p.solved,
         iterations: p.iterations,
@@ -80,7 +91,11 @@ pub fn run<R: Real, I: NearestIndex<R>>(s: &Scenario, o: RunOptions, index: I) -
         path,
         bytes,
         cost_trace: trace,
-        tree: if o.keep_tree { planner.nodes().to_vec() } else { Vec::new() },
+        tree: if o.keep_tree {
+            planner.nodes().to_vec()
+        } else {
+            Vec::new()
+        },
     })
 }
 

@@ -23,7 +23,12 @@ impl<R: Real> NearestIndex<R> for Linear {
 
     fn insert(&mut self, _: NodeId, _: &Pose<R>) {}
 
-    fn nearest(&self, nodes: &[Node<R>], metric: &Metric<R>, query: &Pose<R>) -> Option<Neighbour<R>> {
+    fn nearest(
+        &self,
+        nodes: &[Node<R>],
+        metric: &Metric<R>,
+        query: &Pose<R>,
+    ) -> Option<Neighbour<R>> {
         let mut best: Option<Neighbour<R>> = None;
         for (i, n) in nodes.iter().enumerate() {
             let bound = best.map_or(R::INFINITY, |b| b.distance);
@@ -33,7 +38,10 @@ impl<R: Real> NearestIndex<R> for Linear {
             }
             let d = tt + metric.rotation_term(n.pose(), query);
             if d < bound {
-                best = Some(Neighbour { id: i as NodeId, distance: d });
+                best = Some(Neighbour {
+                    id: i as NodeId,
+                    distance: d,
+                });
             }
         }
         best

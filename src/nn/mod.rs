@@ -20,7 +20,7 @@ use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::real::Real;
 use crate::space::Bounds;
-use crate::tree::{NodeId, Node};
+use crate::tree::{Node, NodeId};
 
 /// One neighbour: its id and metric distance to the query.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,7 +42,10 @@ pub struct Neighbours<R, const K: usize> {
 impl<R: Real, const K: usize> Neighbours<R, K> {
     /// An empty list keeping at most `min(cap, K)` entries.
     pub fn new(cap: usize) -> Self {
-        Self { items: heapless::Vec::new(), cap: if cap < K { cap } else { K } }
+        Self {
+            items: heapless::Vec::new(),
+            cap: if cap < K { cap } else { K },
+        }
     }
 
     /// Empties the list and sets its limit.
@@ -77,8 +80,13 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
         if self.cap == 0 {
             return;
         }
-        let before = |n: &Neighbour<R>| n.distance < distance || (n.distance == distance && n.id < id);
-        let pos = self.items.iter().position(|n| !before(n)).unwrap_or(self.items.len());
+        let before =
+            |n: &Neighbour<R>| n.distance < distance || (n.distance == distance && n.id < id);
+        let pos = self
+            .items
+            .iter()
+            .position(|n| !before(n))
+            .unwrap_or(self.items.len());
         if pos >= self.cap {
             return;
         }
@@ -113,13 +121,23 @@ pub trait NearestIndex<R: Real> {
     /// `capacity` nodes, searched with `metric`. Called by the planner
     /// before the root is inserted; an error leaves the index unusable until
     /// the next successful reset.
-    fn reset(&mut self, bounds: &Bounds<R>, metric: &Metric<R>, capacity: usize) -> Result<(), ConfigError>;
+    fn reset(
+        &mut self,
+        bounds: &Bounds<R>,
+        metric: &Metric<R>,
+        capacity: usize,
+    ) -> Result<(), ConfigError>;
 
     /// Adds node `id` (ids arrive in order 0, 1, 2, ...).
     fn insert(&mut self, id: NodeId, pose: &Pose<R>);
 
     /// The nearest node to `query` and its distance; `None` only when empty.
-    fn nearest(&self, nodes: &[Node<R>], metric: &Metric<R>, query: &Pose<R>) -> Option<Neighbour<R>>;
+    fn nearest(
+        &self,
+        nodes: &[Node<R>],
+        metric: &Metric<R>,
+        query: &Pose<R>,
+    ) -> Option<Neighbour<R>>;
 
     /// The nodes within `radius` of `query`, the closest `out`'s limit of them.
     fn within<const K: usize>(

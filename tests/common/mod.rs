@@ -76,7 +76,12 @@ pub fn v3<R: Real>(a: [f64; 3]) -> Vec3<R> {
 /// `[w, x, y, z]` in `f64` to a quaternion in precision `R` (rounding, no
 /// normalisation).
 pub fn q4<R: Real>(a: [f64; 4]) -> Quat<R> {
-    Quat::new(R::from_f64(a[0]), R::from_f64(a[1]), R::from_f64(a[2]), R::from_f64(a[3]))
+    Quat::new(
+        R::from_f64(a[0]),
+        R::from_f64(a[1]),
+        R::from_f64(a[2]),
+        R::from_f64(a[3]),
+    )
 }
 
 /// 8 numbers in `f64` to a general dual quaternion in precision `R`.
@@ -110,7 +115,10 @@ pub fn udq64<R: Real>(d: UnitDualQuat<R>) -> [f64; 8] {
 
 /// Largest absolute component difference.
 pub fn max_abs_diff<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max_nan)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max_nan)
 }
 
 /// NaN-propagating maximum (a NaN error must never look small).
@@ -120,7 +128,11 @@ pub trait MaxNan {
 }
 impl MaxNan for f64 {
     fn max_nan(self, o: f64) -> f64 {
-        if self.is_nan() || o.is_nan() { f64::NAN } else { self.max(o) }
+        if self.is_nan() || o.is_nan() {
+            f64::NAN
+        } else {
+            self.max(o)
+        }
     }
 }
 
@@ -190,7 +202,11 @@ pub fn dot3(a: &[f64; 3], b: &[f64; 3]) -> f64 {
 
 /// `a x b`.
 pub fn cross3(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 // ---------------------------------------------------------------------------
@@ -228,7 +244,10 @@ pub mod oracle {
         let (s, c) = angle.sin_cos();
         let kxv = cross3(axis, v);
         let kdv = dot3(axis, v);
-        add3(&add3(&scale3(v, c), &scale3(&kxv, s)), &scale3(axis, kdv * (1.0 - c)))
+        add3(
+            &add3(&scale3(v, c), &scale3(&kxv, s)),
+            &scale3(axis, kdv * (1.0 - c)),
+        )
     }
 
     /// `q [0, v] q*` for a unit `q`.
@@ -249,7 +268,10 @@ pub mod oracle {
     impl Rigid {
         /// `self * o`: `o` first.
         pub fn compose(&self, o: &Rigid) -> Rigid {
-            Rigid { t: add3(&rotate(&self.q, &o.t), &self.t), q: qmul(&self.q, &o.q) }
+            Rigid {
+                t: add3(&rotate(&self.q, &o.t), &self.t),
+                q: qmul(&self.q, &o.q),
+            }
         }
 
         /// Maps a point.
@@ -261,14 +283,26 @@ pub mod oracle {
         /// with unit direction `l`, then a slide `d` along it.
         pub fn screw(l: &[f64; 3], p: &[f64; 3], theta: f64, d: f64) -> Rigid {
             let rp = rodrigues(l, theta, p);
-            Rigid { t: add3(&sub3(p, &rp), &scale3(l, d)), q: axis_angle(l, theta) }
+            Rigid {
+                t: add3(&sub3(p, &rp), &scale3(l, d)),
+                q: axis_angle(l, theta),
+            }
         }
 
         /// The 8 numbers of the dual quaternion `q + eps 0.5 [0, t] q`.
         pub fn dq(&self) -> [f64; 8] {
             let d = qmul(&[0.0, self.t[0], self.t[1], self.t[2]], &self.q);
             let q = self.q;
-            [q[0], q[1], q[2], q[3], 0.5 * d[0], 0.5 * d[1], 0.5 * d[2], 0.5 * d[3]]
+            [
+                q[0],
+                q[1],
+                q[2],
+                q[3],
+                0.5 * d[0],
+                0.5 * d[1],
+                0.5 * d[2],
+                0.5 * d[3],
+            ]
         }
     }
 }
@@ -432,7 +466,9 @@ pub fn screw64() -> BoxedStrategy<ScrewSpec> {
 /// A unit quaternion in precision `R` (drawn in `f64`, rounded, normalised
 /// in `R`), either sign.
 pub fn quat<R: Real>() -> BoxedStrategy<Quat<R>> {
-    quat64().prop_map(|q| q4::<R>(q).try_normalize().unwrap_or(Quat::IDENTITY)).boxed()
+    quat64()
+        .prop_map(|q| q4::<R>(q).try_normalize().unwrap_or(Quat::IDENTITY))
+        .boxed()
 }
 
 /// A translation in precision `R`, see [`translation64`].
@@ -453,7 +489,10 @@ pub fn s_param<R: Real>() -> BoxedStrategy<R> {
 /// A pose in precision `R`.
 pub fn pose<R: Real>() -> BoxedStrategy<Pose<R>> {
     (translation::<R>(), quat::<R>())
-        .prop_map(|(t, q)| Pose { translation: t, rotation: q })
+        .prop_map(|(t, q)| Pose {
+            translation: t,
+            rotation: q,
+        })
         .boxed()
 }
 
@@ -489,7 +528,14 @@ pub enum PairKind {
 /// the hard places, and how it was made.
 pub fn dq_pair<R: Real>() -> BoxedStrategy<(UnitDualQuat<R>, UnitDualQuat<R>, PairKind)> {
     let random = (unit_dq::<R>(), unit_dq::<R>()).prop_map(|(a, b)| (a, b, PairKind::Random));
-    let screw = (unit_dq::<R>(), axis64(), angle64(), point64(), -50.0f64..50.0, any::<bool>())
+    let screw = (
+        unit_dq::<R>(),
+        axis64(),
+        angle64(),
+        point64(),
+        -50.0f64..50.0,
+        any::<bool>(),
+    )
         .prop_map(|(a, l, th, p, d, neg)| {
             let m = oracle::Rigid::screw(&l, &p, th, d);
             let m = UnitDualQuat::<R>::from_parts(v3(m.t), q4(m.q));
@@ -497,11 +543,21 @@ pub fn dq_pair<R: Real>() -> BoxedStrategy<(UnitDualQuat<R>, UnitDualQuat<R>, Pa
             (a, if neg { b.negated() } else { b }, PairKind::Screw)
         });
     let pure_t = (pose::<R>(), translation::<R>()).prop_map(|(pa, tb)| {
-        let pb = Pose { translation: tb, rotation: pa.rotation };
-        (pa.to_dual_quat(), pb.to_dual_quat(), PairKind::PureTranslation)
+        let pb = Pose {
+            translation: tb,
+            rotation: pa.rotation,
+        };
+        (
+            pa.to_dual_quat(),
+            pb.to_dual_quat(),
+            PairKind::PureTranslation,
+        )
     });
     let pure_r = (pose::<R>(), quat::<R>()).prop_map(|(pa, qb)| {
-        let pb = Pose { translation: pa.translation, rotation: qb };
+        let pb = Pose {
+            translation: pa.translation,
+            rotation: qb,
+        };
         (pa.to_dual_quat(), pb.to_dual_quat(), PairKind::PureRotation)
     });
     let cover = unit_dq::<R>().prop_map(|a| (a, a.negated(), PairKind::DoubleCover));
