@@ -144,7 +144,7 @@ fn planar_tolerance<R: Real>(b: &Bounds<R>) -> R {
 /// The RRT* planner.
 ///
 /// `I` is the nearest-neighbour index ([`Linear`] or
-/// [`Grid`](crate::nn::Grid)); `K` the neighbour scratch capacity (a
+/// the grid index); `K` the neighbour scratch capacity (a
 /// `[Neighbour; K]` inside the planner, so visible in `size_of`).
 pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64> {
     problem: Problem<'a, R>,
