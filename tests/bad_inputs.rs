@@ -137,6 +137,11 @@ fn both(f32_case: fn(), f64_case: fn()) {
     f64_case();
 }
 
+/// Sets one configuration field to a value.
+type SetTo<R> = fn(&mut Config<R>, R);
+/// Changes a configuration.
+type Set<R> = fn(&mut Config<R>);
+
 const BAD: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
 
 #[test]
@@ -247,7 +252,7 @@ fn non_finite_config_is_rejected() {
         let z = zones::<R>();
         for bad in BAD {
             let b = R::from_f64(bad);
-            let cases: [(fn(&mut Config<R>, R), ConfigError); 7] = [
+            let cases: [(SetTo<R>, ConfigError); 7] = [
                 (|c, b| c.max_step = b, ConfigError::MaxStepInvalid),
                 (|c, b| c.goal_bias = b, ConfigError::GoalBiasInvalid),
                 (|c, b| c.w_t = b, ConfigError::TranslationWeightInvalid),
@@ -632,7 +637,7 @@ fn zero_tolerances_and_zero_knobs() {
             "still works after SpacingInvalid"
         );
         drop(pl);
-        let zero: [(fn(&mut Config<R>), ConfigError); 4] = [
+        let zero: [(Set<R>, ConfigError); 4] = [
             (|c| c.max_step = R::ZERO, ConfigError::MaxStepInvalid),
             (
                 |c| c.edge_resolution = R::ZERO,
@@ -649,7 +654,7 @@ fn zero_tolerances_and_zero_knobs() {
             set(&mut c);
             rejects(problem(&z), c, want);
         }
-        let legal: [fn(&mut Config<R>); 3] = [
+        let legal: [Set<R>; 3] = [
             |c| c.w_r = R::ZERO,
             |c| c.rewire = Rewire::Fixed(R::ZERO),
             |c| c.rewire = Rewire::Shrinking { gamma: R::ZERO },

@@ -15,7 +15,13 @@ use scenario::Scenario;
 fn construct<R: Real>(s: &Scenario) {
     let zones = s.spheres::<R>();
     let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
-    let problem = Problem { bounds, start, goal, goal_tolerance, keep_out: &zones };
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
     // the file's capacity is not allocated: a few nodes are enough to validate
     let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes.min(4)];
     for steering in [Steering::Screw, Steering::Decoupled] {
@@ -31,7 +37,9 @@ fn construct<R: Real>(s: &Scenario) {
 }
 
 fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
     if let Ok(s) = Scenario::parse(text) {
         // a parsed scenario prints and round-trips its numbers
         let _ = format!("{s:?}");

@@ -9,6 +9,8 @@
 //!
 //! The encoder writes raw `f64` (tag 0) so a scenario round-trips exactly.
 
+#![allow(dead_code)] // also included by the library's tests, which use a part
+
 /// The values that break arithmetic most often.
 pub const SPECIALS: [f64; 16] = [
     0.0,

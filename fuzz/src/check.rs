@@ -7,7 +7,9 @@
 
 #![allow(dead_code)]
 
-use dqrrt::{Bounds, DecoupledPath, GoalTolerance, Pose, Real, ScrewPath, Sphere, Steering};
+use dqrrt::{
+    Bounds, DecoupledPath, GoalTolerance, Metric, Node, Pose, Real, ScrewPath, Sphere, Steering,
+};
 
 /// What a path must satisfy.
 #[derive(Clone, Copy, Debug)]
@@ -44,7 +46,12 @@ pub enum Violation {
     /// Edge `edge` leaves the box at parameter `s`, `by` metres.
     OutOfBounds { edge: usize, s: f64, by: f64 },
     /// Edge `edge` is `depth` m inside zone `zone` at parameter `s`.
-    InZone { edge: usize, s: f64, zone: usize, depth: f64 },
+    InZone {
+        edge: usize,
+        s: f64,
+        zone: usize,
+        depth: f64,
+    },
     /// Two consecutive samples of edge `edge` are `gap` m apart (the sampling
     /// was not fine enough to be a check).
     Coarse { edge: usize, gap: f64 },
@@ -55,7 +62,11 @@ fn eps<R: Real>() -> f64 {
 }
 
 fn t64<R: Real>(p: &Pose<R>) -> [f64; 3] {
-    [p.translation.x.to_f64(), p.translation.y.to_f64(), p.translation.z.to_f64()]
+    [
+        p.translation.x.to_f64(),
+        p.translation.y.to_f64(),
+        p.translation.z.to_f64(),
+    ]
 }
 
 fn q64<R: Real>(p: &Pose<R>) -> [f64; 4] {
@@ -82,7 +93,9 @@ pub fn rot_angle(a: [f64; 4], b: [f64; 4]) -> f64 {
 fn outside_by<R: Real>(b: &Bounds<R>, t: [f64; 3]) -> f64 {
     let lo = [b.min.x.to_f64(), b.min.y.to_f64(), b.min.z.to_f64()];
     let hi = [b.max.x.to_f64(), b.max.y.to_f64(), b.max.z.to_f64()];
-    (0..3).map(|i| (lo[i] - t[i]).max(t[i] - hi[i]).max(0.0)).fold(0.0, f64::max)
+    (0..3)
+        .map(|i| (lo[i] - t[i]).max(t[i] - hi[i]).max(0.0))
+        .fold(0.0, f64::max)
 }
 
 /// Checks a path pose by pose and edge by edge:
@@ -117,7 +130,10 @@ pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(
         let scale = dist(t64(&spec.goal), [0.0; 3]);
         let dist_ok = d <= slack(spec.tolerance.translation.to_f64()) + 64.0 * eps::<R>() * scale;
         if !(dist_ok && a <= slack(spec.tolerance.rotation.to_f64())) {
-            return Err(Violation::GoalMissed { distance: d, angle: a });
+            return Err(Violation::GoalMissed {
+                distance: d,
+                angle: a,
+            });
         }
     }
     let res = spec.resolution.to_f64();
@@ -126,7 +142,10 @@ pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(
         let (len, at): (f64, Box<dyn Fn(R) -> Pose<R>>) = match spec.steering {
             Steering::Screw => {
                 let p = ScrewPath::new(a.to_dual_quat(), b.to_dual_quat());
-                (p.translation_length().to_f64(), Box::new(move |s| p.at(s).to_pose()))
+                (
+                    p.translation_length().to_f64(),
+                    Box::new(move |s| p.at(s).to_pose()),
+                )
             }
             Steering::Decoupled => {
                 let p = DecoupledPath::new(a, b);
@@ -137,7 +156,11 @@ pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(
         let mut prev = t64(&a);
         for i in 0..=n {
             let s = f64::from(i) / f64::from(n);
-            let t = if i == 0 { t64(&a) } else { t64(&at(R::from_f64(s))) };
+            let t = if i == 0 {
+                t64(&a)
+            } else {
+                t64(&at(R::from_f64(s)))
+            };
             let gap = dist(prev, t);
             if gap > 0.5 * res + 64.0 * eps::<R>() * (1.0 + len) {
                 return Err(Violation::Coarse { edge, gap });
@@ -148,12 +171,88 @@ pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(
                 return Err(Violation::OutOfBounds { edge, s, by });
             }
             for (zone, z) in spec.spheres.iter().enumerate() {
-                let c = [z.center.x.to_f64(), z.center.y.to_f64(), z.center.z.to_f64()];
+                let c = [
+                    z.center.x.to_f64(),
+                    z.center.y.to_f64(),
+                    z.center.z.to_f64(),
+                ];
                 let depth = z.radius.to_f64() - dist(t, c);
                 if depth >= 0.0 {
-                    return Err(Violation::InZone { edge, s, zone, depth });
+                    return Err(Violation::InZone {
+                        edge,
+                        s,
+                        zone,
+                        depth,
+                    });
                 }
             }
+        }
+    }
+    Ok(())
+}
+
+/// Why a tree was rejected.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TreeViolation {
+    /// The arena has no root.
+    NoRoot,
+    /// The root has a parent or a non-zero cost.
+    BadRoot,
+    /// A node other than the root has no parent.
+    Orphan { node: usize },
+    /// A parent link points past the live nodes.
+    ParentOutOfRange { node: usize, parent: u32 },
+    /// Walking up from `node` does not reach the root within `len` steps.
+    Cycle { node: usize },
+    /// `cost` differs from `want` = parent's cost + metric(parent, node).
+    Cost { node: usize, cost: f64, want: f64 },
+}
+
+/// Checks the tree's links and costs: the root (node 0) has no parent and
+/// cost 0; every other node has a parent among the live nodes, walking up
+/// reaches the root within `len` steps (so no cycle, and every node is
+/// reachable from the root), and its cost is **bit for bit** its parent's
+/// cost plus `metric.distance(parent pose, node pose)`, recomputed here.
+pub fn check_tree<R: Real>(nodes: &[Node<R>], metric: &Metric<R>) -> Result<(), TreeViolation> {
+    check_tree_with(nodes, metric, |cost, want| {
+        cost.to_bits_u64() == want.to_bits_u64()
+    })
+}
+
+/// [`check_tree`] with another cost comparison `cost_ok(cost, want)`.
+pub fn check_tree_with<R: Real>(
+    nodes: &[Node<R>],
+    metric: &Metric<R>,
+    cost_ok: impl Fn(R, R) -> bool,
+) -> Result<(), TreeViolation> {
+    let root = nodes.first().ok_or(TreeViolation::NoRoot)?;
+    if root.parent().is_some() || root.cost() != R::ZERO {
+        return Err(TreeViolation::BadRoot);
+    }
+    for (node, n) in nodes.iter().enumerate().skip(1) {
+        let parent = n.parent().ok_or(TreeViolation::Orphan { node })?;
+        let p = nodes
+            .get(parent as usize)
+            .ok_or(TreeViolation::ParentOutOfRange { node, parent })?;
+        let want = p.cost() + metric.distance(p.pose(), n.pose());
+        if !cost_ok(n.cost(), want) {
+            return Err(TreeViolation::Cost {
+                node,
+                cost: n.cost().to_f64(),
+                want: want.to_f64(),
+            });
+        }
+        let mut c = node;
+        let mut steps = 0usize;
+        while let Some(up) = nodes.get(c).and_then(Node::parent) {
+            c = up as usize;
+            steps += 1;
+            if steps > nodes.len() {
+                return Err(TreeViolation::Cycle { node });
+            }
+        }
+        if c != 0 {
+            return Err(TreeViolation::Orphan { node: c });
         }
     }
     Ok(())

@@ -8,11 +8,13 @@
 //! `goal_bias`, `w_t`, `w_r`, `edge_resolution`, rewire value), then a zone
 //! count byte (`% 65`) and 4 floats per zone. Truncated input reads zeros.
 
+#![allow(dead_code)] // also included by the library's tests, which use a part
+
 use crate::bytes::{Bytes, Writer};
-use crate::check::{PathSpec, check_path};
+use crate::check::{PathSpec, check_path, check_tree_with};
 use dqrrt::{
-    Bounds, Config, GoalTolerance, Linear, Metric, Node, Planner, Pose, Problem, Quat, Real, Rewire, Sphere,
-    Steering, Vec3,
+    Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
+    Sphere, Steering, Vec3,
 };
 
 /// The planner's neighbour scratch capacity in the target (small, fast).
@@ -105,7 +107,14 @@ impl FuzzProblem {
         w.floats(&self.start);
         w.floats(&self.goal);
         w.floats(&self.tolerance);
-        w.floats(&[self.max_step, self.goal_bias, self.w_t, self.w_r, self.edge_resolution, self.rewire]);
+        w.floats(&[
+            self.max_step,
+            self.goal_bias,
+            self.w_t,
+            self.w_r,
+            self.edge_resolution,
+            self.rewire,
+        ]);
         let zones = &self.zones[..self.zones.len().min(MAX_ZONES)];
         w.u8(zones.len() as u8);
         for z in zones {
@@ -116,7 +125,11 @@ impl FuzzProblem {
 
     /// Runs in the decoded precision.
     pub fn exercise(&self) {
-        if self.f32 { exercise::<f32>(self) } else { exercise::<f64>(self) }
+        if self.f32 {
+            exercise::<f32>(self)
+        } else {
+            exercise::<f64>(self)
+        }
     }
 }
 
@@ -127,7 +140,10 @@ fn v3<R: Real>(a: &[f64]) -> Vec3<R> {
 
 fn pose<R: Real>(a: &[f64; 7]) -> Pose<R> {
     let f = |i: usize| R::from_f64(a[i]);
-    Pose { translation: v3(&a[..3]), rotation: Quat::new(f(3), f(4), f(5), f(6)) }
+    Pose {
+        translation: v3(&a[..3]),
+        rotation: Quat::new(f(3), f(4), f(5), f(6)),
+    }
 }
 
 /// The longest edge the planner can check, in checked poses (the bound of
@@ -155,44 +171,23 @@ pub fn tolerated(id: &str) -> bool {
         .any(|x| x == id)
 }
 
-/// Checks the tree's links and costs: every node's parent has a smaller
-/// depth (walking up ends at the root within `len` steps, so no cycle and
-/// everything reachable), and every cost is exactly its parent's cost plus
-/// the metric of the edge, recomputed here. The root has cost 0.
-pub fn check_tree<R: Real>(nodes: &[Node<R>], metric: &Metric<R>) {
-    let root = nodes.first().expect("a tree always has its root");
-    assert!(root.parent().is_none(), "root has a parent");
-    assert!(root.cost() == R::ZERO, "root cost {:?}", root.cost().to_f64());
-    for (i, n) in nodes.iter().enumerate().skip(1) {
-        let p = n.parent().unwrap_or_else(|| panic!("node {i} has no parent"));
-        let parent = nodes.get(p as usize).unwrap_or_else(|| panic!("node {i}: parent {p} out of range"));
-        let want = parent.cost() + metric.distance(parent.pose(), n.pose());
-        let ok = n.cost().to_bits_u64() == want.to_bits_u64() || (tolerated("near-cost") && n.cost() >= want);
-        assert!(
-            ok,
-            "node {i}: cost {:?} but parent {p} cost + edge = {:?}",
-            n.cost().to_f64(),
-            want.to_f64()
-        );
-        let mut c = i;
-        let mut steps = 0usize;
-        while let Some(up) = nodes[c].parent() {
-            c = up as usize;
-            steps += 1;
-            assert!(steps <= nodes.len(), "node {i}: cycle in the parent links");
-        }
-        assert!(c == 0, "node {i} does not lead to the root");
-    }
-}
-
 fn exercise<R: Real>(p: &FuzzProblem) {
-    let zones: Vec<Sphere<R>> =
-        p.zones.iter().map(|z| Sphere { center: v3(&z[..3]), radius: R::from_f64(z[3]) }).collect();
+    let zones: Vec<Sphere<R>> = p
+        .zones
+        .iter()
+        .map(|z| Sphere {
+            center: v3(&z[..3]),
+            radius: R::from_f64(z[3]),
+        })
+        .collect();
     let problem = Problem {
         bounds: Bounds::new(v3(&p.bounds[..3]), v3(&p.bounds[3..])),
         start: pose(&p.start),
         goal: pose(&p.goal),
-        goal_tolerance: GoalTolerance { translation: R::from_f64(p.tolerance[0]), rotation: R::from_f64(p.tolerance[1]) },
+        goal_tolerance: GoalTolerance {
+            translation: R::from_f64(p.tolerance[0]),
+            rotation: R::from_f64(p.tolerance[1]),
+        },
         keep_out: &zones,
     };
     let f = R::from_f64;
@@ -202,10 +197,18 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         w_t: f(p.w_t),
         w_r: f(p.w_r),
         edge_resolution: f(p.edge_resolution),
-        rewire: if p.shrinking { Rewire::Shrinking { gamma: f(p.rewire) } } else { Rewire::Fixed(f(p.rewire)) },
+        rewire: if p.shrinking {
+            Rewire::Shrinking { gamma: f(p.rewire) }
+        } else {
+            Rewire::Fixed(f(p.rewire))
+        },
         max_neighbours: p.max_neighbours,
         seed: p.seed,
-        steering: if p.decoupled { Steering::Decoupled } else { Steering::Screw },
+        steering: if p.decoupled {
+            Steering::Decoupled
+        } else {
+            Steering::Screw
+        },
     };
     let mut nodes = vec![Node::<R>::EMPTY; p.capacity];
     let before = nodes.clone();
@@ -213,13 +216,22 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         Ok(pl) => pl,
         Err(_) => {
             // an error leaves the storage untouched
-            assert!(nodes == before, "Planner::new failed but wrote to the storage");
+            assert!(
+                nodes == before,
+                "Planner::new failed but wrote to the storage"
+            );
             return;
         }
     };
     assert!(p.capacity >= 1, "accepted a zero capacity");
-    assert!(problem.bounds.min.is_finite() && problem.bounds.max.is_finite(), "accepted non-finite bounds");
-    assert!(zones.iter().all(|z| z.radius > R::ZERO), "accepted a non-positive radius");
+    assert!(
+        problem.bounds.min.is_finite() && problem.bounds.max.is_finite(),
+        "accepted non-finite bounds"
+    );
+    assert!(
+        zones.iter().all(|z| z.radius > R::ZERO),
+        "accepted a non-positive radius"
+    );
     if !(edge_samples_bound(&config, &problem.bounds) <= MAX_EDGE_SAMPLES) {
         return;
     }
@@ -239,16 +251,40 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     let mut costs = Vec::with_capacity(p.iterations as usize);
     for i in 0..p.iterations {
         let pr = planner.step();
-        assert!(pr.iterations == i + 1, "iteration counter {} after {} steps", pr.iterations, i + 1);
-        assert!(pr.nodes as usize <= p.capacity && pr.nodes >= 1, "node count {}", pr.nodes);
-        assert!(pr.full == (pr.nodes as usize == p.capacity), "full flag wrong");
+        assert!(
+            pr.iterations == i + 1,
+            "iteration counter {} after {} steps",
+            pr.iterations,
+            i + 1
+        );
+        assert!(
+            pr.nodes as usize <= p.capacity && pr.nodes >= 1,
+            "node count {}",
+            pr.nodes
+        );
+        assert!(
+            pr.full == (pr.nodes as usize == p.capacity),
+            "full flag wrong"
+        );
         assert!(!pr.best_cost.is_nan(), "best cost is NaN");
-        assert!(pr.solved == pr.best_cost.is_finite(), "solved flag and cost disagree");
-        assert!(!(pr.best_cost > best), "best cost rose from {:?} to {:?}", best.to_f64(), pr.best_cost.to_f64());
+        assert!(
+            pr.solved == pr.best_cost.is_finite(),
+            "solved flag and cost disagree"
+        );
+        assert!(
+            !(pr.best_cost > best),
+            "best cost rose from {:?} to {:?}",
+            best.to_f64(),
+            pr.best_cost.to_f64()
+        );
         best = pr.best_cost;
         costs.push(pr.best_cost.to_bits_u64());
     }
-    check_tree(planner.nodes(), &metric);
+    let tolerate = tolerated("near-cost");
+    let cost_ok = |c: R, w: R| c.to_bits_u64() == w.to_bits_u64() || (tolerate && c >= w);
+    if let Err(v) = check_tree_with(planner.nodes(), &metric, cost_ok) {
+        panic!("tree inconsistent: {v:?}");
+    }
     // the path: copied out, re-checked independently
     match planner.path_len() {
         None => {
@@ -258,9 +294,14 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         Some(n) => {
             assert!(n >= 1 && n <= planner.nodes().len(), "path length {n}");
             let mut short = vec![Pose::IDENTITY; n - 1];
-            assert!(planner.path(&mut short).is_err(), "path fit a buffer one short");
+            assert!(
+                planner.path(&mut short).is_err(),
+                "path fit a buffer one short"
+            );
             let mut out = vec![Pose::IDENTITY; n];
-            let w = planner.path(&mut out).unwrap_or_else(|e| panic!("path: {e:?}"));
+            let w = planner
+                .path(&mut out)
+                .unwrap_or_else(|e| panic!("path: {e:?}"));
             assert!(w == n, "path wrote {w} of {n}");
             if let Err(v) = check_path(&spec, &out) {
                 panic!("returned path fails the independent re-check: {v:?}");
@@ -268,7 +309,7 @@ fn exercise<R: Real>(p: &FuzzProblem) {
             // its cost is the best cost (summed along the path, as the tree does)
             let mut c = R::ZERO;
             for e in out.windows(2) {
-                c = c + metric.distance(&e[0], &e[1]);
+                c += metric.distance(&e[0], &e[1]);
             }
             let bc = planner.best_cost().unwrap_or(R::INFINITY);
             let ok = c.to_bits_u64() == bc.to_bits_u64() || (tolerated("near-cost") && c <= bc);
@@ -278,10 +319,15 @@ fn exercise<R: Real>(p: &FuzzProblem) {
             if let Ok(m) = planner.dense_path_len(sp) {
                 if m <= 1 << 16 {
                     let mut dense = vec![Pose::IDENTITY; m];
-                    let got = planner.dense_path(sp, &mut dense).unwrap_or_else(|e| panic!("dense: {e:?}"));
+                    let got = planner
+                        .dense_path(sp, &mut dense)
+                        .unwrap_or_else(|e| panic!("dense: {e:?}"));
                     assert!(got == m, "dense path wrote {got} of {m}");
                     assert!(dense.iter().all(|q| q.is_finite()), "dense path not finite");
-                    assert!(dense.first() == out.first() && dense.last() == out.last(), "dense ends differ");
+                    assert!(
+                        dense.first() == out.first() && dense.last() == out.last(),
+                        "dense ends differ"
+                    );
                 }
             }
         }
@@ -291,7 +337,13 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     planner.reset();
     for (i, &c) in costs.iter().enumerate() {
         let pr = planner.step();
-        assert!(pr.best_cost.to_bits_u64() == c, "after reset, step {i} differs");
+        assert!(
+            pr.best_cost.to_bits_u64() == c,
+            "after reset, step {i} differs"
+        );
     }
-    assert!(planner.nodes() == &snapshot[..], "after reset the tree differs");
+    assert!(
+        planner.nodes() == &snapshot[..],
+        "after reset the tree differs"
+    );
 }

@@ -25,7 +25,11 @@ fn main() -> std::io::Result<()> {
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus"));
     let mut count = 0;
     for (name, text) in scenario::ALL {
-        write(&out.join("scenario_json"), &format!("{name}.json"), text.as_bytes())?;
+        write(
+            &out.join("scenario_json"),
+            &format!("{name}.json"),
+            text.as_bytes(),
+        )?;
         count += 1;
         let s = scenario::Scenario::parse(text).map_err(std::io::Error::other)?;
         for (f32, decoupled) in [(false, false), (true, false), (false, true), (true, true)] {
@@ -37,9 +41,18 @@ fn main() -> std::io::Result<()> {
                 iterations: 200,
                 max_neighbours: K as u32,
                 seed: s.planner.seed,
-                bounds: [s.bounds_min, s.bounds_max].concat().try_into().unwrap_or([0.0; 6]),
-                start: [&s.start.0[..], &s.start.1[..]].concat().try_into().unwrap_or([0.0; 7]),
-                goal: [&s.goal.0[..], &s.goal.1[..]].concat().try_into().unwrap_or([0.0; 7]),
+                bounds: [s.bounds_min, s.bounds_max]
+                    .concat()
+                    .try_into()
+                    .unwrap_or([0.0; 6]),
+                start: [&s.start.0[..], &s.start.1[..]]
+                    .concat()
+                    .try_into()
+                    .unwrap_or([0.0; 7]),
+                goal: [&s.goal.0[..], &s.goal.1[..]]
+                    .concat()
+                    .try_into()
+                    .unwrap_or([0.0; 7]),
                 tolerance: [s.tol_translation, s.tol_rotation],
                 max_step: s.planner.max_step,
                 goal_bias: s.planner.goal_bias,
@@ -47,9 +60,17 @@ fn main() -> std::io::Result<()> {
                 w_r: s.planner.w_r,
                 edge_resolution: s.planner.edge_resolution,
                 rewire: s.planner.rewire_radius,
-                zones: s.keep_out.iter().map(|(c, r)| [c[0], c[1], c[2], *r]).collect(),
+                zones: s
+                    .keep_out
+                    .iter()
+                    .map(|(c, r)| [c[0], c[1], c[2], *r])
+                    .collect(),
             };
-            let tag = format!("{name}-{}-{}", if f32 { "f32" } else { "f64" }, if decoupled { "decoupled" } else { "screw" });
+            let tag = format!(
+                "{name}-{}-{}",
+                if f32 { "f32" } else { "f64" },
+                if decoupled { "decoupled" } else { "screw" }
+            );
             write(&out.join("planner"), &tag, &p.encode())?;
             count += 1;
         }
@@ -61,7 +82,18 @@ fn main() -> std::io::Result<()> {
             w.floats(&s.goal.0);
             w.floats(&s.goal.1);
             w.f64(s_param);
-            w.floats(&[s.start.1, [0.5 * s.start.0[0], 0.5 * s.start.0[1], 0.5 * s.start.0[2], 0.0]].concat());
+            w.floats(
+                &[
+                    s.start.1,
+                    [
+                        0.5 * s.start.0[0],
+                        0.5 * s.start.0[1],
+                        0.5 * s.start.0[2],
+                        0.0,
+                    ],
+                ]
+                .concat(),
+            );
             write(&out.join("pose_math"), &format!("{name}-{k}"), &w.out)?;
             count += 1;
         }
