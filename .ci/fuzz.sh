@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Robustness CI step (issue 6; docs/robustness.md):
+#  1. the no-recursion check and x86_64 stack bound (.ci/no_recursion.sh, stable);
+#  2. the fuzz targets: seed corpora from scenarios/*.json, then each target
+#     run for FUZZ_SECONDS (default 30) with cargo-fuzz on the nightly
+#     toolchain. Without nightly or cargo-fuzz: a loud SKIP line.
+# Exits non-zero on a crash (the input is saved under fuzz/artifacts/<target>/
+# and the reproduce command printed). Run time: about 3-5 min for step 1,
+# about 3 min build + FUZZ_SECONDS per target for step 2.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+SECS=${FUZZ_SECONDS:-30}
+TARGETS=(pose_math planner scenario_json)
+[ -f fuzz/fuzz_targets/capi.rs ] && TARGETS+=(capi)
+
+echo "--- no-recursion check and stack bound"
+bash .ci/no_recursion.sh
+
+echo "--- fuzzing (${SECS}s per target: ${TARGETS[*]})"
+if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
+    echo "SKIP: no nightly toolchain: fuzz targets NOT built or run (rustup toolchain install nightly to enable)"
+    exit 0
+fi
+if ! cargo fuzz --version >/dev/null 2>&1; then
+    cargo install cargo-fuzz --locked >/dev/null 2>&1 || true
+fi
+if ! cargo fuzz --version >/dev/null 2>&1; then
+    echo "SKIP: cargo-fuzz could not be installed: fuzz targets NOT built or run"
+    exit 0
+fi
+cargo +nightly fuzz build
+# seeds: written by the (instrumented) gen_seeds binary of the same build
+fuzz/target/x86_64-unknown-linux-gnu/release/gen_seeds fuzz/corpus
+fail=0
+for t in "${TARGETS[@]}"; do
+    log=fuzz/target/fuzz-$t.log
+    if cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- -max_total_time="$SECS" -print_final_stats=1 >"$log" 2>&1; then
+        echo "$t: $(grep -E '^#[0-9]+ +DONE' "$log" | tail -1)"
+    else
+        fail=1
+        echo "FUZZ CRASH in target $t:"
+        grep -E 'panicked at|^(thread|SUMMARY|ERROR)' "$log" | head -5 || true
+        grep -A1 -E 'panicked at' "$log" | head -4 || true
+        grep -E 'cargo fuzz run|Test unit written' "$log" | head -3 || true
+    fi
+done
+exit $fail

@@ -1,0 +1,140 @@
+//! The subject of the no-recursion check and the stack measurement
+//! (`.ci/no_recursion.sh`, method in docs/robustness.md): every public entry
+//! point of the library, instantiated for `f32` and `f64`, behind
+//! `#[inline(never)]` wrappers whose names the check finds in the release
+//! binary's disassembly. The check builds the call graph of everything these
+//! wrappers reach and fails on any cycle; the measurement sums frame sizes
+//! along the deepest call chain below `step_f32` / `step_f64`.
+//!
+//! The test here only runs the wrappers (so the binary is what it claims:
+//! a solved plan through each of them).
+
+use dqrrt::{
+    Bounds, Config, ConfigError, DecoupledPath, GoalTolerance, Linear, Metric, Node, PathError, Planner, Pose,
+    Problem, Progress, Quat, Real, Rewire, ScrewPath, Sphere, Steering, UnitDualQuat, Vec3,
+};
+use std::hint::black_box;
+
+type P<'a, R> = Planner<'a, R, Linear>;
+
+macro_rules! wrappers {
+    ($r:ty, $new:ident, $step:ident, $run:ident, $reset:ident, $path:ident, $dense:ident, $math:ident) => {
+        #[inline(never)]
+        fn $new<'a>(
+            problem: Problem<'a, $r>,
+            config: Config<$r>,
+            nodes: &'a mut [Node<$r>],
+        ) -> Result<P<'a, $r>, ConfigError> {
+            P::new(problem, config, nodes, Linear)
+        }
+
+        /// One planning step: the root of the stack measurement.
+        #[inline(never)]
+        fn $step(p: &mut P<'_, $r>) -> Progress<$r> {
+            p.step()
+        }
+
+        #[inline(never)]
+        fn $run(p: &mut P<'_, $r>, n: u32) -> Progress<$r> {
+            p.run(n)
+        }
+
+        #[inline(never)]
+        fn $reset(p: &mut P<'_, $r>) {
+            p.reset()
+        }
+
+        #[inline(never)]
+        fn $path(p: &P<'_, $r>, out: &mut [Pose<$r>]) -> Result<usize, PathError> {
+            let _ = (p.path_len(), p.best_cost(), p.best_node(), p.first_solution_iteration(), p.progress());
+            p.path(out)
+        }
+
+        #[inline(never)]
+        fn $dense(p: &P<'_, $r>, spacing: $r, out: &mut [Pose<$r>]) -> Result<usize, PathError> {
+            p.dense_path_len(spacing)?;
+            p.dense_path(spacing, out)
+        }
+
+        /// The pose math users call directly.
+        #[inline(never)]
+        fn $math(a: Pose<$r>, b: Pose<$r>, s: $r) -> [$r; 8] {
+            let (da, db) = (a.to_dual_quat(), b.to_dual_quat());
+            let m = Metric::new(1.0, 10.0).distance(&a, &b);
+            let sc = da.sclerp(db, s);
+            let l = UnitDualQuat::exp(da.log()).powf(s);
+            let sp = ScrewPath::new(da, db).at(s).to_pose();
+            let dp = DecoupledPath::new(a, b).at(s);
+            let q = a.rotation.slerp(b.rotation, s);
+            let scr = da.screw(1e-3).map_or(0.0, |x| x.angle);
+            let t = Pose::try_new(a.translation, a.rotation).map_or(0.0, |p| p.translation.x);
+            let d = UnitDualQuat::try_from_dual_quat(sc.as_dual_quat()).map_or(0.0, |x| x.rotation().w);
+            [m, l.rotation().w, sp.translation.x, dp.translation.y, q.w, scr, t, d]
+        }
+    };
+}
+
+wrappers!(f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32);
+wrappers!(f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64);
+
+fn v<R: Real>(x: f64, y: f64, z: f64) -> Vec3<R> {
+    Vec3::new(R::from_f64(x), R::from_f64(y), R::from_f64(z))
+}
+
+fn problem<R: Real>(zones: &[Sphere<R>]) -> Problem<'_, R> {
+    Problem {
+        bounds: Bounds::new(v(-10.0, -10.0, -10.0), v(10.0, 10.0, 10.0)),
+        start: Pose { translation: v(-6.0, 0.0, 0.0), rotation: Quat::IDENTITY },
+        goal: Pose { translation: v(6.0, 0.0, 0.0), rotation: Quat::IDENTITY },
+        goal_tolerance: GoalTolerance { translation: R::ONE, rotation: R::from_f64(0.2) },
+        keep_out: zones,
+    }
+}
+
+fn config<R: Real>(steering: Steering) -> Config<R> {
+    Config {
+        max_step: R::from_f64(4.0),
+        goal_bias: R::from_f64(0.1),
+        w_t: R::ONE,
+        w_r: R::ONE,
+        edge_resolution: R::from_f64(0.25),
+        rewire: Rewire::Fixed(R::from_f64(6.0)),
+        max_neighbours: 16,
+        seed: 7,
+        steering,
+    }
+}
+
+macro_rules! drive {
+    ($r:ty, $new:ident, $step:ident, $run:ident, $reset:ident, $path:ident, $dense:ident, $math:ident) => {{
+        for steering in [Steering::Screw, Steering::Decoupled] {
+            let zones = [Sphere { center: v::<$r>(0.0, 0.0, 0.0), radius: 2.0 }];
+            let mut nodes = vec![Node::<$r>::EMPTY; 300];
+            let mut p = $new(problem(&zones), black_box(config(steering)), &mut nodes).expect("accepted");
+            let mut solved = false;
+            for _ in 0..600 {
+                solved = $step(black_box(&mut p)).solved;
+                if solved {
+                    break;
+                }
+            }
+            assert!(solved, "{steering:?}: not solved");
+            $run(&mut p, 20);
+            let mut out = vec![Pose::IDENTITY; 300];
+            let n = $path(&p, &mut out).expect("path");
+            assert!(n >= 3);
+            let mut dense = vec![Pose::IDENTITY; 100_000];
+            assert!($dense(&p, 0.5, &mut dense).expect("dense") >= n);
+            $reset(&mut p);
+            assert_eq!(p.progress().nodes, 1);
+            let m = $math(out[0], out[1], black_box(0.5));
+            assert!(m.iter().all(|x| x.is_finite()));
+        }
+    }};
+}
+
+#[test]
+fn every_wrapped_entry_point_runs() {
+    drive!(f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32);
+    drive!(f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64);
+}
