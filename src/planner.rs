@@ -451,6 +451,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             radius,
             &mut self.nbrs,
         );
+        // the nearest node's distance was to the sample; the edge ends at `new`
+        let near = Neighbour { id: near.id, distance: self.metric.distance(&near_pose, &new) };
         let Some((parent, cost)) = self.choose_parent(&new, Some(near)) else {
             return;
         };

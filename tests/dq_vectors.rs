@@ -51,12 +51,16 @@ struct Tolerances {
     log_dual: f64,
     /// Screw angle `theta`, rad.
     screw_theta: f64,
-    /// Screw displacement `d`.
+    /// Screw displacement `d`: absolute part.
     screw_d: f64,
-    /// Screw axis `l`, per component.
+    /// Screw axis `l`, per component: absolute part.
     screw_l: f64,
-    /// Screw moment `m` and axis point `l x m`, per component.
+    /// Screw moment `m` and axis point `l x m`, per component: absolute part.
     screw_m: f64,
+    /// Screw `d`, `l`, `m` and point: the part proportional to the condition
+    /// number (see [`ScrewCond`]); the tolerance is
+    /// `max(absolute part, screw_cond * condition number)`.
+    screw_cond: f64,
     /// Metric translation term.
     metric_trans: f64,
     /// Metric rotation term (the half angle, rad, before weighting).
@@ -70,8 +74,8 @@ struct Tolerances {
 }
 
 /// `f64`: the README's suggestion, 1e-9 absolute, and 1e-6 for the screw's
-/// moment and axis point. Measured errors are 3 to 6 orders of magnitude
-/// smaller (see the printed table).
+/// moment and axis point, with no condition scaling. The measured errors are
+/// 4 to 6 orders of magnitude smaller (see the printed table).
 const TOL_F64: Tolerances = Tolerances {
     rot: 1e-9,
     trans: 1e-9,
@@ -81,6 +85,7 @@ const TOL_F64: Tolerances = Tolerances {
     screw_d: 1e-9,
     screw_l: 1e-9,
     screw_m: 1e-6,
+    screw_cond: 0.0,
     metric_trans: 1e-9,
     metric_rot: 1e-9,
     metric_d: 1e-9,
@@ -88,12 +93,18 @@ const TOL_F64: Tolerances = Tolerances {
     exp_dual: 1e-9,
 };
 
-/// `f32`: measured with this harness (inputs rounded to `f32`), then set to
-/// about 2 to 4 times the largest error seen, rounded up. The README's
-/// suggestions (2e-4 translations/dual parts/log/points, 2e-6 rad rotations)
-/// hold for every quantity except the screw axis and moment, which are
-/// ill-conditioned for small angles (`eps / theta` and `|t| eps / theta^2`,
-/// with `theta >= 1e-3` in the file): see `screw_l`, `screw_m`.
+/// `f32`, measured with this harness (inputs rounded to `f32`, normalised
+/// by `Pose::try_new`): the README's suggestions, 2e-4 for translations,
+/// dual parts, `log` and points and 2e-6 rad for rotations, hold with a
+/// margin of 2 to 10; the metric's rotation term (atan2-based, largest error
+/// 1.2e-7) gets 4e-7, and `exp` / `log(exp)` dual parts (largest 7e-6) 2e-5.
+///
+/// The screw's `d`, `l`, `m` and axis point are ill-conditioned for small
+/// angles (the file gives them down to `theta = 1e-3`): their tolerance is
+/// `max(constant, screw_cond * condition number)` with the condition numbers
+/// of [`ScrewCond`], which describe the measured errors to within a factor 4
+/// (the largest `error / condition number` seen is 3.5; the factor 16 leaves
+/// a margin of 4 on top, for the second vector set).
 const TOL_F32: Tolerances = Tolerances {
     rot: 2e-6,
     trans: 2e-4,
@@ -101,8 +112,9 @@ const TOL_F32: Tolerances = Tolerances {
     log_dual: 2e-4,
     screw_theta: 2e-6,
     screw_d: 2e-4,
-    screw_l: 2e-4,
+    screw_l: 2e-6,
     screw_m: 2e-4,
+    screw_cond: 16.0,
     metric_trans: 2e-4,
     metric_rot: 4e-7,
     metric_d: 2e-4,
@@ -533,9 +545,14 @@ fn load() -> Data {
 
 #[derive(Clone, Debug, Default)]
 struct Stat {
+    /// Largest error.
     max: f64,
+    /// Where it occurred.
     worst: String,
+    /// Number of comparisons.
     n: usize,
+    /// Largest error / tolerance of its case.
+    used: f64,
 }
 
 #[derive(Debug)]
@@ -563,20 +580,27 @@ impl Report {
         }
     }
 
-    /// Records one error; a NaN error or one above the tolerance is a failure.
+    /// Records one error against the quantity's fixed tolerance.
     fn record(&mut self, q: Q, err: f64, case: &str) {
+        self.record_with(q, err, q.tol(&self.tol), case);
+    }
+
+    /// Records one error against a tolerance for this case; a NaN error or one
+    /// above the tolerance is a failure.
+    fn record_with(&mut self, q: Q, err: f64, tol: f64, case: &str) {
         let st = &mut self.stats[q.index()];
         st.n += 1;
-        if err.is_nan() || err > st.max {
-            if !st.max.is_nan() {
-                st.max = err;
-                st.worst = case.to_string();
-            }
+        if !st.max.is_nan() && (err.is_nan() || err > st.max) {
+            st.max = err;
+            st.worst = case.to_string();
         }
-        let tol = q.tol(&self.tol);
+        let used = err / tol;
+        if !st.used.is_nan() && (used.is_nan() || used > st.used) {
+            st.used = used;
+        }
         if !(err <= tol) {
             self.failures.push(format!(
-                "[{}] {case}: {} error {err:.3e} > tolerance {tol:.1e}",
+                "[{}] {case}: {} error {err:.3e} > tolerance {tol:.2e}",
                 self.name,
                 q.name()
             ));
@@ -602,22 +626,61 @@ impl Report {
         );
         let _ = writeln!(
             s,
-            "  {:<26} {:>6} {:>11} {:>9}  worst case",
-            "quantity", "n", "max error", "tolerance"
+            "  {:<26} {:>6} {:>11} {:>16} {:>7}  worst case",
+            "quantity", "n", "max error", "tolerance", "err/tol"
         );
         for q in Q::ALL {
             let st = self.stat(q);
             let _ = writeln!(
                 s,
-                "  {:<26} {:>6} {:>11.3e} {:>9.1e}  {}",
+                "  {:<26} {:>6} {:>11.3e} {:>16} {:>7.3}  {}",
                 q.name(),
                 st.n,
                 st.max,
-                q.tol(&self.tol),
+                tol_label(q, &self.tol),
+                st.used,
                 st.worst
             );
         }
         s
+    }
+}
+
+/// The tolerance as printed: the constant, and the condition-scaled part
+/// where there is one.
+fn tol_label(q: Q, t: &Tolerances) -> String {
+    let scaled = matches!(q, Q::ScrewD | Q::ScrewL | Q::ScrewM | Q::ScrewPoint);
+    if scaled && t.screw_cond > 0.0 {
+        format!("{:.0e}|{}*cond", q.tol(t), t.screw_cond)
+    } else {
+        format!("{:.0e}", q.tol(t))
+    }
+}
+
+/// Condition numbers of the screw parameters of `rel_shortest` with respect
+/// to rounding the inputs (unit roundoff `eps`): the rotation is known to
+/// about `eps` and the translations to about `eps A`, with
+/// `A = 1 + |t_a| + |t_b|`; `T = |t_b - t_a|` is the relative translation.
+/// The axis is `vec(q) / sin(theta/2)`, so it moves by about `eps / theta`; the
+/// displacement `d = l . t` by `eps (A + T / theta)`; the moment (about
+/// `t_perp / theta`) by `eps (A / theta + T / theta^2)`.
+#[derive(Clone, Copy, Debug)]
+struct ScrewCond {
+    l: f64,
+    d: f64,
+    m: f64,
+}
+
+impl ScrewCond {
+    fn new(pair: &PairRef, eps: f64) -> Self {
+        let th = pair.screw.theta;
+        let big_a = 1.0 + norm3(&pair.a.t) + norm3(&pair.b.t);
+        let big_t = dist3(&pair.a.t, &pair.b.t);
+        Self {
+            l: eps / th,
+            d: eps * (big_a + big_t / th),
+            m: eps * (big_a / th + big_t / (th * th)),
+        }
     }
 }
 
@@ -820,10 +883,15 @@ fn check_screw<R: Real>(rep: &mut Report, pair: &PairRef, rel: UnitDualQuat<R>, 
     match (got, sr.l, sr.m, sr.d, sr.point) {
         (Some(s), Some(l), Some(m), Some(d), Some(point)) => {
             let (gl, gm) = (v64(s.axis), v64(s.moment));
-            rep.record(Q::ScrewD, (s.displacement.to_f64() - d).abs(), id);
-            rep.record(Q::ScrewL, max_abs_diff(&gl, &l), id);
-            rep.record(Q::ScrewM, max_abs_diff(&gm, &m), id);
-            rep.record(Q::ScrewPoint, max_abs_diff(&cross3(&gl, &gm), &point), id);
+            let c = ScrewCond::new(pair, R::EPSILON.to_f64());
+            let k = rep.tol.screw_cond;
+            let tol = |q: Q, cond: f64| q.tol(&rep.tol).max(k * cond);
+            let (tl, td, tm) = (tol(Q::ScrewL, c.l), tol(Q::ScrewD, c.d), tol(Q::ScrewM, c.m));
+            rep.record_with(Q::ScrewD, (s.displacement.to_f64() - d).abs(), td, id);
+            rep.record_with(Q::ScrewL, max_abs_diff(&gl, &l), tl, id);
+            rep.record_with(Q::ScrewM, max_abs_diff(&gm, &m), tm, id);
+            let ep = max_abs_diff(&cross3(&gl, &gm), &point);
+            rep.record_with(Q::ScrewPoint, ep, tm, id);
         }
         (None, None, ..) => {}
         (_, _, ..) if borderline => {}
@@ -937,17 +1005,17 @@ fn summary_of_largest_errors() {
     let data = load();
     let r64 = run::<f64>(&data, "f64", TOL_F64);
     let r32 = run::<f32>(&data, "f32", TOL_F32);
-    println!("largest error seen against the vectors (tolerance in brackets)");
-    println!("  {:<26} {:>22} {:>22}", "quantity", "f64", "f32");
+    println!("largest error seen against the vectors [tolerance; cond = condition number]");
+    println!("  {:<26} {:>28} {:>28}", "quantity", "f64", "f32");
     for q in Q::ALL {
         let (a, b) = (r64.stat(q), r32.stat(q));
         println!(
-            "  {:<26} {:>10.2e} [{:>8.0e}] {:>10.2e} [{:>8.0e}]",
+            "  {:<26} {:>10.2e} [{:>15}] {:>10.2e} [{:>15}]",
             q.name(),
             a.max,
-            q.tol(&TOL_F64),
+            tol_label(q, &TOL_F64),
             b.max,
-            q.tol(&TOL_F32)
+            tol_label(q, &TOL_F32)
         );
     }
     println!("  f32 pairs on the alt branch: {:?}", r32.flipped);
@@ -1019,10 +1087,12 @@ fn harness_catches_perturbed_references() {
         }
     }
     let rep = run::<f64>(&d, "f64", TOL_F64);
+    // (Whichever sign is nearer, one of the two parts is then far off.)
+    let sclerp_dq = [Q::SclerpReal.name(), Q::SclerpDual.name()];
     assert!(
+        rep.failures.iter().any(|f| sclerp_dq.iter().any(|n| f.contains(n))),
+        "{:?}",
         rep.failures
-            .iter()
-            .any(|f| f.contains(Q::SclerpDual.name()))
     );
     // A wrong branch (b negated and swapped in as the main answer) is caught
     // by the sign rule check.

@@ -342,11 +342,20 @@ impl<R: Real> UnitDualQuat<R> {
         let t = q.translation();
         let k_ang = inv_sinc(h, s); // h / sin h
         let (c, k) = if h < R::SERIES_ANGLE {
+            // Taylor series in x = h^2, through x^4: the first term left out
+            // is 2x^5/93555 for c and 2764x^5/19348875 for k, below 1e-21
+            // (f64) and 1e-11 (f32) at the switch. (Stopping at x^2, as
+            // before, left 2x^3/945 in c: 1.4e-13 relative, about 600 eps,
+            // in f64 at h = 0.02.)
             let x = h * h;
-            let c = R::ONE - x / R::from_f64(3.0) - x * x / R::from_f64(45.0);
-            let k = R::ONE / R::from_f64(3.0)
-                + x * R::from_f64(2.0 / 15.0)
-                + x * x * R::from_f64(2.0 / 63.0);
+            let c = R::ONE
+                - x * (R::from_f64(1.0 / 3.0)
+                    + x * (R::from_f64(1.0 / 45.0)
+                        + x * (R::from_f64(2.0 / 945.0) + x * R::from_f64(1.0 / 4725.0))));
+            let k = R::from_f64(1.0 / 3.0)
+                + x * (R::from_f64(2.0 / 15.0)
+                    + x * (R::from_f64(2.0 / 63.0)
+                        + x * (R::from_f64(4.0 / 675.0) + x * R::from_f64(2.0 / 2079.0))));
             (c, k)
         } else {
             let c = h * q.real.w / s;

@@ -42,10 +42,16 @@ pub trait Precision: Real {
     const TOL_TRANS_REL: f64;
 }
 
+// The same budgets in units of eps for both formats. Measured with 3000
+// cases per property: every property still passes with all three
+// tolerances divided by 3 in f32 (by 10 in f64, except the screw-moment
+// check), and several fail when they are divided by 10 in f32 (30 in f64),
+// so the budgets are a few times the worst rounding seen, not more.
+
 impl Precision for f32 {
     const NAME: &'static str = "f32";
     const EPS: f64 = f32::EPSILON as f64;
-    /// About 16 eps (one product, a few roundings, then a norm).
+    /// About 17 eps (a product or two, a few roundings, then a norm).
     const TOL_NORM: f64 = 2e-6;
     /// About 50 eps: log/exp chains with a few `atan2`/`sin`/`cos` calls.
     const TOL_ROT: f64 = 6e-6;
@@ -56,12 +62,25 @@ impl Precision for f32 {
 impl Precision for f64 {
     const NAME: &'static str = "f64";
     const EPS: f64 = f64::EPSILON;
-    /// About 50 eps.
-    const TOL_NORM: f64 = 1e-14;
-    /// About 200 eps.
-    const TOL_ROT: f64 = 5e-14;
-    /// About 200 eps of the lever arm.
-    const TOL_TRANS_REL: f64 = 5e-14;
+    /// About 18 eps.
+    const TOL_NORM: f64 = 4e-15;
+    /// About 54 eps.
+    const TOL_ROT: f64 = 1.2e-14;
+    /// About 108 eps of the lever arm.
+    const TOL_TRANS_REL: f64 = 2.4e-14;
+}
+
+/// The proptest configuration: `cases` per property, unless the
+/// `PROPTEST_CASES` environment variable says otherwise (for long soak runs).
+pub fn config(cases: u32) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(cases);
+    ProptestConfig {
+        cases,
+        ..ProptestConfig::default()
+    }
 }
 
 // ---------------------------------------------------------------------------
