@@ -886,7 +886,11 @@ fn check_screw<R: Real>(rep: &mut Report, pair: &PairRef, rel: UnitDualQuat<R>, 
             let c = ScrewCond::new(pair, R::EPSILON.to_f64());
             let k = rep.tol.screw_cond;
             let tol = |q: Q, cond: f64| q.tol(&rep.tol).max(k * cond);
-            let (tl, td, tm) = (tol(Q::ScrewL, c.l), tol(Q::ScrewD, c.d), tol(Q::ScrewM, c.m));
+            let (tl, td, tm) = (
+                tol(Q::ScrewL, c.l),
+                tol(Q::ScrewD, c.d),
+                tol(Q::ScrewM, c.m),
+            );
             rep.record_with(Q::ScrewD, (s.displacement.to_f64() - d).abs(), td, id);
             rep.record_with(Q::ScrewL, max_abs_diff(&gl, &l), tl, id);
             rep.record_with(Q::ScrewM, max_abs_diff(&gm, &m), tm, id);
@@ -894,7 +898,7 @@ fn check_screw<R: Real>(rep: &mut Report, pair: &PairRef, rel: UnitDualQuat<R>, 
             rep.record_with(Q::ScrewPoint, ep, tm, id);
         }
         (None, None, ..) => {}
-        (_, _, ..) if borderline => {}
+        _ if borderline => {}
         (g, ..) => rep.fail(format!(
             "{id}: screw({theta_min}) is {} but the file's axis is {}",
             if g.is_some() { "Some" } else { "None" },
@@ -1090,7 +1094,9 @@ fn harness_catches_perturbed_references() {
     // (Whichever sign is nearer, one of the two parts is then far off.)
     let sclerp_dq = [Q::SclerpReal.name(), Q::SclerpDual.name()];
     assert!(
-        rep.failures.iter().any(|f| sclerp_dq.iter().any(|n| f.contains(n))),
+        rep.failures
+            .iter()
+            .any(|f| sclerp_dq.iter().any(|n| f.contains(n))),
         "{:?}",
         rep.failures
     );

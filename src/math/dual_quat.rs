@@ -585,7 +585,7 @@ mod tests {
 
     #[test]
     fn log_exp_round_trip_tiny_and_near_pi() {
-        for ang in [0.0, 1e-12, 1e-6, 0.3, 2.0, 3.1415] {
+        for ang in [0.0, 1e-12, 1e-6, 0.3, 2.0, core::f64::consts::PI - 1e-4] {
             let a = dq([10.0, -4.0, 7.0], [0.2, 1.0, -0.3], ang);
             let b = UnitDualQuat::exp(a.log());
             let (pa, pb) = (a.to_pose(), b.to_pose());

@@ -7,7 +7,7 @@
 
 use super::real::Real;
 use super::vec3::Vec3;
-use core::ops::{Mul, Neg};
+use core::ops::{Add, Mul, Neg};
 
 /// A quaternion `w + x i + y j + z k`.
 ///
@@ -136,8 +136,9 @@ impl<R: Real> Quat<R> {
         }
     }
 
-    /// Component-wise sum.
+    /// Component-wise sum (also available as the `+` operator).
     #[inline]
+    #[allow(clippy::should_implement_trait)] // `Add` is implemented too; this keeps `q.add(o)`
     pub fn add(self, o: Self) -> Self {
         Self {
             w: self.w + o.w,
@@ -296,6 +297,15 @@ impl<R: Real> Mul for Quat<R> {
     }
 }
 
+impl<R: Real> Add for Quat<R> {
+    type Output = Self;
+    /// Component-wise sum.
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Quat::add(self, o)
+    }
+}
+
 impl<R: Real> Neg for Quat<R> {
     type Output = Self;
     #[inline]
@@ -348,6 +358,14 @@ mod tests {
         let m = a.slerp(-b, 0.5);
         let e = Quat::from_axis_angle(z, core::f64::consts::FRAC_PI_4);
         assert!(m.half_angle_to(e) < 1e-15);
+    }
+
+    #[test]
+    fn add_operator_matches_method() {
+        let a = Quat::new(1.0f64, -2.0, 3.0, 0.5);
+        let b = Quat::new(0.25, 4.0, -1.0, 2.0);
+        assert_eq!(a + b, a.add(b));
+        assert_eq!(a + b, Quat::new(1.25, 2.0, 2.0, 2.5));
     }
 
     #[test]

@@ -44,9 +44,8 @@ pub trait Precision: Real {
 
 // The same budgets in units of eps for both formats. Measured with 3000
 // cases per property: every property still passes with all three
-// tolerances divided by 3 in f32 (by 10 in f64, except the screw-moment
-// check), and several fail when they are divided by 10 in f32 (30 in f64),
-// so the budgets are a few times the worst rounding seen, not more.
+// tolerances divided by 3, and five properties per precision fail when they
+// are divided by 10, so each budget is 3 to 10 times the worst rounding seen.
 
 impl Precision for f32 {
     const NAME: &'static str = "f32";
