@@ -3,7 +3,7 @@
 //!
 //! Every property is a generic function `fn prop_*<R: Precision>(..) ->
 //! TestResult`; the `for_precision!` macro instantiates all of them, and the
-//! unit tests, once per precision (modules `f32` and `f64`). Tolerances are
+//! unit tests, once per precision (modules `prec_f32`, `prec_f64`). Tolerances are
 //! the named constants of [`common::Precision`]: absolute for angles and
 //! quaternion components, relative to the lever arm (`1 + scale`) for
 //! translations. Where an output is ill-conditioned (the screw axis and
@@ -490,16 +490,38 @@ fn prop_samplers<R: Precision>(
     let lo_r = v3::<R>(lo);
     let hi_r = v3::<R>(add3(&lo, &size));
     let (mut r1, mut r2) = (Rng::new(seed), Rng::new(seed));
+    let mut seen: [Vec<f64>; 3] = Default::default();
     for _ in 0..64 {
         let p = r1.point_in_box(lo_r, hi_r);
         let p2 = r2.point_in_box(lo_r, hi_r);
         prop_assert!(p == p2, "same seed, different sample");
-        for i in 0..3 {
+        for (i, seen_i) in seen.iter_mut().enumerate() {
             let (x, l, h) = (p.axis(i), lo_r.axis(i), hi_r.axis(i));
             prop_assert!(l <= x && x <= h, "axis {i}: {x} outside [{l}, {h}]");
             if l == h {
                 prop_assert!(x == l, "fixed axis {i}: {x} != {l}");
             }
+            seen_i.push(x.to_f64());
+        }
+    }
+    // Not vacuous: an axis that is wide compared with the rounding of its
+    // bounds is really sampled (64 draws, many distinct values, both halves).
+    for (i, xs) in seen.iter_mut().enumerate() {
+        let (l, h) = (lo_r.axis(i).to_f64(), hi_r.axis(i).to_f64());
+        if h - l > 1e4 * R::EPS * (l.abs() + h.abs()) {
+            let mid = 0.5 * (l + h);
+            let below = xs.iter().filter(|&&x| x < mid).count();
+            prop_assert!(
+                (8..=56).contains(&below),
+                "axis {i}: {below} of 64 below the middle"
+            );
+            xs.sort_by(f64::total_cmp);
+            xs.dedup();
+            prop_assert!(
+                xs.len() >= 48,
+                "axis {i}: only {} distinct values",
+                xs.len()
+            );
         }
     }
     let ax = v3::<R>(axis);
