@@ -10,8 +10,9 @@
 //! a solved plan through each of them).
 
 use dqrrt::{
-    Bounds, Config, ConfigError, DecoupledPath, GoalTolerance, Linear, Metric, Node, PathError, Planner, Pose,
-    Problem, Progress, Quat, Real, Rewire, ScrewPath, Sphere, Steering, UnitDualQuat, Vec3,
+    Bounds, Config, ConfigError, DecoupledPath, GoalTolerance, Linear, Metric, Node, PathError,
+    Planner, Pose, Problem, Progress, Quat, Real, Rewire, ScrewPath, Sphere, Steering,
+    UnitDualQuat, Vec3,
 };
 use std::hint::black_box;
 
@@ -46,7 +47,13 @@ macro_rules! wrappers {
 
         #[inline(never)]
         fn $path(p: &P<'_, $r>, out: &mut [Pose<$r>]) -> Result<usize, PathError> {
-            let _ = (p.path_len(), p.best_cost(), p.best_node(), p.first_solution_iteration(), p.progress());
+            let _ = (
+                p.path_len(),
+                p.best_cost(),
+                p.best_node(),
+                p.first_solution_iteration(),
+                p.progress(),
+            );
             p.path(out)
         }
 
@@ -68,14 +75,28 @@ macro_rules! wrappers {
             let q = a.rotation.slerp(b.rotation, s);
             let scr = da.screw(1e-3).map_or(0.0, |x| x.angle);
             let t = Pose::try_new(a.translation, a.rotation).map_or(0.0, |p| p.translation.x);
-            let d = UnitDualQuat::try_from_dual_quat(sc.as_dual_quat()).map_or(0.0, |x| x.rotation().w);
-            [m, l.rotation().w, sp.translation.x, dp.translation.y, q.w, scr, t, d]
+            let d =
+                UnitDualQuat::try_from_dual_quat(sc.as_dual_quat()).map_or(0.0, |x| x.rotation().w);
+            [
+                m,
+                l.rotation().w,
+                sp.translation.x,
+                dp.translation.y,
+                q.w,
+                scr,
+                t,
+                d,
+            ]
         }
     };
 }
 
-wrappers!(f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32);
-wrappers!(f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64);
+wrappers!(
+    f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32
+);
+wrappers!(
+    f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64
+);
 
 fn v<R: Real>(x: f64, y: f64, z: f64) -> Vec3<R> {
     Vec3::new(R::from_f64(x), R::from_f64(y), R::from_f64(z))
@@ -84,9 +105,18 @@ fn v<R: Real>(x: f64, y: f64, z: f64) -> Vec3<R> {
 fn problem<R: Real>(zones: &[Sphere<R>]) -> Problem<'_, R> {
     Problem {
         bounds: Bounds::new(v(-10.0, -10.0, -10.0), v(10.0, 10.0, 10.0)),
-        start: Pose { translation: v(-6.0, 0.0, 0.0), rotation: Quat::IDENTITY },
-        goal: Pose { translation: v(6.0, 0.0, 0.0), rotation: Quat::IDENTITY },
-        goal_tolerance: GoalTolerance { translation: R::ONE, rotation: R::from_f64(0.2) },
+        start: Pose {
+            translation: v(-6.0, 0.0, 0.0),
+            rotation: Quat::IDENTITY,
+        },
+        goal: Pose {
+            translation: v(6.0, 0.0, 0.0),
+            rotation: Quat::IDENTITY,
+        },
+        goal_tolerance: GoalTolerance {
+            translation: R::ONE,
+            rotation: R::from_f64(0.2),
+        },
         keep_out: zones,
     }
 }
@@ -108,9 +138,13 @@ fn config<R: Real>(steering: Steering) -> Config<R> {
 macro_rules! drive {
     ($r:ty, $new:ident, $step:ident, $run:ident, $reset:ident, $path:ident, $dense:ident, $math:ident) => {{
         for steering in [Steering::Screw, Steering::Decoupled] {
-            let zones = [Sphere { center: v::<$r>(0.0, 0.0, 0.0), radius: 2.0 }];
+            let zones = [Sphere {
+                center: v::<$r>(0.0, 0.0, 0.0),
+                radius: 2.0,
+            }];
             let mut nodes = vec![Node::<$r>::EMPTY; 300];
-            let mut p = $new(problem(&zones), black_box(config(steering)), &mut nodes).expect("accepted");
+            let mut p =
+                $new(problem(&zones), black_box(config(steering)), &mut nodes).expect("accepted");
             let mut solved = false;
             for _ in 0..600 {
                 solved = $step(black_box(&mut p)).solved;
@@ -135,6 +169,10 @@ macro_rules! drive {
 
 #[test]
 fn every_wrapped_entry_point_runs() {
-    drive!(f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32);
-    drive!(f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64);
+    drive!(
+        f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32
+    );
+    drive!(
+        f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64
+    );
 }

@@ -316,19 +316,19 @@ fn exercise<R: Real>(p: &FuzzProblem) {
             assert!(ok, "path cost {:?} vs best {:?}", c.to_f64(), bc.to_f64());
             // dense path at the edge resolution: finite, counted right
             let sp = config.edge_resolution;
-            if let Ok(m) = planner.dense_path_len(sp) {
-                if m <= 1 << 16 {
-                    let mut dense = vec![Pose::IDENTITY; m];
-                    let got = planner
-                        .dense_path(sp, &mut dense)
-                        .unwrap_or_else(|e| panic!("dense: {e:?}"));
-                    assert!(got == m, "dense path wrote {got} of {m}");
-                    assert!(dense.iter().all(|q| q.is_finite()), "dense path not finite");
-                    assert!(
-                        dense.first() == out.first() && dense.last() == out.last(),
-                        "dense ends differ"
-                    );
-                }
+            if let Ok(m) = planner.dense_path_len(sp)
+                && m <= 1 << 16
+            {
+                let mut dense = vec![Pose::IDENTITY; m];
+                let got = planner
+                    .dense_path(sp, &mut dense)
+                    .unwrap_or_else(|e| panic!("dense: {e:?}"));
+                assert!(got == m, "dense path wrote {got} of {m}");
+                assert!(dense.iter().all(|q| q.is_finite()), "dense path not finite");
+                assert!(
+                    dense.first() == out.first() && dense.last() == out.last(),
+                    "dense ends differ"
+                );
             }
         }
     }
