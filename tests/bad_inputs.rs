@@ -628,10 +628,22 @@ fn zero_tolerances_and_zero_knobs() {
             pl.dense_path(R::ZERO, &mut out),
             Err(PathError::SpacingInvalid)
         );
-        assert_eq!(
-            pl.dense_path(-R::ONE, &mut out),
-            Err(PathError::SpacingInvalid)
-        );
+        for bad in [-1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let marker = pose::<R>(9.0, 9.0, 9.0, ID);
+            let mut out = vec![marker; 8];
+            assert_eq!(
+                pl.dense_path(R::from_f64(bad), &mut out),
+                Err(PathError::SpacingInvalid)
+            );
+            assert_eq!(
+                pl.dense_path_len(R::from_f64(bad)),
+                Err(PathError::SpacingInvalid)
+            );
+            assert!(
+                out.iter().all(|q| *q == marker),
+                "a failed dense_path() wrote"
+            );
+        }
         assert!(
             pl.dense_path_len(R::ONE).is_ok(),
             "still works after SpacingInvalid"
