@@ -31,12 +31,12 @@ if ! cargo fuzz --version >/dev/null 2>&1; then
 fi
 cargo +nightly fuzz build
 # seeds: written by the (instrumented) gen_seeds binary of the same build
-fuzz/target/x86_64-unknown-linux-gnu/release/gen_seeds fuzz/corpus
+"fuzz/target/$(rustc -vV | sed -n 's/^host: //p')/release/gen_seeds" fuzz/corpus
 fail=0
 for t in "${TARGETS[@]}"; do
     log=fuzz/target/fuzz-$t.log
     if cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- -max_total_time="$SECS" -print_final_stats=1 >"$log" 2>&1; then
-        echo "$t: $(grep -E '^#[0-9]+ +DONE' "$log" | tail -1)"
+        echo "$t: $(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -1)"
     else
         fail=1
         echo "FUZZ CRASH in target $t:"
