@@ -11,8 +11,8 @@ mod check;
 mod problem;
 
 use dqrrt::{
-    Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Rewire, Steering,
-    Vec3,
+    Bounds, Config, ConfigError, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Rewire,
+    Steering, Vec3,
 };
 
 /// `fuzz/regressions/planner/near-cost-uses-sample-distance` (minimised by
@@ -99,4 +99,65 @@ fn nearest_node_edge_is_priced_to_the_steered_pose() {
             "{steering:?}: node 1's cost is not the metric of its edge"
         );
     }
+}
+
+/// `fuzz/regressions/planner/resolution-too-fine-off-axis-tolerance`
+/// (minimised): f64, a zero-size box at (2.2e-16, 2.2e-16, 2.2e-16), a start
+/// 2.2e-16 m off it on y (inside the bounds test's fixed-axis tolerance),
+/// `edge_resolution` 2.4e-44. Broke "an accepted problem's edges need fewer
+/// checks than `u32` counts": validation bounds the checks by the box
+/// diagonal (0 here), but edges reach up to 4.9e-14 m, so an edge asks for
+/// 3e30 checks, saturates at `u32::MAX` (4.3e9 pose checks, the spacing then
+/// above the resolution), and one step runs for minutes to hours (the
+/// unminimised input hung the fuzzer in `MotionCheck::check`).
+const RESOLUTION_TOO_FINE: &[u8] = &[
+    0x04, 0x40, 0xc8, 0x10, 0x01, 0x03, 0x00, 0x00, 0x00, 0x00, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66,
+    0x66, 0x66, 0x66, 0x62, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66, 0x66,
+    0x66, 0x66, 0x66, 0x66, 0xa3, 0x01, 0xda, 0x1b, 0x3c, 0x34, 0x40, 0x50, 0x00, 0x25, 0x75, 0x02,
+    0x9a, 0x08, 0x1b, 0x11,
+];
+
+#[test]
+fn planner_fuzz_input_resolution_too_fine() {
+    problem::FuzzProblem::decode(RESOLUTION_TOO_FINE).exercise();
+}
+
+/// The same bug, written out: a point box, the start 1e-14 m off it (the
+/// bounds test accepts up to 64 eps there), a resolution of 1e-30 m. The
+/// root-to-goal edge alone would need 1e16 checks; `new` must refuse with
+/// `ResolutionTooFine` (it accepts: the check uses the box diagonal, 0).
+/// Not stepped: a step would run 4.3e9 checks per edge.
+#[test]
+fn fixed_axis_tolerance_counts_in_the_resolution_check() {
+    let at = Vec3::new(0.0, 0.0, 0.0);
+    let problem = Problem {
+        bounds: Bounds::new(at, at),
+        start: Pose {
+            translation: Vec3::new(1e-14, 0.0, 0.0),
+            rotation: Quat::IDENTITY,
+        },
+        goal: Pose {
+            translation: at,
+            rotation: Quat::IDENTITY,
+        },
+        goal_tolerance: GoalTolerance {
+            translation: 0.0,
+            rotation: 0.0,
+        },
+        keep_out: &[],
+    };
+    let config = Config {
+        max_step: 1.0,
+        goal_bias: 1.0,
+        w_t: 1.0,
+        w_r: 1.0,
+        edge_resolution: 1e-30,
+        rewire: Rewire::Fixed(1.0),
+        max_neighbours: 16,
+        seed: 1,
+        steering: Steering::Screw,
+    };
+    let mut nodes = [Node::<f64>::EMPTY; 4];
+    let got = Planner::<f64, Linear, 16>::new(problem, config, &mut nodes, Linear).err();
+    assert_eq!(got, Some(ConfigError::ResolutionTooFine));
 }

@@ -11,7 +11,7 @@
 #![allow(dead_code)] // also included by the library's tests, which use a part
 
 use crate::bytes::{Bytes, Writer};
-use crate::check::{PathSpec, check_path, check_tree_with};
+use crate::check::{PathSpec, check_path, check_tree};
 use dqrrt::{
     Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
     Sphere, Steering, Vec3,
@@ -146,29 +146,37 @@ fn pose<R: Real>(a: &[f64; 7]) -> Pose<R> {
     }
 }
 
-/// The longest edge the planner can check, in checked poses (the bound of
-/// the planner's module docs): translation at most `max(max_step, radius) /
-/// w_t` and at most the box diagonal, a helix at most `pi/2` its chord.
+/// The longest translation any edge can have (m): the diagonal of the box
+/// widened, on each fixed axis, by the tolerance the planner's bounds test
+/// accepts there (`64 eps (1 + diagonal)`, `planar_tolerance` in the
+/// planner). Start, goal and every node lie in that box, so every edge's
+/// chord is at most this, and its helix at most `pi/2` times more.
+pub fn longest_edge<R: Real>(b: &Bounds<R>) -> f64 {
+    let tol = 64.0 * R::EPSILON.to_f64() * (1.0 + b.diagonal().to_f64());
+    let ext = |lo: R, hi: R| {
+        let (lo, hi) = (lo.to_f64(), hi.to_f64());
+        if lo == hi { 2.0 * tol } else { hi - lo }
+    };
+    let e = [
+        ext(b.min.x, b.max.x),
+        ext(b.min.y, b.max.y),
+        ext(b.min.z, b.max.z),
+    ];
+    (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt()
+}
+
+/// The most checked poses any edge can need (the bound of the planner's
+/// module docs): translation at most `max(pi/2 max_step, radius) / w_t`
+/// (a screw step can exceed `max_step` in the metric by up to `pi/2`) and at
+/// most [`longest_edge`], a helix at most `pi/2` its chord.
 pub fn edge_samples_bound<R: Real>(c: &Config<R>, b: &Bounds<R>) -> f64 {
     let r = match c.rewire {
         Rewire::Fixed(r) => r.to_f64(),
         Rewire::Shrinking { gamma } => gamma.to_f64().min(c.max_step.to_f64()),
     };
-    let reach = (c.max_step.to_f64().max(r) / c.w_t.to_f64()).min(b.diagonal().to_f64());
+    let step = core::f64::consts::FRAC_PI_2 * c.max_step.to_f64();
+    let reach = (step.max(r) / c.w_t.to_f64()).min(longest_edge(b));
     core::f64::consts::FRAC_PI_2 * reach / c.edge_resolution.to_f64()
-}
-
-/// Known library bugs whose symptom a long campaign may skip, to look for
-/// others: `DQRRT_FUZZ_TOLERATE=near-cost` (comma-separated ids). CI never
-/// sets it. `near-cost`: `choose_parent` prices the nearest node's edge with
-/// its distance to the *sample*, not to the steered pose, so a node's cost
-/// can exceed its parent's cost plus the edge (see
-/// `tests/fuzz_regressions.rs`).
-pub fn tolerated(id: &str) -> bool {
-    static T: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    T.get_or_init(|| std::env::var("DQRRT_FUZZ_TOLERATE").unwrap_or_default())
-        .split(',')
-        .any(|x| x == id)
 }
 
 fn exercise<R: Real>(p: &FuzzProblem) {
@@ -232,6 +240,17 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         zones.iter().all(|z| z.radius > R::ZERO),
         "accepted a non-positive radius"
     );
+    // the validation's promise: every edge's checks fit in u32 (beyond, the
+    // count saturates, the spacing exceeds the resolution and one step is
+    // billions of checks)
+    let worst = core::f64::consts::FRAC_PI_2 * longest_edge(&problem.bounds)
+        / config.edge_resolution.to_f64();
+    assert!(
+        worst < f64::from(u32::MAX),
+        "accepted edge_resolution {:e} for bounds whose edges can be {:e} m long: up to {worst:e} checks per edge",
+        config.edge_resolution.to_f64(),
+        longest_edge(&problem.bounds)
+    );
     if !(edge_samples_bound(&config, &problem.bounds) <= MAX_EDGE_SAMPLES) {
         return;
     }
@@ -280,9 +299,7 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         best = pr.best_cost;
         costs.push(pr.best_cost.to_bits_u64());
     }
-    let tolerate = tolerated("near-cost");
-    let cost_ok = |c: R, w: R| c.to_bits_u64() == w.to_bits_u64() || (tolerate && c >= w);
-    if let Err(v) = check_tree_with(planner.nodes(), &metric, cost_ok) {
+    if let Err(v) = check_tree(planner.nodes(), &metric) {
         panic!("tree inconsistent: {v:?}");
     }
     // the path: copied out, re-checked independently
@@ -312,8 +329,12 @@ fn exercise<R: Real>(p: &FuzzProblem) {
                 c += metric.distance(&e[0], &e[1]);
             }
             let bc = planner.best_cost().unwrap_or(R::INFINITY);
-            let ok = c.to_bits_u64() == bc.to_bits_u64() || (tolerated("near-cost") && c <= bc);
-            assert!(ok, "path cost {:?} vs best {:?}", c.to_f64(), bc.to_f64());
+            assert!(
+                c.to_bits_u64() == bc.to_bits_u64(),
+                "path cost {:?} vs best {:?}",
+                c.to_f64(),
+                bc.to_f64()
+            );
             // dense path at the edge resolution: finite, counted right
             let sp = config.edge_resolution;
             if let Ok(m) = planner.dense_path_len(sp)
