@@ -6,6 +6,7 @@
 pub mod collision;
 pub mod error;
 pub mod math;
+pub mod metrics;
 pub mod nn;
 pub mod planner;
 pub mod rng;
