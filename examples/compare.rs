@@ -1,0 +1,408 @@
+//! Compares the screw (ScLERP) planner with the decoupled baseline on one
+//! scenario: the same seeds and budgets for both, a table of medians and
+//! spreads, the raw rows as CSV, and SVG pictures.
+//!
+//! ```text
+//! cargo run --release --example compare -- [--scenario FILE] [--seeds N] [--first-seed S]
+//!     [--iterations N] [--csv FILE] [--table FILE] [--svg FILE] [--cost-svg FILE]
+//!     [--picture-seed S]
+//! ```
+//! Without `--scenario` it runs the built-in default (the seed paper's
+//! multi-obstacle scene) with 30 seeds (1..=30) and the scenario's iteration
+//! budget. The table (Markdown) goes to stdout and to `--table`; `--csv`
+//! writes one row per run; `--svg` draws the tree and best path of
+//! `--picture-seed` (default: the first seed) for both modes side by side;
+//! `--cost-svg` plots the best cost against iterations for every seed.
+
+#[path = "common/plot.rs"]
+mod plot;
+#[path = "common/runner.rs"]
+mod runner;
+#[path = "common/scenario.rs"]
+mod scenario;
+
+use dqrrt::metrics::{PathMetrics, path_metrics};
+use dqrrt::{KeepOut, Steering};
+use plot::{CostTraces, Scene};
+use runner::{RunOptions, RunResult, run_linear};
+use scenario::{Scenario, steering_name};
+use std::fmt::Write as _;
+use std::process::ExitCode;
+
+const MODES: [Steering; 2] = [Steering::Screw, Steering::Decoupled];
+
+/// Clearance sampling for the metrics (m of arc length).
+const CLEARANCE_SPACING: f64 = 0.05;
+
+struct Args {
+    scenario: Option<String>,
+    seeds: u32,
+    first_seed: u64,
+    iterations: Option<u32>,
+    csv: Option<String>,
+    table: Option<String>,
+    svg: Option<String>,
+    cost_svg: Option<String>,
+    picture_seed: Option<u64>,
+}
+
+const USAGE: &str = "usage: compare [--scenario FILE] [--seeds N] [--first-seed S] [--iterations N] \
+[--csv FILE] [--table FILE] [--svg FILE] [--cost-svg FILE] [--picture-seed S]";
+
+fn parse_args() -> Result<Args, String> {
+    let mut a = Args {
+        scenario: None,
+        seeds: 30,
+        first_seed: 1,
+        iterations: None,
+        csv: None,
+        table: None,
+        svg: None,
+        cost_svg: None,
+        picture_seed: None,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
+        match flag.as_str() {
+            "--scenario" => a.scenario = Some(value()?),
+            "--seeds" => a.seeds = value()?.parse().map_err(|e| format!("--seeds: {e}"))?,
+            "--first-seed" => {
+                a.first_seed = value()?.parse().map_err(|e| format!("--first-seed: {e}"))?
+            }
+            "--iterations" => {
+                a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
+            }
+            "--csv" => a.csv = Some(value()?),
+            "--table" => a.table = Some(value()?),
+            "--svg" => a.svg = Some(value()?),
+            "--cost-svg" => a.cost_svg = Some(value()?),
+            "--picture-seed" => {
+                a.picture_seed = Some(
+                    value()?
+                        .parse()
+                        .map_err(|e| format!("--picture-seed: {e}"))?,
+                )
+            }
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                std::process::exit(0);
+            }
+            other => return Err(format!("unknown flag `{other}` (try --help)")),
+        }
+    }
+    if a.seeds == 0 {
+        return Err("--seeds must be at least 1".into());
+    }
+    Ok(a)
+}
+
+/// One run: what the runner measured and the path's metrics.
+struct Row {
+    steering: Steering,
+    seed: u64,
+    run: RunResult<f64>,
+    metrics: Option<PathMetrics<f64>>,
+}
+
+impl Row {
+    fn us_per_iteration(&self) -> f64 {
+        1e3 * self.run.wall_ms / f64::from(self.run.iterations.max(1))
+    }
+}
+
+const CSV_HEADER: &str = "scenario,steering,seed,iterations,solved,nodes,first_solution_iteration,\
+first_solution_ms,wall_ms,us_per_iteration,cost,path_poses,translation_length_m,chord_length_m,\
+rotation_angle_rad,direct_rotation_rad,excess_rotation_rad,linear_turn_sum_rad,linear_turn_max_rad,\
+linear_turn_total_rad,angular_turn_sum_rad,angular_turn_max_rad,screw_axis_angle_mean_rad,\
+screw_axis_distance_mean_m,screw_axis_pairs,min_clearance_m";
+
+fn opt<T: ToString>(x: Option<T>) -> String {
+    x.map_or(String::new(), |v| v.to_string())
+}
+
+fn csv_line(scenario: &str, r: &Row) -> String {
+    let mut s = format!(
+        "{scenario},{},{},{},{},{},{},{},{},{},{},{}",
+        steering_name(r.steering),
+        r.seed,
+        r.run.iterations,
+        r.run.solved,
+        r.run.nodes,
+        opt(r.run.first_solution_iteration),
+        opt(r.run.first_solution_ms),
+        r.run.wall_ms,
+        r.us_per_iteration(),
+        opt(r.run.cost),
+        r.run.path.len(),
+    );
+    let m = r.metrics;
+    let f = |g: fn(&PathMetrics<f64>) -> f64| opt(m.as_ref().map(g));
+    for v in [
+        f(|m| m.translation_length),
+        f(|m| m.chord_length),
+        f(|m| m.rotation_angle),
+        f(|m| m.direct_rotation),
+        f(|m| m.excess_rotation),
+        f(|m| m.linear_turn_sum),
+        f(|m| m.linear_turn_max),
+        f(|m| m.linear_turn_total),
+        f(|m| m.angular_turn_sum),
+        f(|m| m.angular_turn_max),
+        f(|m| m.screw_axis_angle_mean),
+        f(|m| m.screw_axis_distance_mean),
+        opt(m.map(|m| m.screw_axis_pairs)),
+        f(|m| m.min_clearance),
+    ] {
+        s.push(',');
+        s.push_str(&v);
+    }
+    s
+}
+
+/// Median and quartiles (linear interpolation between order statistics).
+fn quartiles(mut v: Vec<f64>) -> Option<(f64, f64, f64)> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let q = |p: f64| {
+        let x = p * (v.len() - 1) as f64;
+        let (i, frac) = (x.floor() as usize, x - x.floor());
+        let j = (i + 1).min(v.len() - 1);
+        v[i] + frac * (v[j] - v[i])
+    };
+    Some((q(0.5), q(0.25), q(0.75)))
+}
+
+/// One table line: a measure over the solved runs of each mode.
+type Measure = (&'static str, fn(&Row) -> Option<f64>);
+
+fn measures() -> Vec<Measure> {
+    let v: Vec<Measure> = vec![
+        ("first solution (iteration)", |r| {
+            r.run.first_solution_iteration.map(f64::from)
+        }),
+        ("time to first solution (ms)", |r| r.run.first_solution_ms),
+        ("final cost (metric)", |r| r.run.cost),
+        ("path poses", |r| r.metrics.map(|_| r.run.path.len() as f64)),
+        ("translation length, actual motion (m)", |r| {
+            r.metrics.map(|m| m.translation_length)
+        }),
+        ("translation chord length (m)", |r| {
+            r.metrics.map(|m| m.chord_length)
+        }),
+        ("total rotation (deg)", |r| {
+            r.metrics.map(|m| m.rotation_angle.to_degrees())
+        }),
+        ("rotation beyond direct start-goal (deg)", |r| {
+            r.metrics.map(|m| m.excess_rotation.to_degrees())
+        }),
+        ("translation turning at waypoints, sum (deg)", |r| {
+            r.metrics.map(|m| m.linear_turn_sum.to_degrees())
+        }),
+        ("translation turning at waypoints, max (deg)", |r| {
+            r.metrics.map(|m| m.linear_turn_max.to_degrees())
+        }),
+        ("translation turning incl. inside edges (deg)", |r| {
+            r.metrics.map(|m| m.linear_turn_total.to_degrees())
+        }),
+        ("angular-velocity turning at waypoints, sum (deg)", |r| {
+            r.metrics.map(|m| m.angular_turn_sum.to_degrees())
+        }),
+        ("angular-velocity turning at waypoints, max (deg)", |r| {
+            r.metrics.map(|m| m.angular_turn_max.to_degrees())
+        }),
+        ("screw-axis angle, consecutive edges, mean (deg)", |r| {
+            r.metrics.map(|m| m.screw_axis_angle_mean.to_degrees())
+        }),
+        ("screw-axis distance at waypoints, mean (m)", |r| {
+            r.metrics.map(|m| m.screw_axis_distance_mean)
+        }),
+        ("min clearance to zones (m)", |r| {
+            r.metrics.map(|m| m.min_clearance)
+        }),
+        ("nodes in tree", |r| Some(f64::from(r.run.nodes))),
+        ("time per iteration (us)", |r| Some(r.us_per_iteration())),
+    ];
+    v
+}
+
+fn fmt_num(x: f64) -> String {
+    let a = x.abs();
+    if a >= 1000.0 {
+        format!("{x:.0}")
+    } else if a >= 100.0 {
+        format!("{x:.1}")
+    } else if a >= 1.0 {
+        format!("{x:.2}")
+    } else {
+        format!("{x:.3}")
+    }
+}
+
+fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
+    let mut t = String::new();
+    let last = args.first_seed + u64::from(args.seeds) - 1;
+    let _ = writeln!(
+        t,
+        "Scenario `{}`, seeds {}..={last}, {iterations} iterations per run, {} nodes capacity. \
+         Each cell: median (first quartile - third quartile) over the runs counted in the row \
+         `solved`; times and node counts over all runs.\n",
+        sc.name, args.first_seed, sc.planner.max_nodes
+    );
+    let _ = writeln!(
+        t,
+        "| measure | screw (ScLERP) | decoupled | screw / decoupled (medians) |"
+    );
+    let _ = writeln!(t, "|---|---|---|---|");
+    let solved = |s: Steering| {
+        rows.iter()
+            .filter(|r| r.steering == s && r.run.solved)
+            .count()
+    };
+    let total = |s: Steering| rows.iter().filter(|r| r.steering == s).count();
+    let _ = writeln!(
+        t,
+        "| solved | {} / {} | {} / {} | |",
+        solved(Steering::Screw),
+        total(Steering::Screw),
+        solved(Steering::Decoupled),
+        total(Steering::Decoupled)
+    );
+    for (name, f) in measures() {
+        let cell = |s: Steering| {
+            quartiles(
+                rows.iter()
+                    .filter(|r| r.steering == s)
+                    .filter_map(f)
+                    .collect(),
+            )
+        };
+        let (a, b) = (cell(Steering::Screw), cell(Steering::Decoupled));
+        let show = |c: Option<(f64, f64, f64)>| {
+            c.map_or("-".to_string(), |(m, lo, hi)| {
+                format!("{} ({} - {})", fmt_num(m), fmt_num(lo), fmt_num(hi))
+            })
+        };
+        let ratio = match (a, b) {
+            (Some((x, _, _)), Some((y, _, _))) if y != 0.0 => format!("{:.2}", x / y),
+            _ => "-".to_string(),
+        };
+        let _ = writeln!(t, "| {name} | {} | {} | {ratio} |", show(a), show(b));
+    }
+    t
+}
+
+fn main() -> ExitCode {
+    match real_main() {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("compare: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn real_main() -> Result<ExitCode, String> {
+    let args = parse_args()?;
+    let sc = match &args.scenario {
+        Some(p) => Scenario::load(p)?,
+        None => Scenario::default_scenario(),
+    };
+    let iterations = args.iterations.unwrap_or(sc.planner.max_iterations);
+    let picture_seed = args.picture_seed.unwrap_or(args.first_seed);
+    let zones = sc.spheres::<f64>();
+    let world = KeepOut::new(&zones);
+    let metric = sc.config::<f64>(Steering::Screw, 0).metric();
+    let mut rows = Vec::new();
+    for i in 0..u64::from(args.seeds) {
+        let seed = args.first_seed + i;
+        for steering in MODES {
+            let keep_tree = args.svg.is_some() && seed == picture_seed;
+            let opts = RunOptions {
+                steering,
+                seed,
+                iterations,
+                trace: args.cost_svg.is_some(),
+                keep_tree,
+            };
+            let run = run_linear::<f64>(&sc, opts)?;
+            let metrics = if run.solved {
+                Some(
+                    path_metrics(&run.path, steering, &metric, &world, CLEARANCE_SPACING)
+                        .map_err(|e| format!("metrics of seed {seed}: {e}"))?,
+                )
+            } else {
+                None
+            };
+            eprintln!(
+                "seed {seed:>4} {:<9} solved {:<5} cost {:>10} {:>8.1} ms",
+                steering_name(steering),
+                run.solved,
+                run.cost.map_or("-".into(), |c| format!("{c:.3}")),
+                run.wall_ms
+            );
+            rows.push(Row {
+                steering,
+                seed,
+                run,
+                metrics,
+            });
+        }
+    }
+
+    let text = table(&sc, &args, iterations, &rows);
+    print!("{text}");
+    if let Some(p) = &args.table {
+        std::fs::write(p, &text).map_err(|e| format!("{p}: {e}"))?;
+    }
+    if let Some(p) = &args.csv {
+        let mut s = String::from(CSV_HEADER);
+        s.push('\n');
+        for r in &rows {
+            s.push_str(&csv_line(&sc.name, r));
+            s.push('\n');
+        }
+        std::fs::write(p, s).map_err(|e| format!("{p}: {e}"))?;
+    }
+    if let Some(p) = &args.svg {
+        let scenes: Vec<Scene> = rows
+            .iter()
+            .filter(|r| r.seed == picture_seed)
+            .map(|r| Scene {
+                scenario: &sc,
+                steering: r.steering,
+                seed: r.seed,
+                tree: &r.run.tree,
+                path: &r.run.path,
+                cost: r.run.cost,
+            })
+            .collect();
+        if scenes.is_empty() {
+            return Err(format!(
+                "--picture-seed {picture_seed} is not among the seeds run"
+            ));
+        }
+        plot::write_scenes_svg(p, &scenes)?;
+    }
+    if let Some(p) = &args.cost_svg {
+        let modes: Vec<CostTraces> = MODES
+            .iter()
+            .map(|&s| CostTraces {
+                steering: s,
+                traces: rows
+                    .iter()
+                    .filter(|r| r.steering == s)
+                    .map(|r| r.run.cost_trace.clone())
+                    .collect(),
+            })
+            .collect();
+        let title = format!(
+            "{}: best cost against iterations, {} seeds",
+            sc.name, args.seeds
+        );
+        plot::write_cost_svg(p, &title, &modes)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
