@@ -2,11 +2,15 @@
 //!
 //! ```text
 //! cargo run --release --example plan -- [--scenario FILE] [--steering screw|decoupled]
-//!     [--seed N] [--iterations N] [--out FILE]
+//!     [--seed N] [--iterations N] [--out FILE] [--svg FILE]
 //! ```
 //! Without `--scenario` it plans the built-in default (the seed paper's
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
+//! `--svg` draws the tree and best path (three orthogonal views and one
+//! oblique view, the same picture as `compare --svg` draws per mode).
 
+#[path = "common/plot.rs"]
+mod plot;
 #[path = "common/runner.rs"]
 mod runner;
 #[path = "common/scenario.rs"]
@@ -23,6 +27,7 @@ struct Args {
     seed: Option<u64>,
     iterations: Option<u32>,
     out: Option<String>,
+    svg: Option<String>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -32,6 +37,7 @@ fn parse_args() -> Result<Args, String> {
         seed: None,
         iterations: None,
         out: None,
+        svg: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -44,9 +50,10 @@ fn parse_args() -> Result<Args, String> {
                 a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
             }
             "--out" => a.out = Some(value()?),
+            "--svg" => a.svg = Some(value()?),
             "-h" | "--help" => {
                 println!(
-                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE]"
+                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE] [--svg FILE]"
                 );
                 std::process::exit(0);
             }
@@ -79,7 +86,7 @@ fn real_main() -> Result<ExitCode, String> {
         seed,
         iterations,
         trace: false,
-        keep_tree: false,
+        keep_tree: args.svg.is_some(),
     };
     let r = run_linear::<f64>(&sc, opts)?;
     println!("scenario   {}", sc.name);
@@ -128,6 +135,17 @@ fn real_main() -> Result<ExitCode, String> {
         });
         let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
         std::fs::write(out, text + "\n").map_err(|e| format!("{out}: {e}"))?;
+    }
+    if let Some(file) = &args.svg {
+        let scene = plot::Scene {
+            scenario: &sc,
+            steering: args.steering,
+            seed,
+            tree: &r.tree,
+            path: &r.path,
+            cost: r.cost,
+        };
+        plot::write_scenes_svg(file, &[scene])?;
     }
     Ok(if r.solved {
         ExitCode::SUCCESS

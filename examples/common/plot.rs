@@ -53,12 +53,8 @@ fn err<E: std::fmt::Debug>(e: E) -> String {
 /// A cube around the bounds (every view gets the same scale on every axis;
 /// a fixed axis of a planar scenario gets the largest extent).
 fn cube(s: &Scenario) -> ([f64; 3], f64) {
-    let mut c = [0.0; 3];
-    let mut half: f64 = 0.0;
-    for i in 0..3 {
-        c[i] = 0.5 * (s.bounds_min[i] + s.bounds_max[i]);
-        half = half.max(0.5 * (s.bounds_max[i] - s.bounds_min[i]));
-    }
+    let c = [0, 1, 2].map(|i| 0.5 * (s.bounds_min[i] + s.bounds_max[i]));
+    let half = (0..3).map(|i| 0.5 * (s.bounds_max[i] - s.bounds_min[i])).fold(0.0, f64::max);
     (c, if half > 0.0 { half * 1.02 } else { 1.0 })
 }
 
