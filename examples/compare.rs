@@ -22,7 +22,7 @@ mod runner;
 mod scenario;
 
 use dqrrt::metrics::{PathMetrics, path_metrics};
-use dqrrt::{KeepOut, Steering};
+use dqrrt::{Edge, KeepOut, Pose, Rng, Steering, Vec3};
 use plot::{CostTraces, Scene};
 use runner::{RunOptions, RunResult, run_linear};
 use scenario::{Scenario, steering_name};
@@ -114,7 +114,7 @@ impl Row {
 const CSV_HEADER: &str = "scenario,steering,seed,iterations,solved,nodes,first_solution_iteration,\
 first_solution_ms,wall_ms,us_per_iteration,cost,path_poses,translation_length_m,chord_length_m,\
 rotation_angle_rad,direct_rotation_rad,excess_rotation_rad,linear_turn_sum_rad,linear_turn_max_rad,\
-linear_turn_total_rad,angular_turn_sum_rad,angular_turn_max_rad,screw_axis_angle_mean_rad,\
+linear_turn_total_rad,body_turn_total_rad,angular_turn_sum_rad,angular_turn_max_rad,screw_axis_angle_mean_rad,\
 screw_axis_distance_mean_m,screw_axis_pairs,min_clearance_m";
 
 fn opt<T: ToString>(x: Option<T>) -> String {
@@ -147,6 +147,7 @@ fn csv_line(scenario: &str, r: &Row) -> String {
         f(|m| m.linear_turn_sum),
         f(|m| m.linear_turn_max),
         f(|m| m.linear_turn_total),
+        f(|m| m.body_turn_total),
         f(|m| m.angular_turn_sum),
         f(|m| m.angular_turn_max),
         f(|m| m.screw_axis_angle_mean),
@@ -204,9 +205,14 @@ fn measures() -> Vec<Measure> {
         ("translation turning at waypoints, max (deg)", |r| {
             r.metrics.map(|m| m.linear_turn_max.to_degrees())
         }),
-        ("translation turning incl. inside edges (deg)", |r| {
-            r.metrics.map(|m| m.linear_turn_total.to_degrees())
-        }),
+        (
+            "translation turning incl. inside edges, world frame (deg)",
+            |r| r.metrics.map(|m| m.linear_turn_total.to_degrees()),
+        ),
+        (
+            "translation turning incl. inside edges, body frame (deg)",
+            |r| r.metrics.map(|m| m.body_turn_total.to_degrees()),
+        ),
         ("angular-velocity turning at waypoints, sum (deg)", |r| {
             r.metrics.map(|m| m.angular_turn_sum.to_degrees())
         }),
@@ -241,45 +247,77 @@ fn fmt_num(x: f64) -> String {
     }
 }
 
+/// The probability that a random screw run has a lower value than a random
+/// decoupled run (ties count half): the Mann-Whitney statistic `U / (n m)`.
+fn p_lower(a: &[f64], b: &[f64]) -> Option<f64> {
+    if a.is_empty() || b.is_empty() {
+        return None;
+    }
+    let mut u = 0.0;
+    for x in a {
+        for y in b {
+            u += if x < y {
+                1.0
+            } else if x == y {
+                0.5
+            } else {
+                0.0
+            };
+        }
+    }
+    Some(u / (a.len() * b.len()) as f64)
+}
+
 fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
     let mut t = String::new();
     let last = args.first_seed + u64::from(args.seeds) - 1;
-    let _ = writeln!(
-        t,
-        "Scenario `{}`, seeds {}..={last}, {iterations} iterations per run, {} nodes capacity. \
-         Each cell: median (first quartile - third quartile) over the runs counted in the row \
-         `solved`; times and node counts over all runs.\n",
-        sc.name, args.first_seed, sc.planner.max_nodes
-    );
-    let _ = writeln!(
-        t,
-        "| measure | screw (ScLERP) | decoupled | screw / decoupled (medians) |"
-    );
-    let _ = writeln!(t, "|---|---|---|---|");
     let solved = |s: Steering| {
         rows.iter()
             .filter(|r| r.steering == s && r.run.solved)
             .count()
     };
     let total = |s: Steering| rows.iter().filter(|r| r.steering == s).count();
+    let (n1, n2) = (
+        solved(Steering::Screw) as f64,
+        solved(Steering::Decoupled) as f64,
+    );
+    let se = ((n1 + n2 + 1.0) / (12.0 * n1.max(1.0) * n2.max(1.0))).sqrt();
     let _ = writeln!(
         t,
-        "| solved | {} / {} | {} / {} | |",
+        "Scenario `{}`, seeds {}..={last}, {iterations} iterations per run, {} nodes capacity. \
+         Each cell: median (first quartile - third quartile) over the solved runs (times and node \
+         counts: over all runs). Last column: the probability that a random screw run has the lower \
+         value (0.5: no difference; with these run counts, values outside {:.2} - {:.2}, two \
+         standard errors, are unlikely when there is none).\n",
+        sc.name,
+        args.first_seed,
+        sc.planner.max_nodes,
+        0.5 - 2.0 * se,
+        0.5 + 2.0 * se
+    );
+    let _ = writeln!(
+        t,
+        "| measure | screw (ScLERP) | decoupled | screw / decoupled (medians) | P(screw < decoupled) |"
+    );
+    let _ = writeln!(t, "|---|---|---|---|---|");
+    let _ = writeln!(
+        t,
+        "| solved | {} / {} | {} / {} | | |",
         solved(Steering::Screw),
         total(Steering::Screw),
         solved(Steering::Decoupled),
         total(Steering::Decoupled)
     );
     for (name, f) in measures() {
-        let cell = |s: Steering| {
-            quartiles(
-                rows.iter()
-                    .filter(|r| r.steering == s)
-                    .filter_map(f)
-                    .collect(),
-            )
+        let values = |s: Steering| -> Vec<f64> {
+            rows.iter()
+                .filter(|r| r.steering == s)
+                .filter_map(f)
+                .collect()
         };
-        let (a, b) = (cell(Steering::Screw), cell(Steering::Decoupled));
+        let (va, vb) = (values(Steering::Screw), values(Steering::Decoupled));
+        let p = p_lower(&va, &vb).map_or("-".to_string(), |p| format!("{p:.2}"));
+        let (a, b) = (quartiles(va), quartiles(vb));
         let show = |c: Option<(f64, f64, f64)>| {
             c.map_or("-".to_string(), |(m, lo, hi)| {
                 format!("{} ({} - {})", fmt_num(m), fmt_num(lo), fmt_num(hi))
@@ -289,9 +327,55 @@ fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
             (Some((x, _, _)), Some((y, _, _))) if y != 0.0 => format!("{:.2}", x / y),
             _ => "-".to_string(),
         };
-        let _ = writeln!(t, "| {name} | {} | {} | {ratio} |", show(a), show(b));
+        let _ = writeln!(t, "| {name} | {} | {} | {ratio} | {p} |", show(a), show(b));
     }
     t
+}
+
+/// The steering primitive alone, as the edge check uses it: set up the edge
+/// between two poses and evaluate 8 poses along it. Poses: short steps
+/// (`max_step` apart at most in translation) from random poses in the
+/// bounds. Returns nanoseconds per edge, the best of 5 timed repetitions
+/// (the least disturbed by other load on the machine).
+fn steering_ns(sc: &Scenario, steering: Steering) -> f64 {
+    let (lo, hi) = (
+        scenario::v3::<f64>(sc.bounds_min),
+        scenario::v3::<f64>(sc.bounds_max),
+    );
+    let mut rng = Rng::new(7);
+    let step = sc.planner.max_step;
+    let pairs: Vec<(Pose<f64>, Pose<f64>)> = (0..20_000)
+        .map(|_| {
+            let a = Pose {
+                translation: rng.point_in_box(lo, hi),
+                rotation: rng.rotation(),
+            };
+            let d = Vec3::new(
+                rng.uniform(-step, step),
+                rng.uniform(-step, step),
+                rng.uniform(-step, step),
+            );
+            let b = Pose {
+                translation: a.translation + d.scale(0.5),
+                rotation: a.rotation.slerp(rng.rotation(), 0.1),
+            };
+            (a, b)
+        })
+        .collect();
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let t0 = std::time::Instant::now();
+        let mut acc = 0.0;
+        for (a, b) in &pairs {
+            let e = Edge::new(steering, std::hint::black_box(a), std::hint::black_box(b));
+            for k in 1..=8 {
+                acc += e.at(f64::from(k) / 8.0).translation.x;
+            }
+        }
+        std::hint::black_box(acc);
+        best = best.min(t0.elapsed().as_secs_f64() * 1e9 / pairs.len() as f64);
+    }
+    best
 }
 
 fn main() -> ExitCode {
@@ -352,7 +436,17 @@ fn real_main() -> Result<ExitCode, String> {
         }
     }
 
-    let text = table(&sc, &args, iterations, &rows);
+    let mut text = table(&sc, &args, iterations, &rows);
+    let (ns_s, ns_d) = (
+        steering_ns(&sc, Steering::Screw),
+        steering_ns(&sc, Steering::Decoupled),
+    );
+    let _ = writeln!(
+        text,
+        "\nSteering primitive alone (edge set-up plus 8 poses along it, best of 5 x 20000 edges): \
+         screw {ns_s:.0} ns, decoupled {ns_d:.0} ns per edge, ratio {:.2}.",
+        ns_s / ns_d
+    );
     print!("{text}");
     if let Some(p) = &args.table {
         std::fs::write(p, &text).map_err(|e| format!("{p}: {e}"))?;

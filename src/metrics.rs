@@ -76,6 +76,8 @@ pub struct PathMetrics<R> {
     pub linear_turn_max: R,
     /// Total turning of the translation direction, waypoints plus inside the edges (a helix turns continuously): `linear_turn_sum + sum_i ang_i` with `ang_i = theta_i sin ang(v_b, w_b)` for a screw edge, 0 for a line.
     pub linear_turn_total: R,
+    /// The same total turning seen from the body frame (the velocity `R(s)^T v(s)`): `linear_turn_sum + sum_i theta_i sin ang(v, w)` for a decoupled edge, `linear_turn_sum` for a screw edge, whose body-frame velocity is constant (the body frame is continuous at the waypoints, so those turns are the same).
+    pub body_turn_total: R,
     /// Sum of the angular velocity direction's turning angles at the waypoints: `sum_i ang(w_i, w_{i+1})`.
     pub angular_turn_sum: R,
     /// Largest angular velocity turning angle at a waypoint: `max_i ang(w_i, w_{i+1})`.
@@ -101,6 +103,8 @@ struct EdgeSummary<R> {
     w: Vec3<R>,
     /// Turning of the translation direction inside the edge.
     inner_turn: R,
+    /// The same in the body frame.
+    inner_body_turn: R,
 }
 
 /// The angle between two vectors, `atan2(|a x b|, a . b)`: accurate at 0 and pi.
@@ -141,6 +145,7 @@ fn summarize<R: Real>(
                 v1: end_rotation.rotate(vb),
                 w: a.rotation.rotate(wb),
                 inner_turn,
+                inner_body_turn: R::ZERO,
             }
         }
         Edge::Decoupled(_) => {
@@ -152,11 +157,20 @@ fn summarize<R: Real>(
             };
             let l = (a.rotation.conjugate() * qb).log_shortest();
             let v = b.translation - a.translation;
+            let w = a.rotation.rotate(l.scale(R::TWO));
+            // seen from the body, the constant world velocity rotates about w
+            let (wn, vn) = (w.norm(), v.norm());
+            let inner_body_turn = if wn > R::ZERO && vn > R::ZERO {
+                wn * (v.cross(w).norm() / (vn * wn))
+            } else {
+                R::ZERO
+            };
             EdgeSummary {
                 v0: v,
                 v1: v,
-                w: a.rotation.rotate(l.scale(R::TWO)),
+                w,
                 inner_turn: R::ZERO,
+                inner_body_turn,
             }
         }
     }
@@ -224,6 +238,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
         linear_turn_sum: R::ZERO,
         linear_turn_max: R::ZERO,
         linear_turn_total: R::ZERO,
+        body_turn_total: R::ZERO,
         angular_turn_sum: R::ZERO,
         angular_turn_max: R::ZERO,
         screw_axis_angle_mean: R::ZERO,
@@ -233,6 +248,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
         clearance_samples: 1,
     };
     let mut inner_sum = R::ZERO;
+    let mut inner_body_sum = R::ZERO;
     let mut axis_angle_sum = R::ZERO;
     let mut axis_dist_sum = R::ZERO;
     // the previous edge's end: velocity, angular velocity, position
@@ -274,6 +290,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
 
         let e = summarize(&edge, a, b, end.rotation);
         inner_sum += e.inner_turn;
+        inner_body_sum += e.inner_body_turn;
         if let Some((v_prev, w_prev, t)) = prev {
             if v_prev.norm() > v_floor && e.v0.norm() > v_floor {
                 let turn = angle_between(v_prev, e.v0);
@@ -298,6 +315,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
     }
     m.excess_rotation = m.rotation_angle - m.direct_rotation;
     m.linear_turn_total = m.linear_turn_sum + inner_sum;
+    m.body_turn_total = m.linear_turn_sum + inner_body_sum;
     if m.screw_axis_pairs > 0 {
         let k = R::from_u32(m.screw_axis_pairs);
         m.screw_axis_angle_mean = axis_angle_sum / k;
@@ -545,6 +563,44 @@ mod tests {
             "{} vs {est}",
             m.linear_turn_total
         );
+    }
+
+    /// Sum of the angles between consecutive body-frame velocity samples.
+    fn sampled_body_turn(s: Steering, a: &Pose<f64>, b: &Pose<f64>) -> f64 {
+        let e = Edge::new(s, a, b);
+        let n = 20_000;
+        let h = 1e-7;
+        let body_v = |u: f64| {
+            let p = e.at(u);
+            p.rotation
+                .conjugate()
+                .rotate(e.at(u + h).translation - p.translation)
+        };
+        let mut prev = body_v(0.0);
+        let mut turn = 0.0;
+        for k in 1..n {
+            let v = body_v(k as f64 / n as f64);
+            turn += angle_between(prev, v);
+            prev = v;
+        }
+        turn
+    }
+
+    #[test]
+    fn body_frame_turning_is_zero_for_a_screw_and_not_for_a_line() {
+        let a = pose([1.0, 2.0, 3.0], [0.3, -0.2, 1.0], 0.4);
+        let b = pose([6.0, -2.0, 5.0], [1.0, 0.5, 0.2], 2.5);
+        for s in [Steering::Screw, Steering::Decoupled] {
+            let m = metrics(&[a, b], s);
+            let est = sampled_body_turn(s, &a, &b);
+            assert!(
+                (m.body_turn_total - est).abs() < 1e-3,
+                "{s:?}: {} vs {est}",
+                m.body_turn_total
+            );
+        }
+        assert!(metrics(&[a, b], Steering::Screw).body_turn_total.abs() < 1e-9);
+        assert!(metrics(&[a, b], Steering::Decoupled).body_turn_total > 0.1);
     }
 
     #[test]

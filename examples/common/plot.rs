@@ -54,7 +54,9 @@ fn err<E: std::fmt::Debug>(e: E) -> String {
 /// a fixed axis of a planar scenario gets the largest extent).
 fn cube(s: &Scenario) -> ([f64; 3], f64) {
     let c = [0, 1, 2].map(|i| 0.5 * (s.bounds_min[i] + s.bounds_max[i]));
-    let half = (0..3).map(|i| 0.5 * (s.bounds_max[i] - s.bounds_min[i])).fold(0.0, f64::max);
+    let half = (0..3)
+        .map(|i| 0.5 * (s.bounds_max[i] - s.bounds_min[i]))
+        .fold(0.0, f64::max);
     (c, if half > 0.0 { half * 1.02 } else { 1.0 })
 }
 
