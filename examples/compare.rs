@@ -335,9 +335,10 @@ fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
 /// The steering primitive alone, as the edge check uses it: set up the edge
 /// between two poses and evaluate 8 poses along it. Poses: short steps
 /// (`max_step` apart at most in translation) from random poses in the
-/// bounds. Returns nanoseconds per edge, the best of 5 timed repetitions
-/// (the least disturbed by other load on the machine).
-fn steering_ns(sc: &Scenario, steering: Steering) -> f64 {
+/// bounds. Returns nanoseconds per edge for screw and decoupled, each the
+/// best of 15 timed repetitions, the two modes interleaved (so that other
+/// load on the machine disturbs both alike).
+fn steering_ns(sc: &Scenario) -> (f64, f64) {
     let (lo, hi) = (
         scenario::v3::<f64>(sc.bounds_min),
         scenario::v3::<f64>(sc.bounds_max),
@@ -362,20 +363,23 @@ fn steering_ns(sc: &Scenario, steering: Steering) -> f64 {
             (a, b)
         })
         .collect();
-    let mut best = f64::INFINITY;
-    for _ in 0..5 {
+    let time = |steering: Steering| {
         let t0 = std::time::Instant::now();
-        let mut acc = 0.0;
         for (a, b) in &pairs {
             let e = Edge::new(steering, std::hint::black_box(a), std::hint::black_box(b));
             for k in 1..=8 {
-                acc += e.at(f64::from(k) / 8.0).translation.x;
+                // the whole pose is kept, so no part of it is optimised away
+                std::hint::black_box(e.at(f64::from(k) / 8.0));
             }
         }
-        std::hint::black_box(acc);
-        best = best.min(t0.elapsed().as_secs_f64() * 1e9 / pairs.len() as f64);
+        t0.elapsed().as_secs_f64() * 1e9 / pairs.len() as f64
+    };
+    let (mut screw, mut decoupled) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..15 {
+        screw = screw.min(time(Steering::Screw));
+        decoupled = decoupled.min(time(Steering::Decoupled));
     }
-    best
+    (screw, decoupled)
 }
 
 fn main() -> ExitCode {
@@ -437,13 +441,10 @@ fn real_main() -> Result<ExitCode, String> {
     }
 
     let mut text = table(&sc, &args, iterations, &rows);
-    let (ns_s, ns_d) = (
-        steering_ns(&sc, Steering::Screw),
-        steering_ns(&sc, Steering::Decoupled),
-    );
+    let (ns_s, ns_d) = steering_ns(&sc);
     let _ = writeln!(
         text,
-        "\nSteering primitive alone (edge set-up plus 8 poses along it, best of 5 x 20000 edges): \
+        "\nSteering primitive alone (edge set-up plus 8 poses along it, best of 15 x 20000 edges): \
          screw {ns_s:.0} ns, decoupled {ns_d:.0} ns per edge, ratio {:.2}.",
         ns_s / ns_d
     );
