@@ -825,6 +825,44 @@ fn hard_log_across_series_switch<R: Precision>() {
     );
 }
 
+/// `exp` is accurate on both sides of the switch between its Taylor series
+/// and its closed forms: the exp of the exact log of a constructed screw is
+/// that screw's dual quaternion (the oracle's), to 8 eps of the lever arm.
+fn hard_exp_across_series_switch<R: Precision>() {
+    let sw = R::SERIES_ANGLE.to_f64();
+    let l = [0.48, 0.6, 0.64];
+    let p = [40.0, -75.0, 20.0];
+    let d = 60.0;
+    let mut worst = 0.0f64;
+    for i in 0..=60 {
+        let h = sw * (0.25 + 0.05 * f64::from(i));
+        let sp = ScrewSpec {
+            l,
+            p,
+            theta: 2.0 * h,
+            d,
+        };
+        let xr = scale3(&l, h);
+        let xd = add3(&scale3(&l, 0.5 * d), &scale3(&cross3(&p, &l), h));
+        let xi = dq8::<R>([0.0, xr[0], xr[1], xr[2], 0.0, xd[0], xd[1], xd[2]]);
+        let got = udq64(UnitDualQuat::exp(xi));
+        let m = sp.rigid();
+        let (er, ed) = dq_err_exact(&got, &m.dq());
+        let lever = 1.0 + norm3(&m.t);
+        assert!(er <= 8.0 * R::EPS, "h = {h}: real part off by {er:e}");
+        worst = worst.max(ed / (lever * R::EPS));
+        assert!(
+            ed <= 8.0 * R::EPS * lever,
+            "h = {h}: dual part off by {ed:e} ({:.0} eps)",
+            ed / (lever * R::EPS)
+        );
+    }
+    println!(
+        "{}: exp across the series switch: worst dual error {worst:.1} eps of the lever arm",
+        R::NAME
+    );
+}
+
 /// Degenerate input is refused with `None`, valid input is accepted.
 fn hard_degenerate_input<R: Precision>() {
     let nan = f64::NAN;
@@ -1034,6 +1072,11 @@ macro_rules! for_precision {
             #[test]
             fn log_is_accurate_across_the_series_switch() {
                 hard_log_across_series_switch::<R>();
+            }
+
+            #[test]
+            fn exp_is_accurate_across_the_series_switch() {
+                hard_exp_across_series_switch::<R>();
             }
 
             #[test]
