@@ -452,7 +452,10 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             &mut self.nbrs,
         );
         // the nearest node's distance was to the sample; the edge ends at `new`
-        let near = Neighbour { id: near.id, distance: self.metric.distance(&near_pose, &new) };
+        let near = Neighbour {
+            id: near.id,
+            distance: self.metric.distance(&near_pose, &new),
+        };
         let Some((parent, cost)) = self.choose_parent(&new, Some(near)) else {
             return;
         };
@@ -467,14 +470,14 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// Sorts the candidates (the neighbours, plus `near` when missing) by the
     /// cost they give `pose`, and returns the first with a free edge.
     fn choose_parent(&mut self, pose: &Pose<R>, near: Option<Neighbour<R>>) -> Option<(NodeId, R)> {
-        if let Some(n) = near {
-            if !self.nbrs.as_slice().iter().any(|x| x.id == n.id) {
-                // the nearest is always a candidate, even past the cap or radius
-                if !self.nbrs.push_unsorted(n.id, n.distance) {
-                    let last = self.nbrs.len().saturating_sub(1);
-                    if let Some(slot) = self.nbrs.as_mut_slice().get_mut(last) {
-                        *slot = n;
-                    }
+        if let Some(n) = near
+            && !self.nbrs.as_slice().iter().any(|x| x.id == n.id)
+        {
+            // the nearest is always a candidate, even past the cap or radius
+            if !self.nbrs.push_unsorted(n.id, n.distance) {
+                let last = self.nbrs.len().saturating_sub(1);
+                if let Some(slot) = self.nbrs.as_mut_slice().get_mut(last) {
+                    *slot = n;
                 }
             }
         }
@@ -549,10 +552,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
                 }
             },
         );
-        if improved {
-            if let Some((b, _)) = best {
-                self.best = Some(b);
-            }
+        if improved && let Some((b, _)) = best {
+            self.best = Some(b);
         }
         // the best node itself may sit in the subtree with a lower cost now
         // (its id is unchanged, so nothing else to do)
@@ -582,12 +583,13 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         self.nbrs = keep.clone();
         let old = self.tree.get(x).cost();
-        if let Some((p, cost)) = self.choose_parent(&pose, None) {
-            if cost < old && Some(p) != self.tree.get(x).parent() {
-                self.tree.reparent(x, p, cost);
-                self.consider_goal(x);
-                self.propagate(x);
-            }
+        if let Some((p, cost)) = self.choose_parent(&pose, None)
+            && cost < old
+            && Some(p) != self.tree.get(x).parent()
+        {
+            self.tree.reparent(x, p, cost);
+            self.consider_goal(x);
+            self.propagate(x);
         }
         self.nbrs = keep;
         self.rewire_through(x);

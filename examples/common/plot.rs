@@ -93,10 +93,10 @@ fn tree_pieces(steering: Steering, a: &Pose<f64>, b: &Pose<f64>) -> u32 {
 fn tree_tour(steering: Steering, nodes: &[Node<f64>]) -> Vec<[f64; 3]> {
     let mut children: Vec<Vec<usize>> = vec![Vec::new(); nodes.len()];
     for (i, n) in nodes.iter().enumerate() {
-        if let Some(p) = n.parent() {
-            if let Some(c) = children.get_mut(p as usize) {
-                c.push(i);
-            }
+        if let Some(p) = n.parent()
+            && let Some(c) = children.get_mut(p as usize)
+        {
+            c.push(i);
         }
     }
     let mut out = Vec::new();
