@@ -1,1 +1,45 @@
-//! placeholder
+//! The C API of `dqrrt`: a planner in caller-provided memory, plain
+//! `#[repr(C)]` values, and numbered status codes. The header
+//! `include/dqrrt.h` is generated from this crate by cbindgen; the contract
+//! (memory, NULL, threads, errors, panics) is in `docs/c-api.md`.
+//!
+//! # Guarantees
+//! - **No allocation**: the caller gives one memory block per planner
+//!   (`dqrrt_planner_size` / `dqrrt_planner_align`); nothing else is used
+//!   but the stack (a few KB).
+//! - **No panics, no unwinding** across the boundary: this crate is free of
+//!   `unwrap`, `expect`, `panic!` and indexing (denied below), the profiles
+//!   use `panic = "abort"`, and the `no-panic-proof` feature turns the
+//!   absence of reachable panic paths into a link-time check (see
+//!   `docs/c-api.md`).
+//! - **Errors change nothing**: a call that returns an error leaves the
+//!   planner as it was (only the last-error field is updated).
+//! - **Deterministic**: the same configuration, zones, start, goal and seed
+//!   give the same path bits as the Rust API (`dqrrt::Planner` with the
+//!   linear index and `K = 64`).
+//!
+//! # Layout
+//! `types` (the C value types), `precision` (double and float bindings),
+//! `engine` (memory layout, handle checks, states; all unsafe code but the
+//! thin forwarding in the API files), `api` (double-precision and shared
+//! exports), `api_f32` (float exports), `panic` (the optional handler).
+
+#![no_std]
+#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)]
+
+// Without the bare-metal handler, std supplies the panic handler (and the
+// unwinding personality) of the static library; the Rust tests link std
+// anyway.
+#[cfg(not(feature = "panic-handler"))]
+extern crate std;
+
+pub mod api;
+pub mod api_f32;
+mod engine;
+mod panic;
+mod precision;
+pub mod types;
+
+pub use api::*;
+pub use api_f32::*;
+pub use types::*;

@@ -1,0 +1,185 @@
+//! The exported functions in single precision (`dqrrt_*_f32`): the same
+//! contract as their double twins in `api` (documented there and in the
+//! header), on `float` values and a `dqrrt_planner_f32` handle. A handle of
+//! one precision passed to the other's functions is refused with
+//! `NOT_INITIALIZED`.
+
+use crate::engine::{self, Which};
+use crate::precision::F32;
+use crate::types::*;
+use core::ffi::c_void;
+
+/// Float twin of `dqrrt_planner_size` (smaller nodes: 44 bytes instead
+/// of 80).
+#[unsafe(no_mangle)]
+pub extern "C" fn dqrrt_planner_size_f32(max_nodes: u32, max_keep_out: u32) -> usize {
+    engine::block_size::<F32>(max_nodes, max_keep_out)
+}
+
+/// Float twin of `dqrrt_planner_align`.
+#[unsafe(no_mangle)]
+pub extern "C" fn dqrrt_planner_align_f32() -> usize {
+    engine::block_align::<F32>()
+}
+
+/// Float twin of `dqrrt_config_default` (the same values, rounded to
+/// float).
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_config_f32`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_config_default_f32(out: *mut dqrrt_config_f32) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::config_default::<F32>(out) }
+}
+
+/// Float twin of `dqrrt_config_check`.
+///
+/// # Safety
+/// `cfg` is NULL or points to a readable `dqrrt_config_f32`; `field_out`
+/// is NULL or points to a writable `dqrrt_config_field`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_config_check_f32(
+    cfg: *const dqrrt_config_f32,
+    field_out: *mut dqrrt_config_field,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::config_check::<F32>(cfg, field_out) }
+}
+
+/// Float twin of `dqrrt_planner_init`; `mem` must hold
+/// `dqrrt_planner_size_f32(...)` bytes aligned to `dqrrt_planner_align_f32()`.
+///
+/// # Safety
+/// As `dqrrt_planner_init`, with a `dqrrt_config_f32` and a
+/// `dqrrt_planner_f32 *` out-parameter.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_init_f32(
+    mem: *mut c_void,
+    len: usize,
+    cfg: *const dqrrt_config_f32,
+    out: *mut *mut dqrrt_planner_f32,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::init::<F32>(mem.cast(), len, cfg, out.cast()) }
+}
+
+/// Float twin of `dqrrt_planner_add_keep_out`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_out`, with `dqrrt_sphere_f32` zones.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_out_f32(
+    p: *mut dqrrt_planner_f32,
+    zones: *const dqrrt_sphere_f32,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::add_keep_out::<F32>(p.cast(), zones, n) }
+}
+
+/// Float twin of `dqrrt_planner_set_start_goal`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_start_goal`, with float values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_start_goal_f32(
+    p: *mut dqrrt_planner_f32,
+    start: *const dqrrt_pose_f32,
+    goal: *const dqrrt_pose_f32,
+    tol: *const dqrrt_goal_tolerance_f32,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::set_start_goal::<F32>(p.cast(), start, goal, tol) }
+}
+
+/// Float twin of `dqrrt_planner_run`.
+///
+/// # Safety
+/// As `dqrrt_planner_run`, with a `dqrrt_progress_f32` out-parameter.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_run_f32(
+    p: *mut dqrrt_planner_f32,
+    iterations: u32,
+    progress_out: *mut dqrrt_progress_f32,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::run::<F32>(p.cast(), iterations, progress_out) }
+}
+
+/// Float twin of `dqrrt_planner_progress`.
+///
+/// # Safety
+/// As `dqrrt_planner_progress`, with a `dqrrt_progress_f32` out-parameter.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_progress_f32(
+    p: *const dqrrt_planner_f32,
+    out: *mut dqrrt_progress_f32,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::progress::<F32>(p.cast(), out) }
+}
+
+/// Float twin of `dqrrt_planner_path`.
+///
+/// # Safety
+/// As `dqrrt_planner_path`, with a `dqrrt_pose_f32` buffer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_path_f32(
+    p: *const dqrrt_planner_f32,
+    buf: *mut dqrrt_pose_f32,
+    len: usize,
+    len_out: *mut usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::path::<F32>(p.cast(), Which::Nodes, buf, len, len_out) }
+}
+
+/// Float twin of `dqrrt_planner_dense_path`.
+///
+/// # Safety
+/// As `dqrrt_planner_dense_path`, with a `dqrrt_pose_f32` buffer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_dense_path_f32(
+    p: *const dqrrt_planner_f32,
+    spacing: f32,
+    buf: *mut dqrrt_pose_f32,
+    len: usize,
+    len_out: *mut usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::path::<F32>(p.cast(), Which::Dense(spacing), buf, len, len_out) }
+}
+
+/// Float twin of `dqrrt_planner_reset`.
+///
+/// # Safety
+/// As `dqrrt_planner_reset`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_reset_f32(p: *mut dqrrt_planner_f32) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::reset::<F32>(p.cast()) }
+}
+
+/// Float twin of `dqrrt_planner_last_error_field`.
+///
+/// # Safety
+/// As `dqrrt_planner_last_error_field`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_last_error_field_f32(
+    p: *const dqrrt_planner_f32,
+    out: *mut dqrrt_config_field,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::last_error_field::<F32>(p.cast(), out) }
+}
+
+/// Float twin of `dqrrt_planner_deinit`.
+///
+/// # Safety
+/// As `dqrrt_planner_deinit`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_deinit_f32(p: *mut dqrrt_planner_f32) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { engine::deinit::<F32>(p.cast()) }
+}
