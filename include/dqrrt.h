@@ -431,7 +431,7 @@ dqrrt_status dqrrt_config_check(const struct dqrrt_config *cfg, dqrrt_config_fie
 /// keep-out zones, and waits for `dqrrt_planner_set_start_goal`.
 ///
 /// Checks, in this order: `mem`, `out`, `cfg` not NULL (`NULL_POINTER`);
-/// `out`, `cfg` and `mem` aligned, `mem` to `dqrrt_planner_align()`
+/// `out`, `mem` (to `dqrrt_planner_align()`) and `cfg` aligned
 /// (`BAD_ALIGNMENT`); the configuration (`INVALID_CONFIG`, field from
 /// `dqrrt_config_check`); `len >= dqrrt_planner_size(cfg->max_nodes,
 /// cfg->max_keep_out)` (`BUFFER_TOO_SMALL`). On any error nothing is

@@ -117,6 +117,9 @@ pub struct Full;
 pub struct Tree<'a, R> {
     nodes: &'a mut [Node<R>],
     len: u32,
+    /// What [`Tree::get`] returns if the tree had no node at all (it always
+    /// has the root): a total fallback instead of a panicking `nodes[0]`.
+    sentinel: Node<R>,
 }
 
 impl<'a, R: Real> Tree<'a, R> {
@@ -129,7 +132,11 @@ impl<'a, R: Real> Tree<'a, R> {
             cost: R::ZERO,
             ..Node::EMPTY
         };
-        Some(Self { nodes, len: 1 })
+        Some(Self {
+            nodes,
+            len: 1,
+            sentinel: Node::EMPTY,
+        })
     }
 
     /// Drops every node but the root.
@@ -168,9 +175,10 @@ impl<'a, R: Real> Tree<'a, R> {
     #[inline]
     pub fn get(&self, id: NodeId) -> &Node<R> {
         let n = self.nodes();
-        match n.get(id as usize) {
+        match n.get(id as usize).or(n.first()) {
             Some(x) => x,
-            None => &n[0],
+            // not reached: the root always exists
+            None => &self.sentinel,
         }
     }
 

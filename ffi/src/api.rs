@@ -284,7 +284,10 @@ pub unsafe extern "C" fn dqrrt_planner_run(
 /// changing at the same time (concurrent `const` calls are fine); `out` is
 /// NULL or points to a writable `dqrrt_progress`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn dqrrt_planner_progress(p: *const dqrrt_planner, out: *mut dqrrt_progress) -> dqrrt_status {
+pub unsafe extern "C" fn dqrrt_planner_progress(
+    p: *const dqrrt_planner,
+    out: *mut dqrrt_progress,
+) -> dqrrt_status {
     // SAFETY: forwarded contract.
     unsafe { engine::progress::<F64>(p.cast(), out) }
 }

@@ -34,8 +34,8 @@ use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use core::mem::{align_of, size_of};
 use core::ptr;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Linear, NearestIndex, Node, PathError, Planner, Pose, Problem,
-    Progress, Real, Rewire, Sphere, Steering,
+    Bounds, Config, ConfigError, GoalTolerance, Linear, NearestIndex, Node, PathError, Planner,
+    Pose, Problem, Progress, Real, Rewire, Sphere, Steering,
 };
 
 /// The nearest-neighbour index the C API plans with.
@@ -192,7 +192,13 @@ pub(crate) fn layout<P: Precision>(max_nodes: u32, max_keep_out: u32) -> Result<
         .checked_mul(size_of::<u32>())
         .and_then(|b| b.checked_add(index))
         .ok_or(Field::MaxNodes)?;
-    Ok(Layout { nodes, zones, index, index_words, total })
+    Ok(Layout {
+        nodes,
+        zones,
+        index,
+        index_words,
+        total,
+    })
 }
 
 /// The alignment the block needs.
@@ -280,7 +286,11 @@ fn classify<R>(e: ConfigError, rewire: &Rewire<R>) -> (Status, Field) {
 
 /// Validates a problem with the planner's own checks, on a one-node arena
 /// and the linear index (the real arena and index are not touched).
-fn dry_run<R: Real>(s: &Settings<R>, zones: &[Sphere<R>], e: &Ends<R>) -> Result<(), (Status, Field)> {
+fn dry_run<R: Real>(
+    s: &Settings<R>,
+    zones: &[Sphere<R>],
+    e: &Ends<R>,
+) -> Result<(), (Status, Field)> {
     let mut node = [Node::<R>::EMPTY; 1];
     let problem = |goal: Pose<R>| Problem {
         bounds: s.bounds,
@@ -295,10 +305,11 @@ fn dry_run<R: Real>(s: &Settings<R>, zones: &[Sphere<R>], e: &Ends<R>) -> Result
             // the planner tests start and goal together; with the goal set
             // to the start, a remaining failure is the start's
             let mut node = [Node::<R>::EMPTY; 1];
-            let f = match Planner::<R, Linear, K>::new(problem(e.start), s.config, &mut node, Linear) {
-                Err(ConfigError::NotPlanar) => Field::Start,
-                _ => Field::Goal,
-            };
+            let f =
+                match Planner::<R, Linear, K>::new(problem(e.start), s.config, &mut node, Linear) {
+                    Err(ConfigError::NotPlanar) => Field::Start,
+                    _ => Field::Goal,
+                };
             Err((Status::InvalidConfig, f))
         }
         Err(err) => Err(classify(err, &s.config.rewire)),
@@ -314,7 +325,9 @@ pub(crate) fn settings<R: Real>(c: &RawConfig<R>) -> Result<Settings<R>, Field> 
     };
     let rewire = match c.rewire {
         0 => Rewire::Fixed(c.rewire_radius),
-        1 => Rewire::Shrinking { gamma: c.rewire_gamma },
+        1 => Rewire::Shrinking {
+            gamma: c.rewire_gamma,
+        },
         _ => return Err(Field::Rewire),
     };
     if c.max_nodes == 0 || c.max_nodes == u32::MAX {
@@ -339,8 +352,18 @@ pub(crate) fn settings<R: Real>(c: &RawConfig<R>) -> Result<Settings<R>, Field> 
     // a problem that only the configuration can fail: the start and goal at
     // the lower corner (inside any valid box), identity attitude (planar
     // about any axis), zero tolerance, no zones
-    let corner = Pose { translation: c.bounds.min, rotation: dqrrt::Quat::IDENTITY };
-    let ends = Ends { start: corner, goal: corner, tol: GoalTolerance { translation: R::ZERO, rotation: R::ZERO } };
+    let corner = Pose {
+        translation: c.bounds.min,
+        rotation: dqrrt::Quat::IDENTITY,
+    };
+    let ends = Ends {
+        start: corner,
+        goal: corner,
+        tol: GoalTolerance {
+            translation: R::ZERO,
+            rotation: R::ZERO,
+        },
+    };
     dry_run(&s, &[], &ends).map_err(|(_, f)| f)?;
     Ok(s)
 }
@@ -381,7 +404,7 @@ unsafe fn header<'a, P: Precision>(h: *mut u8) -> Result<&'a mut Inner<P>, Statu
     if h.is_null() {
         return Err(Status::NullPointer);
     }
-    if (h as usize) % align_of::<Inner<P>>() != 0 {
+    if !(h as usize).is_multiple_of(align_of::<Inner<P>>()) {
         return Err(Status::BadAlignment);
     }
     // SAFETY: non-NULL, aligned for `Inner` hence for `u64`, and readable by
@@ -407,7 +430,7 @@ unsafe fn header_ref<'a, P: Precision>(h: *const u8) -> Result<&'a Inner<P>, Sta
     if h.is_null() {
         return Err(Status::NullPointer);
     }
-    if (h as usize) % align_of::<Inner<P>>() != 0 {
+    if !(h as usize).is_multiple_of(align_of::<Inner<P>>()) {
         return Err(Status::BadAlignment);
     }
     // SAFETY: as in `header`.
@@ -436,7 +459,10 @@ pub(crate) fn status(r: Result<(), Status>) -> Status {
 ///
 /// # Safety
 /// `cfg` NULL or readable; `field_out` NULL or writable.
-pub(crate) unsafe fn config_check<P: Precision>(cfg: *const P::Config, field_out: *mut Field) -> Status {
+pub(crate) unsafe fn config_check<P: Precision>(
+    cfg: *const P::Config,
+    field_out: *mut Field,
+) -> Status {
     if let Err(s) = check_ptr(field_out) {
         return s;
     }
@@ -478,11 +504,16 @@ pub(crate) unsafe fn config_default<P: Precision>(out: *mut P::Config) -> Status
 ///
 /// # Safety
 /// See the exported function.
-pub(crate) unsafe fn init<P: Precision>(mem: *mut u8, len: usize, cfg: *const P::Config, out: *mut *mut u8) -> Status {
+pub(crate) unsafe fn init<P: Precision>(
+    mem: *mut u8,
+    len: usize,
+    cfg: *const P::Config,
+    out: *mut *mut u8,
+) -> Status {
     if mem.is_null() || out.is_null() || cfg.is_null() {
         return Status::NullPointer;
     }
-    if !out.is_aligned() || (mem as usize) % block_align::<P>() != 0 {
+    if !out.is_aligned() || !(mem as usize).is_multiple_of(block_align::<P>()) {
         return Status::BadAlignment;
     }
     // SAFETY: forwarded contract.
@@ -548,14 +579,21 @@ impl<P: Precision> Inner<P> {
         // SAFETY: the zone region holds `max_keep_out >= n` slots (checked
         // by the callers), the first `n` written; only shared slices of it
         // exist.
-        unsafe { core::slice::from_raw_parts(base.add(self.layout.zones) as *const Sphere<P::R>, n) }
+        unsafe {
+            core::slice::from_raw_parts(base.add(self.layout.zones) as *const Sphere<P::R>, n)
+        }
     }
 
     /// Validates then (re)builds the planner over the block.
     ///
     /// # Safety
     /// As `zones`.
-    unsafe fn rebuild(&mut self, base: *mut u8, extra: usize, ends: Ends<P::R>) -> Result<(), Status> {
+    unsafe fn rebuild(
+        &mut self,
+        base: *mut u8,
+        extra: usize,
+        ends: Ends<P::R>,
+    ) -> Result<(), Status> {
         // SAFETY: forwarded.
         let zones = unsafe { self.zones(base, extra) };
         if let Err((st, f)) = dry_run(&self.settings, zones, &ends) {
@@ -571,7 +609,10 @@ impl<P: Precision> Inner<P> {
         // the planner just dropped.
         let (nodes, storage) = unsafe {
             (
-                core::slice::from_raw_parts_mut(base.add(lay.nodes) as *mut Node<P::R>, self.settings.max_nodes as usize),
+                core::slice::from_raw_parts_mut(
+                    base.add(lay.nodes) as *mut Node<P::R>,
+                    self.settings.max_nodes as usize,
+                ),
                 core::slice::from_raw_parts_mut(base.add(lay.index) as *mut u32, lay.index_words),
             )
         };
@@ -610,7 +651,11 @@ impl<P: Precision> Inner<P> {
 ///
 /// # Safety
 /// See the exported function.
-pub(crate) unsafe fn add_keep_out<P: Precision>(h: *mut u8, zones: *const P::Sphere, n: usize) -> Status {
+pub(crate) unsafe fn add_keep_out<P: Precision>(
+    h: *mut u8,
+    zones: *const P::Sphere,
+    n: usize,
+) -> Status {
     // SAFETY: forwarded contract.
     let inner = match unsafe { header::<P>(h) } {
         Ok(i) => i,
@@ -638,7 +683,11 @@ pub(crate) unsafe fn add_keep_out<P: Precision>(h: *mut u8, zones: *const P::Sph
         any_invalid |= !z.is_valid();
         // SAFETY: slot `count + i < max_keep_out` lies in the zone region,
         // outside every live slice (those cover `..count`).
-        unsafe { (h.add(inner.layout.zones) as *mut Sphere<P::R>).add(count + i).write(z) };
+        unsafe {
+            (h.add(inner.layout.zones) as *mut Sphere<P::R>)
+                .add(count + i)
+                .write(z)
+        };
     }
     if any_invalid {
         inner.last_field = Field::KeepOut;
@@ -677,7 +726,11 @@ pub(crate) unsafe fn set_start_goal<P: Precision>(
         (Ok(s), Ok(g), Ok(t)) => (s, g, t),
         (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return e,
     };
-    let ends = Ends { start: P::pose_in(&s), goal: P::pose_in(&g), tol: P::tol_in(&t) };
+    let ends = Ends {
+        start: P::pose_in(&s),
+        goal: P::pose_in(&g),
+        tol: P::tol_in(&t),
+    };
     // SAFETY: `h` is the block pointer; `zone_count` zones written.
     status(unsafe { inner.rebuild(h, 0, ends) })
 }
@@ -698,7 +751,11 @@ fn progress_of<P: Precision>(p: &Planner<'static, P::R, Index, K>) -> P::Progres
 ///
 /// # Safety
 /// See the exported function.
-pub(crate) unsafe fn run<P: Precision>(h: *mut u8, iterations: u32, progress_out: *mut P::Progress) -> Status {
+pub(crate) unsafe fn run<P: Precision>(
+    h: *mut u8,
+    iterations: u32,
+    progress_out: *mut P::Progress,
+) -> Status {
     // SAFETY: forwarded contract.
     let inner = match unsafe { header::<P>(h) } {
         Ok(i) => i,

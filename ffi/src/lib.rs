@@ -25,12 +25,19 @@
 //! exports), `api_f32` (float exports), `panic` (the optional handler).
 
 #![no_std]
-#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::indexing_slicing)]
+#![deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 
-// Without the bare-metal handler, std supplies the panic handler (and the
-// unwinding personality) of the static library; the Rust tests link std
-// anyway.
-#[cfg(not(feature = "panic-handler"))]
+// std supplies the panic handler (and the unwinding personality) unless
+// the bare-metal handler is asked for. Cargo builds libraries for test
+// binaries with `panic = "unwind"` whatever the profile says, and an
+// unwinding static library needs std: so the handler also requires
+// `panic = "abort"`, which keeps `--all-features --all-targets` building.
+#[cfg(any(test, not(feature = "panic-handler"), not(panic = "abort")))]
 extern crate std;
 
 pub mod api;

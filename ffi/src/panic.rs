@@ -9,7 +9,7 @@
 //! Without `no-panic-proof` the handler spins (a reachable panic would be a
 //! bug; a flight watchdog then resets the processor).
 
-#[cfg(feature = "panic-handler")]
+#[cfg(all(feature = "panic-handler", panic = "abort", not(test)))]
 #[panic_handler]
 fn on_panic(_: &core::panic::PanicInfo<'_>) -> ! {
     #[cfg(feature = "no-panic-proof")]
@@ -32,6 +32,11 @@ fn on_panic(_: &core::panic::PanicInfo<'_>) -> ! {
 /// tables name `rust_eh_personality`; with `panic = "abort"` it is never
 /// called, but the linker wants the symbol. Not part of the C API (the
 /// header excludes it).
-#[cfg(all(feature = "panic-handler", not(target_os = "none")))]
+#[cfg(all(
+    feature = "panic-handler",
+    panic = "abort",
+    not(test),
+    not(target_os = "none")
+))]
 #[unsafe(no_mangle)]
 pub extern "C" fn rust_eh_personality() {}

@@ -24,20 +24,32 @@ macro_rules! precision {
             fn pose_in(c: &$pose) -> Pose<$r> {
                 let [x, y, z] = c.position;
                 let [qw, qx, qy, qz] = c.orientation;
-                Pose { translation: Vec3::new(x, y, z), rotation: Quat::new(qw, qx, qy, qz) }
+                Pose {
+                    translation: Vec3::new(x, y, z),
+                    rotation: Quat::new(qw, qx, qy, qz),
+                }
             }
 
             fn sphere_in(c: &$sphere) -> Sphere<$r> {
-                Sphere { center: Vec3::from_array(c.center), radius: c.radius }
+                Sphere {
+                    center: Vec3::from_array(c.center),
+                    radius: c.radius,
+                }
             }
 
             fn tol_in(c: &$tol) -> GoalTolerance<$r> {
-                GoalTolerance { translation: c.translation, rotation: c.rotation }
+                GoalTolerance {
+                    translation: c.translation,
+                    rotation: c.rotation,
+                }
             }
 
             fn config_in(c: &$cfg) -> RawConfig<$r> {
                 RawConfig {
-                    bounds: Bounds::new(Vec3::from_array(c.bounds.min), Vec3::from_array(c.bounds.max)),
+                    bounds: Bounds::new(
+                        Vec3::from_array(c.bounds.min),
+                        Vec3::from_array(c.bounds.max),
+                    ),
                     max_step: c.max_step,
                     goal_bias: c.goal_bias,
                     w_t: c.w_t,
@@ -66,7 +78,10 @@ macro_rules! precision {
         impl $cfg {
             fn from_raw(r: &RawConfig<$r>) -> Self {
                 Self {
-                    bounds: $bounds { min: r.bounds.min.to_array(), max: r.bounds.max.to_array() },
+                    bounds: $bounds {
+                        min: r.bounds.min.to_array(),
+                        max: r.bounds.max.to_array(),
+                    },
                     max_step: r.max_step,
                     goal_bias: r.goal_bias,
                     w_t: r.w_t,

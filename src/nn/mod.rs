@@ -93,6 +93,11 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
         if self.items.len() >= self.cap {
             self.items.pop();
         }
+        // not taken (pos < cap <= len + 1 here), but it lets the optimizer
+        // drop heapless's `index <= len` assertion: no panic path
+        if pos > self.items.len() {
+            return;
+        }
         // cannot fail: one slot was freed or len < cap <= K
         let _ = self.items.insert(pos, Neighbour { id, distance });
     }

@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# CI step for the C API (issue 5). Called by .ci/run; also runs on its own
+# from the repository root: bash .ci/capi.sh
+#
+#  1. the committed header equals a fresh cbindgen 0.29.4 run;
+#  2. the header compiles as C99/C11 and as C++ (g++);
+#  3. the static library (release, panic-handler) links two C programs
+#     compiled with -std=c99 -Wall -Wextra -Wpedantic -Werror; both run;
+#  4. the C example's path is bit-identical to the Rust API's (same seeds);
+#  5. both C programs run clean under valgrind;
+#  6. the link-time no-panic proof: with the `no-panic-proof` feature the
+#     panic handler calls an undefined symbol, and the C programs (which call
+#     every export) still link; a negative control forces the handler in and
+#     must fail to link; the same proof on thumbv7em-none-eabihf with
+#     arm-none-eabi-ld when available;
+#  7. a debug static library links without --gc-sections.
+# Run time on this 2-core machine: about 1.5 min with the tools present
+# (plus about 2 min once to install cbindgen).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+CBINDGEN_VERSION=0.29.4
+OUT=target/capi
+mkdir -p "$OUT"
+
+have() { command -v "$1" >/dev/null 2>&1; }
+skip() { echo "SKIP: $*"; }
+part() { echo "--- capi: $*"; }
+if ! declare -F apt_install >/dev/null; then
+    apt_install() {
+        local missing=()
+        for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+        [ ${#missing[@]} -eq 0 ] && return 0
+        have apt-get || return 1
+        apt-get update -qq >/dev/null 2>&1 || true
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null 2>&1
+    }
+fi
+
+part "tools"
+have gcc && have g++ || apt_install gcc g++ || { echo "gcc/g++ cannot be installed"; exit 1; }
+if ! have cbindgen || [ "$(cbindgen --version)" != "cbindgen $CBINDGEN_VERSION" ]; then
+    cargo install cbindgen --version "$CBINDGEN_VERSION" --locked
+fi
+VALGRIND=1
+have valgrind || apt_install valgrind || VALGRIND=0
+have valgrind || VALGRIND=0
+
+part "1. header is current (cbindgen $CBINDGEN_VERSION)"
+cbindgen --quiet --config ffi/cbindgen.toml --crate dqrrt-ffi --output "$OUT/dqrrt.h" ffi
+if ! cmp -s include/dqrrt.h "$OUT/dqrrt.h"; then
+    diff -u include/dqrrt.h "$OUT/dqrrt.h" | head -40 || true
+    echo "include/dqrrt.h is stale: regenerate with"
+    echo "  cbindgen --config ffi/cbindgen.toml --crate dqrrt-ffi --output include/dqrrt.h ffi"
+    exit 1
+fi
+echo "include/dqrrt.h: $(wc -l < include/dqrrt.h) lines, $(wc -c < include/dqrrt.h) bytes, matches"
+
+part "2. header compiles as C and C++"
+STRICT=(-Wall -Wextra -Wpedantic -Werror)
+for std in c99 c11; do
+    echo '#include "dqrrt.h"' | gcc -std=$std "${STRICT[@]}" -Iinclude -fsyntax-only -x c -
+done
+for std in c++11 c++17; do
+    echo '#include "dqrrt.h"' | g++ -std=$std "${STRICT[@]}" -Iinclude -fsyntax-only -x c++ -
+done
+echo "C99, C11, C++11, C++17: ok"
+
+build_c() { # $1 = static library, $2.. = extra flags
+    local lib=$1; shift
+    gcc -std=c99 "${STRICT[@]}" -O2 -g -Iinclude examples/c/plan.c "$lib" -lm "$@" -o "$OUT/plan"
+    gcc -std=c99 "${STRICT[@]}" -O2 -g -Iinclude examples/c/every_export.c "$lib" -lm "$@" -o "$OUT/every_export"
+}
+
+part "3. static library (release, panic-handler) and the C programs"
+cargo build -q -p dqrrt-ffi --release --features panic-handler
+LIB=target/release/libdqrrt_ffi.a
+echo "$LIB: $(wc -c < "$LIB") bytes"
+build_c "$LIB" -Wl,--gc-sections
+"$OUT/plan" | tee "$OUT/plan.txt"
+"$OUT/every_export"
+
+part "4. the C API's path equals the Rust API's"
+cargo build -q -p dqrrt-ffi --release --example rust_path
+for args in "--seed 1 --steering screw" "--seed 7 --steering decoupled"; do
+    # shellcheck disable=SC2086
+    "$OUT/plan" --bits $args > "$OUT/path_c.txt"
+    # shellcheck disable=SC2086
+    target/release/examples/rust_path $args > "$OUT/path_rust.txt"
+    if ! cmp -s "$OUT/path_c.txt" "$OUT/path_rust.txt"; then
+        diff "$OUT/path_c.txt" "$OUT/path_rust.txt" | head -20 || true
+        echo "C and Rust paths differ ($args)"
+        exit 1
+    fi
+    echo "$args: $(wc -l < "$OUT/path_c.txt") poses, bit-identical"
+done
+
+part "5. valgrind"
+if [ "$VALGRIND" = 1 ]; then
+    valgrind --error-exitcode=99 --leak-check=full -q "$OUT/plan" > /dev/null
+    valgrind --error-exitcode=99 --leak-check=full -q "$OUT/every_export" > /dev/null
+    echo "plan and every_export: no valgrind errors"
+else
+    skip "valgrind cannot be installed: the C programs did not run under valgrind"
+fi
+
+part "6. link-time no-panic proof"
+# every function the header declares must be called by every_export.c
+EXPORTS=$(grep -oE '^[a-z].*\bdqrrt_[a-z0-9_]+\(' include/dqrrt.h | grep -oE 'dqrrt_[a-z0-9_]+\($' | tr -d '(' | sort -u)
+N=0
+for f in $EXPORTS; do
+    N=$((N + 1))
+    grep -q "\b$f(" examples/c/every_export.c || { echo "examples/c/every_export.c does not call $f"; exit 1; }
+done
+echo "every_export.c calls all $N exported functions"
+cargo build -q -p dqrrt-ffi --release --features no-panic-proof
+build_c "$LIB" -Wl,--gc-sections
+"$OUT/every_export" > /dev/null
+echo "PROOF x86_64: release static library with an undefined panic handler links plan.c and every_export.c"
+HANDLER=$(nm "$LIB" 2>/dev/null | awk '/ T .*rust_begin_unwind$/ {print $3; exit}')
+[ -n "$HANDLER" ] || { echo "panic handler symbol not found"; exit 1; }
+if gcc -std=c99 -O2 -Iinclude examples/c/every_export.c "$LIB" -lm -Wl,--gc-sections \
+        -Wl,--undefined="$HANDLER" -o "$OUT/negative" 2> "$OUT/negative.txt"; then
+    echo "negative control linked: the proof cannot fail, so it proves nothing"
+    exit 1
+fi
+grep -q "dqrrt_no_panic_proof__a_panic_path_is_reachable" "$OUT/negative.txt"
+echo "negative control: forcing the handler in fails to link, as it must"
+if rustup target list --installed 2>/dev/null | grep -q thumbv7em-none-eabihf && have arm-none-eabi-ld; then
+    cargo build -q -p dqrrt-ffi --release --target thumbv7em-none-eabihf --features no-panic-proof
+    TLIB=target/thumbv7em-none-eabihf/release/libdqrrt_ffi.a
+    UNDEF=()
+    for f in $EXPORTS; do UNDEF+=(-u "$f"); done
+    arm-none-eabi-ld --gc-sections -e dqrrt_version "${UNDEF[@]}" "$TLIB" -o "$OUT/thumb_proof.elf"
+    echo "PROOF thumbv7em-none-eabihf: all $N exports link with an undefined panic handler ($(arm-none-eabi-size "$OUT/thumb_proof.elf" | awk 'NR==2 {print $1}') bytes of .text)"
+else
+    skip "thumbv7em-none-eabihf or arm-none-eabi-ld missing: no-panic proof on the embedded target"
+fi
+
+part "7. debug static library links without --gc-sections"
+cargo build -q -p dqrrt-ffi --features panic-handler
+gcc -std=c99 "${STRICT[@]}" -Iinclude examples/c/every_export.c target/debug/libdqrrt_ffi.a -lm -o "$OUT/every_export_debug"
+"$OUT/every_export_debug" > /dev/null
+echo "debug build: linked and ran"
+
+part "done"

@@ -1,0 +1,149 @@
+//! The committed header agrees with the library: every status and field
+//! constant in `include/dqrrt.h` has the number whose name the library
+//! reports, the numbering has no duplicates, every exported function is
+//! declared, and the version functions report the crate manifest's
+//! version. (CI also regenerates the header and diffs it.)
+
+use dqrrt_ffi::*;
+use std::ffi::CStr;
+
+fn header() -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../include/dqrrt.h");
+    std::fs::read_to_string(path).expect("include/dqrrt.h exists")
+}
+
+/// `(NAME, value)` for every `PREFIX_NAME = value,` line.
+fn constants(h: &str, prefix: &str) -> Vec<(String, i64)> {
+    h.lines()
+        .filter_map(|l| {
+            let l = l.trim();
+            let rest = l.strip_prefix(prefix)?;
+            let (name, value) = rest.split_once(" = ")?;
+            Some((name.to_string(), value.trim_end_matches(',').parse().ok()?))
+        })
+        .collect()
+}
+
+fn name(p: *const core::ffi::c_char) -> String {
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .expect("ASCII")
+        .to_string()
+}
+
+#[test]
+fn status_constants_match_the_library() {
+    let c = constants(&header(), "DQRRT_STATUS_");
+    assert_eq!(c.len(), 13, "{c:?}");
+    let mut seen = std::collections::HashSet::new();
+    for (n, v) in &c {
+        assert!(seen.insert(*v), "status number {v} used twice");
+        assert_eq!(&name(dqrrt_status_name(*v as i32)), n);
+    }
+    assert_eq!(name(dqrrt_status_name(-1)), "UNKNOWN");
+    assert_eq!(name(dqrrt_status_name(13)), "UNKNOWN");
+    assert_eq!(
+        c.iter().find(|(n, _)| n == "OK").map(|x| x.1),
+        Some(0),
+        "OK is 0"
+    );
+}
+
+#[test]
+fn field_constants_match_the_library() {
+    let c = constants(&header(), "DQRRT_CONFIG_FIELD_");
+    assert_eq!(c.len(), 20, "{c:?}");
+    let mut seen = std::collections::HashSet::new();
+    for (n, v) in &c {
+        assert!(seen.insert(*v), "field number {v} used twice");
+        assert_eq!(&name(dqrrt_config_field_name(*v as i32)), n);
+    }
+    assert_eq!(name(dqrrt_config_field_name(1000)), "UNKNOWN");
+}
+
+#[test]
+fn enum_values_in_the_header_are_the_rust_values() {
+    let h = header();
+    let st = constants(&h, "DQRRT_STATUS_");
+    let get = |v: &[(String, i64)], n: &str| v.iter().find(|x| x.0 == n).map(|x| x.1);
+    assert_eq!(
+        get(&st, "BUFFER_TOO_SMALL"),
+        Some(dqrrt_status::BufferTooSmall as i64)
+    );
+    assert_eq!(
+        get(&st, "MEMORY_MOVED"),
+        Some(dqrrt_status::MemoryMoved as i64)
+    );
+    let sv = constants(&h, "DQRRT_STEERING_");
+    assert_eq!(get(&sv, "SCREW"), Some(dqrrt_steering::Screw as i64));
+    assert_eq!(
+        get(&sv, "DECOUPLED"),
+        Some(dqrrt_steering::Decoupled as i64)
+    );
+    let rw = constants(&h, "DQRRT_REWIRE_");
+    assert_eq!(get(&rw, "FIXED"), Some(dqrrt_rewire::Fixed as i64));
+    assert_eq!(get(&rw, "SHRINKING"), Some(dqrrt_rewire::Shrinking as i64));
+    assert!(h.contains(&format!(
+        "#define DQRRT_MAX_NEIGHBOURS {DQRRT_MAX_NEIGHBOURS}"
+    )));
+}
+
+#[test]
+fn every_export_is_declared_and_documented() {
+    let h = header();
+    let src = ["api.rs", "api_f32.rs"]
+        .map(|f| {
+            let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("src")
+                .join(f);
+            std::fs::read_to_string(p).expect("source")
+        })
+        .join("\n");
+    let exports: Vec<&str> = src
+        .lines()
+        .filter_map(|l| l.split("extern \"C\" fn ").nth(1))
+        .filter_map(|rest| rest.split('(').next())
+        .collect();
+    assert!(exports.len() >= 30, "{exports:?}");
+    let lines: Vec<&str> = h.lines().collect();
+    for e in exports {
+        let at = lines
+            .iter()
+            .position(|l| {
+                l.starts_with(|c: char| c.is_ascii_alphabetic())
+                    && (l.contains(&format!(" {e}(")) || l.contains(&format!("*{e}(")))
+            })
+            .unwrap_or_else(|| panic!("{e} is not declared in the header"));
+        assert!(
+            at > 0 && lines[at - 1].starts_with("///"),
+            "{e} has no doc comment"
+        );
+    }
+}
+
+#[test]
+fn version_is_the_manifest_version() {
+    let parts: Vec<u32> = env!("CARGO_PKG_VERSION")
+        .split(['.', '-', '+'])
+        .take(3)
+        .map(|p| p.parse().expect("numeric"))
+        .collect();
+    assert_eq!(
+        dqrrt_version(),
+        parts[0] * 1_000_000 + parts[1] * 1_000 + parts[2]
+    );
+    assert_eq!(name(dqrrt_version_string()), env!("CARGO_PKG_VERSION"));
+    // the C library's version is the planner's: the two manifests agree
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
+    let root = std::fs::read_to_string(root).expect("root manifest");
+    let planner_version = root
+        .lines()
+        .find_map(|l| l.strip_prefix("version = \""))
+        .and_then(|v| v.strip_suffix('"'))
+        .expect("a version line");
+    assert_eq!(
+        planner_version,
+        env!("CARGO_PKG_VERSION"),
+        "bump ffi/Cargo.toml with Cargo.toml"
+    );
+}
