@@ -117,7 +117,7 @@ cargo build -q -p dqrrt-ffi --release --features no-panic-proof
 build_c "$LIB" -Wl,--gc-sections
 "$OUT/every_export" > /dev/null
 echo "PROOF x86_64: release static library with an undefined panic handler links plan.c and every_export.c"
-HANDLER=$(nm "$LIB" 2>/dev/null | awk '/ T .*rust_begin_unwind$/ {print $3; exit}')
+HANDLER=$(nm "$LIB" 2>/dev/null | awk '/ T .*rust_begin_unwind$/ && !s {s = $3} END {print s}')
 [ -n "$HANDLER" ] || { echo "panic handler symbol not found"; exit 1; }
 if gcc -std=c99 -O2 -Iinclude examples/c/every_export.c "$LIB" -lm -Wl,--gc-sections \
         -Wl,--undefined="$HANDLER" -o "$OUT/negative" 2> "$OUT/negative.txt"; then

@@ -174,7 +174,8 @@ pub unsafe extern "C" fn dqrrt_config_check(
 /// written: a live planner already in `mem` stays usable.
 ///
 /// Work: O(`max_nodes`) (every node slot is initialised), plus a
-/// validation that builds a one-node planner on the stack (about 2 KB).
+/// validation on a one-node planner built on the stack (the call used
+/// 6.6 KB of stack on x86_64).
 ///
 /// Init may be called again on the same memory at any time to start over
 /// (no deinit needed: the planner owns no other resource).

@@ -24,11 +24,15 @@
 //! seed). Every failing call changes nothing but the last-error field.
 //!
 //! # Switching the nearest-neighbour index
-//! The index is the type alias [`Index`]; an index that needs storage
-//! implements [`FfiIndex`] (how many `u32` words for `max_nodes`, and how to
-//! make itself over them). The block reserves that storage and init zeroes
-//! it, so moving to the grid index is: `impl FfiIndex for Grid` plus a change
-//! of the alias.
+//! Each precision names its index as `Precision::Index` (in `precision.rs`,
+//! now [`Linear`]); an index implements [`FfiIndex`]: how many `u32` words it
+//! needs for `max_nodes` (reserved at the end of the block and zeroed by
+//! init), whether it can serve a configuration, and how to make itself over
+//! those words. Moving to the grid index is an `impl FfiIndex for Grid`
+//! (storage `max_nodes + max(1, max_nodes / 2)` words: one link per node and
+//! at most `max_nodes / 2` cell heads, which `Grid::from_block` splits) plus
+//! the two `type Index` lines; the C API and its layout functions do not
+//! change, and the paths stay the same (the indexes share one tie rule).
 
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use core::mem::{align_of, size_of};
@@ -38,30 +42,31 @@ use dqrrt::{
     Pose, Problem, Progress, Real, Rewire, Sphere, Steering,
 };
 
-/// The nearest-neighbour index the C API plans with.
-pub(crate) type Index = Linear;
-
 /// An index the C API can place in the caller's block.
-pub(crate) trait FfiIndex<R: Real>: NearestIndex<R> + Sized {
+pub(crate) trait FfiIndex<R: Real>: NearestIndex<R> + Sized + 'static {
     /// `u32` words of storage for a tree of `max_nodes` nodes; `None` on
     /// overflow.
     fn storage_words(max_nodes: u32) -> Option<usize>;
-    /// Whether the index can serve these bounds and capacity with that
-    /// storage; checked by init before it writes anything.
-    fn validate(bounds: &Bounds<R>, max_nodes: u32) -> Result<(), ConfigError>;
+    /// Whether the index can serve these settings with that storage;
+    /// checked by init before it writes anything.
+    fn validate(bounds: &Bounds<R>, config: &Config<R>, max_nodes: u32) -> Result<(), ConfigError>;
     /// The index over its storage (zeroed by init, then owned by the index).
-    fn over(storage: &'static mut [u32]) -> Self;
+    fn over(
+        storage: &'static mut [u32],
+        config: &Config<R>,
+        max_nodes: u32,
+    ) -> Result<Self, ConfigError>;
 }
 
 impl<R: Real> FfiIndex<R> for Linear {
     fn storage_words(_: u32) -> Option<usize> {
         Some(0)
     }
-    fn validate(_: &Bounds<R>, _: u32) -> Result<(), ConfigError> {
+    fn validate(_: &Bounds<R>, _: &Config<R>, _: u32) -> Result<(), ConfigError> {
         Ok(())
     }
-    fn over(_: &'static mut [u32]) -> Self {
-        Linear
+    fn over(_: &'static mut [u32], _: &Config<R>, _: u32) -> Result<Self, ConfigError> {
+        Ok(Linear)
     }
 }
 
@@ -79,6 +84,8 @@ pub(crate) trait Precision: 'static {
     type Config: Copy;
     /// `dqrrt_progress[_f32]`.
     type Progress: Copy;
+    /// The nearest-neighbour index (see the module docs).
+    type Index: FfiIndex<Self::R>;
     /// The magic word at offset 0 of a live block of this precision.
     const MAGIC: u64;
     /// C pose to Rust pose.
@@ -187,7 +194,8 @@ pub(crate) fn layout<P: Precision>(max_nodes: u32, max_keep_out: u32) -> Result<
         .and_then(|b| b.checked_add(zones))
         .ok_or(Field::MaxKeepOut)?;
     let index = align_up(zones_end, align_of::<u32>()).ok_or(Field::MaxKeepOut)?;
-    let index_words = <Index as FfiIndex<P::R>>::storage_words(max_nodes).ok_or(Field::MaxNodes)?;
+    let index_words =
+        <P::Index as FfiIndex<P::R>>::storage_words(max_nodes).ok_or(Field::MaxNodes)?;
     let total = index_words
         .checked_mul(size_of::<u32>())
         .and_then(|b| b.checked_add(index))
@@ -251,7 +259,7 @@ pub(crate) struct Inner<P: Precision> {
     layout: Layout,
     settings: Settings<P::R>,
     ends: Option<Ends<P::R>>,
-    planner: Option<Planner<'static, P::R, Index, K>>,
+    planner: Option<Planner<'static, P::R, P::Index, K>>,
 }
 
 /// Classifies a planner error as a status and a field.
@@ -474,10 +482,12 @@ pub(crate) unsafe fn config_check<P: Precision>(
     let raw = P::config_in(&c);
     let (st, f) = match settings(&raw) {
         Ok(s) => match layout::<P>(s.max_nodes, s.max_keep_out) {
-            Ok(_) => match <Index as FfiIndex<P::R>>::validate(&s.bounds, s.max_nodes) {
-                Ok(()) => (Status::Ok, Field::None),
-                Err(_) => (Status::InvalidConfig, Field::Index),
-            },
+            Ok(_) => {
+                match <P::Index as FfiIndex<P::R>>::validate(&s.bounds, &s.config, s.max_nodes) {
+                    Ok(()) => (Status::Ok, Field::None),
+                    Err(_) => (Status::InvalidConfig, Field::Index),
+                }
+            }
             Err(f) => (Status::InvalidConfig, f),
         },
         Err(f) => (Status::InvalidConfig, f),
@@ -532,7 +542,7 @@ pub(crate) unsafe fn init<P: Precision>(
     if len < lay.total {
         return Status::BufferTooSmall;
     }
-    if <Index as FfiIndex<P::R>>::validate(&s.bounds, s.max_nodes).is_err() {
+    if <P::Index as FfiIndex<P::R>>::validate(&s.bounds, &s.config, s.max_nodes).is_err() {
         return Status::InvalidConfig;
     }
     // From here on the call succeeds; nothing above wrote to the block (a
@@ -623,8 +633,13 @@ impl<P: Precision> Inner<P> {
             goal_tolerance: ends.tol,
             keep_out: zones,
         };
-        let index = <Index as FfiIndex<P::R>>::over(storage);
-        match Planner::new(problem, self.settings.config, nodes, index) {
+        let built = <P::Index as FfiIndex<P::R>>::over(
+            storage,
+            &self.settings.config,
+            self.settings.max_nodes,
+        )
+        .and_then(|index| Planner::new(problem, self.settings.config, nodes, index));
+        match built {
             Ok(p) => {
                 self.planner = Some(p);
                 self.ends = Some(ends);
@@ -635,8 +650,9 @@ impl<P: Precision> Inner<P> {
             }
             Err(e) => {
                 // Unreachable: the dry run made the same checks; only the
-                // capacity (checked by init) and the index setup (done by
-                // init) differ. Report it, and fall back to CONFIGURED.
+                // capacity (checked by init) and the index setup (checked
+                // by init through `FfiIndex::validate`) differ. Report it
+                // and fall back to CONFIGURED (the old tree is gone).
                 let (st, f) = classify(e, &self.settings.config.rewire);
                 self.state = CONFIGURED;
                 self.ends = None;
@@ -736,14 +752,14 @@ pub(crate) unsafe fn set_start_goal<P: Precision>(
 }
 
 /// The planner, or `WrongState` before start/goal.
-fn ready<P: Precision>(inner: &Inner<P>) -> Result<&Planner<'static, P::R, Index, K>, Status> {
+fn ready<P: Precision>(inner: &Inner<P>) -> Result<&Planner<'static, P::R, P::Index, K>, Status> {
     match (&inner.planner, inner.state) {
         (Some(p), READY) => Ok(p),
         _ => Err(Status::WrongState),
     }
 }
 
-fn progress_of<P: Precision>(p: &Planner<'static, P::R, Index, K>) -> P::Progress {
+fn progress_of<P: Precision>(p: &Planner<'static, P::R, P::Index, K>) -> P::Progress {
     P::progress_out(&p.progress(), p.first_solution_iteration())
 }
 

@@ -6,7 +6,7 @@
 //! # Guarantees
 //! - **No allocation**: the caller gives one memory block per planner
 //!   (`dqrrt_planner_size` / `dqrrt_planner_align`); nothing else is used
-//!   but the stack (a few KB).
+//!   but the stack (under 8 KB per call, measured on x86_64).
 //! - **No panics, no unwinding** across the boundary: this crate is free of
 //!   `unwrap`, `expect`, `panic!` and indexing (denied below), the profiles
 //!   use `panic = "abort"`, and the `no-panic-proof` feature turns the

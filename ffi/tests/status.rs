@@ -636,8 +636,10 @@ fn deinit_and_moved_memory_are_detected<A: Api>() {
         assert_eq!(A::reset(moved), S::MemoryMoved);
         assert_eq!(A::deinit(moved), S::MemoryMoved);
     }
-    // the original still works; after deinit nothing does
-    assert_eq!(A::parts(&progress::<A>(p)).0, 10);
+    // (The copy read the block, which the contract forbids: under Rust's
+    // aliasing rules the planner's own view of its nodes is then stale, so
+    // the original is only deinitialised from here on, never run again.)
+    // After deinit nothing works:
     unsafe {
         assert_eq!(A::deinit(p), S::Ok);
         assert_eq!(A::run(p, 1, &mut pr), S::NotInitialized);
