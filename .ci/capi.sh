@@ -13,7 +13,10 @@
 #     every export) still link; a negative control forces the handler in and
 #     must fail to link; the same proof on thumbv7em-none-eabihf with
 #     arm-none-eabi-ld when available;
-#  7. a debug static library links without --gc-sections.
+#  7. a debug static library links without --gc-sections;
+#  8. opt-in (DQRRT_CI_MIRI=1): the status tests that run few iterations
+#     under Miri (Stacked Borrows) on s390x, a big-endian target where libm
+#     needs no inline assembly; about 10 min, so off by default.
 # Run time on this 2-core machine: about 1.5 min with the tools present
 # (plus about 2 min once to install cbindgen).
 set -euo pipefail
@@ -142,5 +145,19 @@ cargo build -q -p dqrrt-ffi --features panic-handler
 gcc -std=c99 "${STRICT[@]}" -Iinclude examples/c/every_export.c target/debug/libdqrrt_ffi.a -lm -o "$OUT/every_export_debug"
 "$OUT/every_export_debug" > /dev/null
 echo "debug build: linked and ran"
+
+part "8. Miri over the FFI's unsafe code (opt-in)"
+if [ "${DQRRT_CI_MIRI:-0}" = 1 ]; then
+    rustup component add --toolchain nightly miri rust-src >/dev/null 2>&1 || true
+    if cargo +nightly miri --version >/dev/null 2>&1; then
+        cargo +nightly miri test -p dqrrt-ffi --target s390x-unknown-linux-gnu --test status -- \
+            init_checks calls_before_init calls_before_start deinit_and_moved handles_of \
+            run_with_misaligned every_bad_config failed_init keep_out_errors size_grows default_config
+    else
+        skip "miri cannot be installed: the FFI's unsafe code did not run under Miri"
+    fi
+else
+    skip "Miri run of the FFI tests is opt-in (DQRRT_CI_MIRI=1, about 10 min)"
+fi
 
 part "done"
