@@ -16,7 +16,7 @@
 #  7. a debug static library links without --gc-sections;
 #  8. opt-in (DQRRT_CI_MIRI=1): the status tests that run few iterations
 #     under Miri (Stacked Borrows) on s390x, a big-endian target where libm
-#     needs no inline assembly; about 10 min, so off by default.
+#     needs no inline assembly; about 25 min, so off by default.
 # Run time on this 2-core machine: about 1.5 min with the tools present
 # (plus about 2 min once to install cbindgen).
 set -euo pipefail
@@ -157,7 +157,7 @@ if [ "${DQRRT_CI_MIRI:-0}" = 1 ]; then
         skip "miri cannot be installed: the FFI's unsafe code did not run under Miri"
     fi
 else
-    skip "Miri run of the FFI tests is opt-in (DQRRT_CI_MIRI=1, about 10 min)"
+    skip "Miri run of the FFI tests is opt-in (DQRRT_CI_MIRI=1, about 25 min)"
 fi
 
 part "done"
