@@ -13,6 +13,17 @@ use dqrrt_fuzz::problem::{FuzzProblem, K, MAX_CAPACITY};
 use std::fs;
 use std::path::{Path, PathBuf};
 
+/// A problem the C API seed solves within its few iterations, so that the
+/// path calls succeed from the start.
+const EASY: &str = r#"{"name": "easy",
+  "bounds": {"min": [0, 0, 0], "max": [20, 20, 20]},
+  "start": {"position": [5, 10, 10], "orientation": [1, 0, 0, 0]},
+  "goal": {"position": [15, 10, 10], "orientation": [0.9238795, 0, 0, 0.3826834]},
+  "goal_tolerance": {"translation": 1.0, "rotation": 0.2},
+  "keep_out": [{"center": [10, 10, 10], "radius": 2}],
+  "planner": {"max_nodes": 48, "max_iterations": 200, "seed": 3, "max_step": 4,
+    "goal_bias": 0.2, "w_t": 1, "w_r": 1, "edge_resolution": 0.25, "rewire_radius": 6}}"#;
+
 fn write(dir: &Path, name: &str, bytes: &[u8]) -> std::io::Result<()> {
     fs::create_dir_all(dir)?;
     fs::write(dir.join(name), bytes)
@@ -95,6 +106,72 @@ fn main() -> std::io::Result<()> {
                 .concat(),
             );
             write(&out.join("pose_math"), &format!("{name}-{k}"), &w.out)?;
+            count += 1;
+        }
+    }
+    // C API: the whole lifecycle per scenario and precision (config from the
+    // file, init, zones, start/goal, runs, paths, reset, deinit, a call after)
+    for (name, text) in scenario::ALL.into_iter().chain([("easy", EASY)]) {
+        let s = scenario::Scenario::parse(text).map_err(std::io::Error::other)?;
+        for f32 in [false, true] {
+            let mut w = Writer::default();
+            w.u8(u8::from(f32));
+            w.u8(0); // never-initialised block: zeroed
+            let call = |w: &mut Writer, op: u8| {
+                w.u8(op);
+                w.u8(2); // the live handle, no NULL arguments
+            };
+            let p = &s.planner;
+            let fields: [(u8, &[f64]); 9] = [
+                (0, &s.bounds_min),
+                (1, &s.bounds_max),
+                (2, &[p.max_step]),
+                (3, &[p.goal_bias]),
+                (4, &[p.w_t]),
+                (5, &[p.w_r]),
+                (6, &[p.edge_resolution]),
+                (7, &[p.rewire_radius]),
+                (8, &[p.rewire_radius]),
+            ];
+            for (field, values) in fields {
+                call(&mut w, 0);
+                w.u8(field);
+                w.floats(values);
+            }
+            call(&mut w, 2);
+            w.u8(3); // the full block
+            for z in s.keep_out.iter().take(4) {
+                call(&mut w, 3);
+                w.u8(1);
+                w.floats(&[z.0[0], z.0[1], z.0[2], z.1]);
+            }
+            call(&mut w, 4);
+            w.floats(&s.start.0);
+            w.floats(&s.start.1);
+            w.floats(&s.goal.0);
+            w.floats(&s.goal.1);
+            w.floats(&[s.tol_translation, s.tol_rotation]);
+            for _ in 0..3 {
+                call(&mut w, 5);
+                w.u8(63);
+            }
+            call(&mut w, 7);
+            w.u8(79);
+            call(&mut w, 8);
+            w.u8(79);
+            w.f64(p.edge_resolution);
+            call(&mut w, 9);
+            call(&mut w, 5);
+            w.u8(10);
+            call(&mut w, 6);
+            call(&mut w, 10);
+            call(&mut w, 15);
+            call(&mut w, 14);
+            call(&mut w, 11);
+            call(&mut w, 5);
+            w.u8(1);
+            let tag = format!("{name}-{}", if f32 { "f32" } else { "f64" });
+            write(&out.join("capi"), &tag, &w.out)?;
             count += 1;
         }
     }
