@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Call-graph check of an x86_64 binary's disassembly (objdump -d -C).
 
-Usage: callgraph.py DISASSEMBLY [--stack ROOT...] [--stack-sizes FILE]
+Usage: callgraph.py DISASSEMBLY [--roots REGEX] [--stack ROOT...] [--stack-sizes FILE]
 
-Roots are the `recursion::<entry>_<f32|f64>` wrappers of tests/recursion.rs.
+Roots are the `recursion::<entry>_<f32|f64>` wrappers of tests/recursion.rs,
+or the functions whose names match REGEX (e.g. `^dqrrt_` for the C API's
+exports in a C program that calls them all).
 From them it follows every direct call and every jump into another function
 (tail calls), and
   1. fails (exit 1) on any cycle in the reachable call graph (recursion,
@@ -220,7 +222,7 @@ def main(argv):
         print(__doc__)
         return 2
     funcs = parse(argv[1])
-    stack_roots, sizes_file = [], None
+    stack_roots, sizes_file, root_re = [], None, None
     i = 2
     while i < len(argv):
         if argv[i] == "--stack":
@@ -228,6 +230,9 @@ def main(argv):
             while i < len(argv) and not argv[i].startswith("--"):
                 stack_roots.append(argv[i])
                 i += 1
+        elif argv[i] == "--roots":
+            root_re = re.compile(argv[i + 1])
+            i += 2
         elif argv[i] == "--stack-sizes":
             sizes_file = argv[i + 1]
             i += 2
@@ -245,8 +250,12 @@ def main(argv):
             for name in m.group(1).split(","):
                 for a in by_name.get(name.strip(), []):
                     frame[a] = max(size + 8, 8)  # + return address
-    roots = [a for a, fn in funcs.items() if ROOT.match(fn["name"])]
-    if len(roots) < 14:
+    pattern = root_re or ROOT
+    roots = [a for a, fn in funcs.items() if pattern.search(fn["name"])]
+    if root_re is not None and not roots:
+        print(f"callgraph: no function matches {root_re.pattern}")
+        return 1
+    if root_re is None and len(roots) < 14:
         print(f"callgraph: expected 14 wrapper roots, found {len(roots)}: is this the recursion test binary?")
         return 1
     sinks = {a for a, fn in funcs.items() if PANIC.match(fn["name"])}

@@ -6,7 +6,9 @@
 # graph is the source's) and in release (what ships). On both it disassembles
 # the binary and .ci/callgraph.py fails on any cycle or indirect call reachable
 # from the wrappers; on the release binary it prints the worst stack use of
-# `step`. Needs stable Rust, binutils (objdump) and python3. About 3-5 min on
+# `step`; then the same for the C API's exports (every_export.c linked with
+# the release static library, when gcc is there). Needs stable Rust, binutils
+# (objdump) and python3. About 3-5 min on
 # 2 cores (two builds of the test with its dev-dependencies).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,6 +39,9 @@ for l in sys.stdin:
         print(m["executable"])'
 }
 
+# opt-level 0 for the debug pass whatever [profile.test] says (the crate
+# optimises its tests): no inlining, no tail calls turned into loops
+export CARGO_PROFILE_TEST_OPT_LEVEL=0 CARGO_PROFILE_DEV_OPT_LEVEL=0
 for mode in debug release; do
     flag=(); [ "$mode" = release ] && flag=(--release)
     cargo test "${flag[@]}" --test recursion --no-run -q
@@ -52,4 +57,21 @@ for mode in debug release; do
         python3 .ci/callgraph.py "$out/$mode.dis" | grep -v '^panic path'
     fi
 done
+# the C API: every export, as linked into the C program that calls them all
+if [ -f ffi/Cargo.toml ] && [ -f examples/c/every_export.c ]; then
+    if command -v gcc >/dev/null 2>&1; then
+        cargo build -q -p dqrrt-ffi --release
+        gcc -std=c99 -O2 -no-pie -Iinclude examples/c/every_export.c "$out/release/libdqrrt_ffi.a" -lm -o "$out/every_export"
+        "$out/every_export" >/dev/null
+        objdump -d -C --no-show-raw-insn "$out/every_export" > "$out/ffi.dis"
+        echo "--- call graph, C API exports (examples/c/every_export.c, release static library)"
+        python3 .ci/callgraph.py "$out/ffi.dis" --roots '^dqrrt_[a-z0-9_]+$' --stack \
+            dqrrt_planner_init dqrrt_planner_init_f32 dqrrt_planner_set_start_goal dqrrt_planner_set_start_goal_f32 \
+            dqrrt_planner_run dqrrt_planner_run_f32 dqrrt_planner_path dqrrt_planner_dense_path | tee "$out/ffi-stack.txt" |
+            grep -E '^(callgraph|stack|RECURSION|INDIRECT)'
+        echo "($(grep -c '^panic path' "$out/ffi-stack.txt" || true) panic-path call sites)"
+    else
+        echo "SKIP: no gcc: the C API's call graph NOT checked"
+    fi
+fi
 echo "no-recursion: OK"
