@@ -26,7 +26,13 @@ struct Args {
 }
 
 fn parse_args() -> Result<Args, String> {
-    let mut a = Args { scenario: None, steering: dqrrt::Steering::Screw, seed: None, iterations: None, out: None };
+    let mut a = Args {
+        scenario: None,
+        steering: dqrrt::Steering::Screw,
+        seed: None,
+        iterations: None,
+        out: None,
+    };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
@@ -34,7 +40,9 @@ fn parse_args() -> Result<Args, String> {
             "--scenario" => a.scenario = Some(value()?),
             "--steering" => a.steering = parse_steering(&value()?)?,
             "--seed" => a.seed = Some(value()?.parse().map_err(|e| format!("--seed: {e}"))?),
-            "--iterations" => a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?),
+            "--iterations" => {
+                a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
+            }
             "--out" => a.out = Some(value()?),
             "-h" | "--help" => {
                 println!(
@@ -66,7 +74,13 @@ fn real_main() -> Result<ExitCode, String> {
     };
     let seed = args.seed.unwrap_or(sc.planner.seed);
     let iterations = args.iterations.unwrap_or(sc.planner.max_iterations);
-    let opts = RunOptions { steering: args.steering, seed, iterations, trace: false, keep_tree: false };
+    let opts = RunOptions {
+        steering: args.steering,
+        seed,
+        iterations,
+        trace: false,
+        keep_tree: false,
+    };
     let r = run_linear::<f64>(&sc, opts)?;
     println!("scenario   {}", sc.name);
     println!("steering   {}", steering_name(args.steering));
@@ -83,7 +97,11 @@ fn real_main() -> Result<ExitCode, String> {
         Some(i) => println!("first sol. iteration {i}"),
         None => println!("first sol. -"),
     }
-    println!("time       {:.1} ms ({:.2} us/iteration)", r.wall_ms, 1e3 * r.wall_ms / f64::from(r.iterations.max(1)));
+    println!(
+        "time       {:.1} ms ({:.2} us/iteration)",
+        r.wall_ms,
+        1e3 * r.wall_ms / f64::from(r.iterations.max(1))
+    );
     println!("bytes used {}", r.bytes);
     if let Some(out) = &args.out {
         let path: Vec<_> = r
@@ -111,5 +129,9 @@ fn real_main() -> Result<ExitCode, String> {
         let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
         std::fs::write(out, text + "\n").map_err(|e| format!("{out}: {e}"))?;
     }
-    Ok(if r.solved { ExitCode::SUCCESS } else { ExitCode::from(1) })
+    Ok(if r.solved {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

@@ -114,21 +114,32 @@ impl<R: Real> MotionCheck<R> {
     #[inline]
     pub fn samples(&self, length: R) -> u32 {
         let n = (length / self.resolution).ceil();
-        if n >= R::ONE { n.to_u32_saturating() } else { 1 }
+        if n >= R::ONE {
+            n.to_u32_saturating()
+        } else {
+            1
+        }
     }
 
     /// `true` when the pose is in the bounds and clears the zones by the
     /// margin `resolution / 2`.
     #[inline]
     pub fn pose_ok<V: Validity<R>>(&self, v: &V, p: &Pose<R>) -> bool {
-        self.bounds.contains(p.translation, self.planar_tol) && v.is_clear(p, self.resolution * R::HALF)
+        self.bounds.contains(p.translation, self.planar_tol)
+            && v.is_clear(p, self.resolution * R::HALF)
     }
 
     /// Checks the edge (see the module docs). `tight_start` says that the
     /// start pose was not checked with the margin (the root); then the first
     /// piece gets the clearance-sum test. The end pose is checked even when
     /// it is already known to be valid, so the answer is self-contained.
-    pub fn check<V: Validity<R>>(&self, v: &V, edge: &Edge<R>, start: &Pose<R>, tight_start: bool) -> bool {
+    pub fn check<V: Validity<R>>(
+        &self,
+        v: &V,
+        edge: &Edge<R>,
+        start: &Pose<R>,
+        tight_start: bool,
+    ) -> bool {
         let n = self.samples(edge.translation_length());
         let nf = R::from_u32(n);
         if !self.pose_ok(v, &edge.at(R::ONE)) {
@@ -136,7 +147,11 @@ impl<R: Real> MotionCheck<R> {
         }
         if tight_start {
             let delta = edge.translation_length() / nf;
-            let p1 = if n == 1 { edge.at(R::ONE) } else { edge.at(R::ONE / nf) };
+            let p1 = if n == 1 {
+                edge.at(R::ONE)
+            } else {
+                edge.at(R::ONE / nf)
+            };
             if !(v.clearance(start) + v.clearance(&p1) > delta) {
                 return false;
             }
@@ -167,20 +182,29 @@ mod tests {
     use crate::space::Steering;
 
     fn pose(x: f64, y: f64, z: f64) -> Pose<f64> {
-        Pose { translation: Vec3::new(x, y, z), rotation: Quat::IDENTITY }
+        Pose {
+            translation: Vec3::new(x, y, z),
+            rotation: Quat::IDENTITY,
+        }
     }
 
     fn checker() -> MotionCheck<f64> {
         MotionCheck {
             resolution: 0.5,
-            bounds: Bounds::new(Vec3::new(-100.0, -100.0, -100.0), Vec3::new(100.0, 100.0, 100.0)),
+            bounds: Bounds::new(
+                Vec3::new(-100.0, -100.0, -100.0),
+                Vec3::new(100.0, 100.0, 100.0),
+            ),
             planar_tol: 1e-9,
         }
     }
 
     #[test]
     fn straight_edge_through_sphere_is_rejected() {
-        let zones = [Sphere { center: Vec3::new(5.0, 0.0, 0.0), radius: 1.0 }];
+        let zones = [Sphere {
+            center: Vec3::new(5.0, 0.0, 0.0),
+            radius: 1.0,
+        }];
         let v = KeepOut::new(&zones);
         let (a, b) = (pose(0.0, 0.0, 0.0), pose(10.0, 0.0, 0.0));
         let e = Edge::new(Steering::Decoupled, &a, &b);
@@ -212,7 +236,10 @@ mod tests {
     #[test]
     fn grazing_edge_is_rejected_by_the_margin() {
         // passes 0.2 m from the surface between samples: outside, but within margin 0.25
-        let zones = [Sphere { center: Vec3::new(5.0, 0.0, 0.0), radius: 1.0 }];
+        let zones = [Sphere {
+            center: Vec3::new(5.0, 0.0, 0.0),
+            radius: 1.0,
+        }];
         let v = KeepOut::new(&zones);
         let (a, b) = (pose(0.0, 1.2, 0.0), pose(10.0, 1.2, 0.0));
         let e = Edge::new(Steering::Decoupled, &a, &b);

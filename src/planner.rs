@@ -216,7 +216,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     pub fn reset(&mut self) {
         self.tree.truncate_to_root();
         // cannot fail: the same bounds and capacity were accepted by `new`
-        let _ = self.index.reset(&self.problem.bounds, &self.metric, self.tree.capacity());
+        let _ = self
+            .index
+            .reset(&self.problem.bounds, &self.metric, self.tree.capacity());
         self.index.insert(0, &self.problem.start);
         self.rng = Rng::new(self.config.seed);
         self.iterations = 0;
@@ -313,9 +315,17 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     }
 
     fn edge_pieces(&self, from: NodeId, to: NodeId, spacing: R) -> u32 {
-        let e = Edge::new(self.config.steering, self.tree.get(from).pose(), self.tree.get(to).pose());
+        let e = Edge::new(
+            self.config.steering,
+            self.tree.get(from).pose(),
+            self.tree.get(to).pose(),
+        );
         let n = (e.translation_length() / spacing).ceil();
-        if n >= R::ONE { n.to_u32_saturating() } else { 1 }
+        if n >= R::ONE {
+            n.to_u32_saturating()
+        } else {
+            1
+        }
     }
 
     /// Writes the best path sampled along its edges (the actual screw or
@@ -331,14 +341,22 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         let mut i = needed;
         let mut c = b;
         while let Some(p) = self.tree.get(c).parent() {
-            let e = Edge::new(self.config.steering, self.tree.get(p).pose(), self.tree.get(c).pose());
+            let e = Edge::new(
+                self.config.steering,
+                self.tree.get(p).pose(),
+                self.tree.get(c).pose(),
+            );
             let n = self.edge_pieces(p, c, spacing);
             let nf = R::from_u32(n);
             let mut k = n;
             while k >= 1 && i > 0 {
                 i -= 1;
                 if let Some(slot) = out.get_mut(i) {
-                    *slot = if k == n { *self.tree.get(c).pose() } else { e.at(R::from_u32(k) / nf) };
+                    *slot = if k == n {
+                        *self.tree.get(c).pose()
+                    } else {
+                        e.at(R::from_u32(k) / nf)
+                    };
                 }
                 k -= 1;
             }
@@ -368,12 +386,17 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// Is the edge `from -> to` free (the motion check of the module docs)?
     fn edge_free(&self, from: NodeId, from_pose: &Pose<R>, to: &Pose<R>) -> bool {
         let e = Edge::new(self.config.steering, from_pose, to);
-        self.check.check(&self.world(), &e, from_pose, from == 0 && self.root_tight)
+        self.check
+            .check(&self.world(), &e, from_pose, from == 0 && self.root_tight)
     }
 
     fn consider_goal(&mut self, id: NodeId) {
         let n = self.tree.get(id);
-        if !self.problem.goal_tolerance.contains(&self.problem.goal, n.pose()) {
+        if !self
+            .problem
+            .goal_tolerance
+            .contains(&self.problem.goal, n.pose())
+        {
             return;
         }
         let better = match self.best {
@@ -406,7 +429,13 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             return;
         }
         let near_pose = *self.tree.get(near.id).pose();
-        let new = space::steer(self.config.steering, self.config.max_step, &near_pose, &target, near.distance);
+        let new = space::steer(
+            self.config.steering,
+            self.config.max_step,
+            &near_pose,
+            &target,
+            near.distance,
+        );
         let Some(new) = Pose::try_new(new.translation, new.rotation) else {
             return;
         };
@@ -415,7 +444,13 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         let radius = self.radius();
         self.nbrs.reset(self.config.max_neighbours as usize);
-        self.index.within(self.tree.nodes(), &self.metric, &new, radius, &mut self.nbrs);
+        self.index.within(
+            self.tree.nodes(),
+            &self.metric,
+            &new,
+            radius,
+            &mut self.nbrs,
+        );
         let Some((parent, cost)) = self.choose_parent(&new, Some(near)) else {
             return;
         };
@@ -448,7 +483,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         insertion_sort(self.nbrs.as_mut_slice());
         for i in 0..self.nbrs.len() {
-            let Some(&c) = self.nbrs.as_slice().get(i) else { break };
+            let Some(&c) = self.nbrs.as_slice().get(i) else {
+                break;
+            };
             let from = *self.tree.get(c.id).pose();
             if self.edge_free(c.id, &from, pose) {
                 return Some((c.id, c.distance));
@@ -464,13 +501,17 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         let pose = *self.tree.get(id).pose();
         let base = self.tree.get(id).cost();
         for i in 0..self.nbrs.len() {
-            let Some(&c) = self.nbrs.as_slice().get(i) else { break };
+            let Some(&c) = self.nbrs.as_slice().get(i) else {
+                break;
+            };
             if c.id == id {
                 continue;
             }
             let old = self.tree.get(c.id).cost();
             // lower bound first: cost(id) + translation term
-            let tt = self.metric.translation_term(&pose, self.tree.get(c.id).pose());
+            let tt = self
+                .metric
+                .translation_term(&pose, self.tree.get(c.id).pose());
             if !(base + tt < old) {
                 continue;
             }
@@ -523,7 +564,13 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         let pose = *self.tree.get(x).pose();
         let radius = self.radius();
         self.nbrs.reset(self.config.max_neighbours as usize);
-        self.index.within(self.tree.nodes(), &self.metric, &pose, radius, &mut self.nbrs);
+        self.index.within(
+            self.tree.nodes(),
+            &self.metric,
+            &pose,
+            radius,
+            &mut self.nbrs,
+        );
         // drop x itself from the candidates
         let mut keep: Neighbours<R, K> = Neighbours::new(self.config.max_neighbours as usize);
         for c in self.nbrs.as_slice() {
@@ -568,7 +615,12 @@ fn positive<R: Real>(x: R) -> bool {
     x > R::ZERO && x.is_finite()
 }
 
-fn validate<R: Real>(p: &Problem<'_, R>, c: &Config<R>, capacity: usize, k: usize) -> Result<(), ConfigError> {
+fn validate<R: Real>(
+    p: &Problem<'_, R>,
+    c: &Config<R>,
+    capacity: usize,
+    k: usize,
+) -> Result<(), ConfigError> {
     use ConfigError as E;
     if capacity == 0 {
         return Err(E::ZeroCapacity);
@@ -615,7 +667,11 @@ fn validate<R: Real>(p: &Problem<'_, R>, c: &Config<R>, capacity: usize, k: usiz
         return Err(E::ResolutionTooFine);
     }
     let t = &p.goal_tolerance;
-    if !(t.translation >= R::ZERO && t.translation.is_finite() && t.rotation >= R::ZERO && t.rotation.is_finite()) {
+    if !(t.translation >= R::ZERO
+        && t.translation.is_finite()
+        && t.rotation >= R::ZERO
+        && t.rotation.is_finite())
+    {
         return Err(E::GoalToleranceInvalid);
     }
     if !p.keep_out.iter().all(Sphere::is_valid) {

@@ -21,7 +21,9 @@ pub struct Rng {
 impl Rng {
     /// A generator seeded from `seed` (rand_core's `seed_from_u64`).
     pub fn new(seed: u64) -> Self {
-        Self { inner: XorShiftRng::seed_from_u64(seed) }
+        Self {
+            inner: XorShiftRng::seed_from_u64(seed),
+        }
     }
 
     /// A uniform number in `[0, 1)`.

@@ -31,7 +31,11 @@ impl<R: Real> Bounds<R> {
 
     /// The normal of the plane when exactly one axis has zero extent.
     pub fn planar_normal(&self) -> Option<Vec3<R>> {
-        let fixed = [self.min.x == self.max.x, self.min.y == self.max.y, self.min.z == self.max.z];
+        let fixed = [
+            self.min.x == self.max.x,
+            self.min.y == self.max.y,
+            self.min.z == self.max.z,
+        ];
         match fixed {
             [true, false, false] => Some(Vec3::new(R::ONE, R::ZERO, R::ZERO)),
             [false, true, false] => Some(Vec3::new(R::ZERO, R::ONE, R::ZERO)),
@@ -46,9 +50,15 @@ impl<R: Real> Bounds<R> {
     #[inline]
     pub fn contains(&self, p: Vec3<R>, tol: R) -> bool {
         let ok = |v: R, lo: R, hi: R| {
-            if lo == hi { (v - lo).abs() <= tol } else { v >= lo && v <= hi }
+            if lo == hi {
+                (v - lo).abs() <= tol
+            } else {
+                v >= lo && v <= hi
+            }
         };
-        ok(p.x, self.min.x, self.max.x) && ok(p.y, self.min.y, self.max.y) && ok(p.z, self.min.z, self.max.z)
+        ok(p.x, self.min.x, self.max.x)
+            && ok(p.y, self.min.y, self.max.y)
+            && ok(p.z, self.min.z, self.max.z)
     }
 
     /// The length of the box's diagonal.
@@ -140,7 +150,13 @@ impl<R: Real> Edge<R> {
 /// along the edge, where `d` is their metric distance. Returns the target
 /// itself when it is within one step.
 #[inline]
-pub fn steer<R: Real>(steering: Steering, max_step: R, near: &Pose<R>, target: &Pose<R>, d: R) -> Pose<R> {
+pub fn steer<R: Real>(
+    steering: Steering,
+    max_step: R,
+    near: &Pose<R>,
+    target: &Pose<R>,
+    d: R,
+) -> Pose<R> {
     if d <= max_step {
         return *target;
     }
@@ -170,5 +186,8 @@ pub fn sample<R: Real>(
         Some(n) => rng.rotation_about(n),
         None => rng.rotation(),
     };
-    Pose { translation, rotation }
+    Pose {
+        translation,
+        rotation,
+    }
 }

@@ -60,7 +60,11 @@ impl<R: Real> Node<R> {
     /// The parent's id, `None` for the root.
     #[inline]
     pub fn parent(&self) -> Option<NodeId> {
-        if self.parent == NONE { None } else { Some(self.parent) }
+        if self.parent == NONE {
+            None
+        } else {
+            Some(self.parent)
+        }
     }
 }
 
@@ -80,8 +84,15 @@ pub struct Arena<R, const N: usize> {
 impl<R: Real, const N: usize> Arena<R, N> {
     /// Empty storage for `N` nodes (`N = 0` is refused at compile time).
     pub const fn new() -> Self {
-        const { assert!(N > 0 && N < u32::MAX as usize, "capacity must be in 1..u32::MAX") };
-        Self { nodes: [Node::EMPTY; N] }
+        const {
+            assert!(
+                N > 0 && N < u32::MAX as usize,
+                "capacity must be in 1..u32::MAX"
+            )
+        };
+        Self {
+            nodes: [Node::EMPTY; N],
+        }
     }
 
     /// The slots, to hand to [`Planner::new`](crate::Planner::new).
@@ -113,7 +124,11 @@ impl<'a, R: Real> Tree<'a, R> {
     /// `u32::MAX - 1` slots (checked by the planner).
     pub(crate) fn with_root(nodes: &'a mut [Node<R>], root: Pose<R>) -> Option<Self> {
         let slot = nodes.first_mut()?;
-        *slot = Node { pose: root, cost: R::ZERO, ..Node::EMPTY };
+        *slot = Node {
+            pose: root,
+            cost: R::ZERO,
+            ..Node::EMPTY
+        };
         Some(Self { nodes, len: 1 })
     }
 
@@ -171,9 +186,18 @@ impl<'a, R: Real> Tree<'a, R> {
         if id as usize >= self.nodes.len() || parent >= id {
             return Err(Full);
         }
-        let sibling = self.nodes.get(parent as usize).map_or(NONE, |p| p.first_child);
+        let sibling = self
+            .nodes
+            .get(parent as usize)
+            .map_or(NONE, |p| p.first_child);
         let slot = self.nodes.get_mut(id as usize).ok_or(Full)?;
-        *slot = Node { pose, cost, parent, first_child: NONE, next_sibling: sibling };
+        *slot = Node {
+            pose,
+            cost,
+            parent,
+            first_child: NONE,
+            next_sibling: sibling,
+        };
         if let Some(p) = self.nodes.get_mut(parent as usize) {
             p.first_child = id;
         }

@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 use super::scenario::Scenario;
+use dqrrt::nn::Grid;
 use dqrrt::{Arena, Linear, NearestIndex, Node, Planner, Pose, Problem, Real, Steering};
 use std::time::Instant;
 
@@ -25,6 +26,42 @@ pub struct RunResult<R> {
     pub cost_trace: Vec<R>,
     /// A copy of the final tree (only when asked for).
     pub tree: Vec<Node<R>>,
+    /// `(iterations, nodes, ms since the start)` every `checkpoint_every`
+    /// iterations (only with [`run_with`] and a non-zero period).
+    pub checkpoints: Vec<(u32, u32, f64)>,
+}
+
+/// The nearest-neighbour index of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IndexKind {
+    Linear,
+    Grid,
+}
+
+impl IndexKind {
+    /// Parses `linear` or `grid`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s {
+            "linear" => Ok(Self::Linear),
+            "grid" => Ok(Self::Grid),
+            _ => Err(format!("unknown index `{s}` (linear|grid)")),
+        }
+    }
+
+    /// The name used in flags and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Linear => "linear",
+            Self::Grid => "grid",
+        }
+    }
+}
+
+/// Extra measurements of [`run_with`].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Extras {
+    /// Record a checkpoint every this many iterations (0: never).
+    pub checkpoint_every: u32,
 }
 
 /// Options of a run.
@@ -38,27 +75,73 @@ pub struct RunOptions {
 }
 
 /// Runs the scenario with index `I` (made by `make_index`).
-pub fn run<R: Real, I: NearestIndex<R>>(s: &Scenario, o: RunOptions, index: I) -> Result<RunResult<R>, String> {
+pub fn run<R: Real, I: NearestIndex<R>>(
+    s: &Scenario,
+    o: RunOptions,
+    index: I,
+) -> Result<RunResult<R>, String> {
+    run_impl(s, o, index, 0, Extras::default())
+}
+
+/// Runs the scenario with the index `kind` (the grid's storage sized by
+/// `Grid::required_cells`), counting the index storage in `bytes`.
+pub fn run_with<R: Real>(
+    s: &Scenario,
+    o: RunOptions,
+    kind: IndexKind,
+    x: Extras,
+) -> Result<RunResult<R>, String> {
+    match kind {
+        IndexKind::Linear => run_impl(s, o, Linear, 0, x),
+        IndexKind::Grid => {
+            let config = s.config::<R>(o.steering, o.seed);
+            let (bounds, ..) = s.parts::<R>();
+            let cap = s.planner.max_nodes;
+            let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
+            let mut next = vec![0u32; cap];
+            let extra = (heads.len() + next.len()) * core::mem::size_of::<u32>();
+            run_impl(s, o, Grid::new(&config, &mut heads, &mut next), extra, x)
+        }
+    }
+}
+
+fn run_impl<R: Real, I: NearestIndex<R>>(
+    s: &Scenario,
+    o: RunOptions,
+    index: I,
+    index_bytes: usize,
+    x: Extras,
+) -> Result<RunResult<R>, String> {
     let zones = s.spheres::<R>();
     let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
-    let problem = Problem { bounds, start, goal, goal_tolerance, keep_out: &zones };
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
     let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
     let config = s.config::<R>(o.steering, o.seed);
-    let mut planner: Planner<'_, R, I> =
-        Planner::new(problem, config, &mut nodes, index).map_err(|e| format!("invalid problem: {e}"))?;
+    let mut planner: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
+        .map_err(|e| format!("invalid problem: {e}"))?;
     let t0 = Instant::now();
     let mut first_ms = None;
     let mut trace = Vec::new();
     if o.trace {
         trace.reserve(o.iterations as usize);
     }
-    for _ in 0..o.iterations {
+    let mut checkpoints = Vec::new();
+    for i in 0..o.iterations {
         let p = planner.step();
         if first_ms.is_none() && p.solved {
             first_ms = Some(t0.elapsed().as_secs_f64() * 1e3);
         }
         if o.trace {
             trace.push(p.best_cost);
+        }
+        if x.checkpoint_every > 0 && (i + 1) % x.checkpoint_every == 0 {
+            checkpoints.push((p.iterations, p.nodes, t0.elapsed().as_secs_f64() * 1e3));
         }
     }
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -68,7 +151,9 @@ pub fn run<R: Real, I: NearestIndex<R>>(s: &Scenario, o: RunOptions, index: I) -
         path = vec![Pose::IDENTITY; n];
         planner.path(&mut path).map_err(|e| e.to_string())?;
     }
-    let bytes = core::mem::size_of::<Planner<'_, R, I>>() + s.planner.max_nodes * core::mem::size_of::<Node<R>>();
+    let bytes = core::mem::size_of::<Planner<'_, R, I>>()
+        + s.planner.max_nodes * core::mem::size_of::<Node<R>>()
+        + index_bytes;
     Ok(RunResult {
         solved: p.solved,
         iterations: p.iterations,
@@ -80,7 +165,12 @@ pub fn run<R: Real, I: NearestIndex<R>>(s: &Scenario, o: RunOptions, index: I) -
         path,
         bytes,
         cost_trace: trace,
-        tree: if o.keep_tree { planner.nodes().to_vec() } else { Vec::new() },
+        tree: if o.keep_tree {
+            planner.nodes().to_vec()
+        } else {
+            Vec::new()
+        },
+        checkpoints,
     })
 }
 

@@ -12,11 +12,23 @@ pub const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/multi-obstacle-
 
 /// Every scenario file shipped with the crate, by name.
 pub const ALL: [(&str, &str); 6] = [
-    ("multi-obstacle-3d", include_str!("../../scenarios/multi-obstacle-3d.json")),
+    (
+        "multi-obstacle-3d",
+        include_str!("../../scenarios/multi-obstacle-3d.json"),
+    ),
     ("planar-2d", include_str!("../../scenarios/planar-2d.json")),
-    ("rendezvous-hold-point", include_str!("../../scenarios/rendezvous-hold-point.json")),
-    ("narrow-gap", include_str!("../../scenarios/narrow-gap.json")),
-    ("clutter-300", include_str!("../../scenarios/clutter-300.json")),
+    (
+        "rendezvous-hold-point",
+        include_str!("../../scenarios/rendezvous-hold-point.json"),
+    ),
+    (
+        "narrow-gap",
+        include_str!("../../scenarios/narrow-gap.json"),
+    ),
+    (
+        "clutter-300",
+        include_str!("../../scenarios/clutter-300.json"),
+    ),
     ("scale-50k", include_str!("../../scenarios/scale-50k.json")),
 ];
 
@@ -50,15 +62,19 @@ pub struct Scenario {
 }
 
 fn num(v: &Value, what: &str) -> Result<f64, String> {
-    v.as_f64().ok_or_else(|| format!("{what}: expected a number"))
+    v.as_f64()
+        .ok_or_else(|| format!("{what}: expected a number"))
 }
 
 fn field<'a>(v: &'a Value, key: &str, ctx: &str) -> Result<&'a Value, String> {
-    v.get(key).ok_or_else(|| format!("{ctx}: missing field `{key}`"))
+    v.get(key)
+        .ok_or_else(|| format!("{ctx}: missing field `{key}`"))
 }
 
 fn arr<const N: usize>(v: &Value, what: &str) -> Result<[f64; N], String> {
-    let a = v.as_array().ok_or_else(|| format!("{what}: expected an array"))?;
+    let a = v
+        .as_array()
+        .ok_or_else(|| format!("{what}: expected an array"))?;
     if a.len() != N {
         return Err(format!("{what}: expected {N} numbers, got {}", a.len()));
     }
@@ -72,12 +88,16 @@ fn arr<const N: usize>(v: &Value, what: &str) -> Result<[f64; N], String> {
 fn pose(v: &Value, what: &str) -> Result<([f64; 3], [f64; 4]), String> {
     Ok((
         arr::<3>(field(v, "position", what)?, &format!("{what}.position"))?,
-        arr::<4>(field(v, "orientation", what)?, &format!("{what}.orientation"))?,
+        arr::<4>(
+            field(v, "orientation", what)?,
+            &format!("{what}.orientation"),
+        )?,
     ))
 }
 
 fn uint(v: &Value, what: &str) -> Result<u64, String> {
-    v.as_u64().ok_or_else(|| format!("{what}: expected a non-negative integer"))
+    v.as_u64()
+        .ok_or_else(|| format!("{what}: expected a non-negative integer"))
 }
 
 impl Scenario {
@@ -85,23 +105,41 @@ impl Scenario {
     /// an error message naming the field.
     pub fn parse(text: &str) -> Result<Self, String> {
         let v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
-        let name = field(&v, "name", "scenario")?.as_str().ok_or("name: expected a string")?.to_string();
-        let description = v.get("description").and_then(Value::as_str).unwrap_or("").to_string();
+        let name = field(&v, "name", "scenario")?
+            .as_str()
+            .ok_or("name: expected a string")?
+            .to_string();
+        let description = v
+            .get("description")
+            .and_then(Value::as_str)
+            .unwrap_or("")
+            .to_string();
         let b = field(&v, "bounds", "scenario")?;
         let tol = field(&v, "goal_tolerance", "scenario")?;
-        let zones = field(&v, "keep_out", "scenario")?.as_array().ok_or("keep_out: expected an array")?;
+        let zones = field(&v, "keep_out", "scenario")?
+            .as_array()
+            .ok_or("keep_out: expected an array")?;
         let mut keep_out = Vec::with_capacity(zones.len());
         for (i, z) in zones.iter().enumerate() {
             let ctx = format!("keep_out[{i}]");
-            keep_out.push((arr::<3>(field(z, "center", &ctx)?, &ctx)?, num(field(z, "radius", &ctx)?, &ctx)?));
+            keep_out.push((
+                arr::<3>(field(z, "center", &ctx)?, &ctx)?,
+                num(field(z, "radius", &ctx)?, &ctx)?,
+            ));
         }
         let p = field(&v, "planner", "scenario")?;
-        let f = |k: &str| -> Result<f64, String> { num(field(p, k, "planner")?, &format!("planner.{k}")) };
+        let f = |k: &str| -> Result<f64, String> {
+            num(field(p, k, "planner")?, &format!("planner.{k}"))
+        };
         let max_nodes = uint(field(p, "max_nodes", "planner")?, "planner.max_nodes")?;
-        let max_iterations = uint(field(p, "max_iterations", "planner")?, "planner.max_iterations")?;
+        let max_iterations = uint(
+            field(p, "max_iterations", "planner")?,
+            "planner.max_iterations",
+        )?;
         let planner = PlannerBlock {
             max_nodes: usize::try_from(max_nodes).map_err(|_| "planner.max_nodes: too large")?,
-            max_iterations: u32::try_from(max_iterations).map_err(|_| "planner.max_iterations: too large")?,
+            max_iterations: u32::try_from(max_iterations)
+                .map_err(|_| "planner.max_iterations: too large")?,
             seed: uint(field(p, "seed", "planner")?, "planner.seed")?,
             max_step: f("max_step")?,
             goal_bias: f("goal_bias")?,
@@ -117,8 +155,14 @@ impl Scenario {
             bounds_max: arr::<3>(field(b, "max", "bounds")?, "bounds.max")?,
             start: pose(field(&v, "start", "scenario")?, "start")?,
             goal: pose(field(&v, "goal", "scenario")?, "goal")?,
-            tol_translation: num(field(tol, "translation", "goal_tolerance")?, "goal_tolerance.translation")?,
-            tol_rotation: num(field(tol, "rotation", "goal_tolerance")?, "goal_tolerance.rotation")?,
+            tol_translation: num(
+                field(tol, "translation", "goal_tolerance")?,
+                "goal_tolerance.translation",
+            )?,
+            tol_rotation: num(
+                field(tol, "rotation", "goal_tolerance")?,
+                "goal_tolerance.rotation",
+            )?,
             keep_out,
             planner,
         })
@@ -142,7 +186,10 @@ impl Scenario {
     pub fn spheres<R: Real>(&self) -> Vec<Sphere<R>> {
         self.keep_out
             .iter()
-            .map(|(c, r)| Sphere { center: v3(*c), radius: R::from_f64(*r) })
+            .map(|(c, r)| Sphere {
+                center: v3(*c),
+                radius: R::from_f64(*r),
+            })
             .collect()
     }
 
@@ -153,7 +200,10 @@ impl Scenario {
             Bounds::new(v3(self.bounds_min), v3(self.bounds_max)),
             pose_of(self.start),
             pose_of(self.goal),
-            GoalTolerance { translation: R::from_f64(self.tol_translation), rotation: R::from_f64(self.tol_rotation) },
+            GoalTolerance {
+                translation: R::from_f64(self.tol_translation),
+                rotation: R::from_f64(self.tol_rotation),
+            },
         )
     }
 
@@ -184,7 +234,12 @@ pub fn pose_of<R: Real>(p: ([f64; 3], [f64; 4])) -> Pose<R> {
     let q = p.1;
     Pose {
         translation: v3(p.0),
-        rotation: Quat::new(R::from_f64(q[0]), R::from_f64(q[1]), R::from_f64(q[2]), R::from_f64(q[3])),
+        rotation: Quat::new(
+            R::from_f64(q[0]),
+            R::from_f64(q[1]),
+            R::from_f64(q[2]),
+            R::from_f64(q[3]),
+        ),
     }
 }
 

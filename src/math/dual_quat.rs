@@ -41,7 +41,10 @@ pub struct Pose<R> {
 
 impl<R: Real> Pose<R> {
     /// The identity pose.
-    pub const IDENTITY: Self = Self { translation: Vec3::ZERO, rotation: Quat::IDENTITY };
+    pub const IDENTITY: Self = Self {
+        translation: Vec3::ZERO,
+        rotation: Quat::IDENTITY,
+    };
 
     /// A pose from a translation and a rotation that is normalised here;
     /// `None` for a zero or non-finite quaternion or a non-finite translation.
@@ -57,7 +60,10 @@ impl<R: Real> Pose<R> {
         if !translation.is_finite() {
             return None;
         }
-        Some(Self { translation, rotation: rotation.try_normalize()? })
+        Some(Self {
+            translation,
+            rotation: rotation.try_normalize()?,
+        })
     }
 
     /// The same pose as a unit dual quaternion.
@@ -114,13 +120,19 @@ impl<R: Real> DualQuat<R> {
     /// Multiplies both parts by `s`.
     #[inline]
     pub fn scale(self, s: R) -> Self {
-        Self { real: self.real.scale(s), dual: self.dual.scale(s) }
+        Self {
+            real: self.real.scale(s),
+            dual: self.dual.scale(s),
+        }
     }
 
     /// The quaternion conjugate of both parts.
     #[inline]
     pub fn conjugate(self) -> Self {
-        Self { real: self.real.conjugate(), dual: self.dual.conjugate() }
+        Self {
+            real: self.real.conjugate(),
+            dual: self.dual.conjugate(),
+        }
     }
 
     /// `true` when all 8 numbers are finite.
@@ -180,13 +192,19 @@ impl<R: Real> Default for UnitDualQuat<R> {
 
 impl<R: Real> UnitDualQuat<R> {
     /// The identity motion.
-    pub const IDENTITY: Self = Self { real: Quat::IDENTITY, dual: Quat::ZERO };
+    pub const IDENTITY: Self = Self {
+        real: Quat::IDENTITY,
+        dual: Quat::ZERO,
+    };
 
     /// From a translation and a unit rotation (not checked: see
     /// [`Pose::try_new`]): `q_d = 0.5 [0, t] q_r`.
     #[inline]
     pub fn from_parts(t: Vec3<R>, q: Quat<R>) -> Self {
-        Self { real: q, dual: (Quat::pure(t) * q).scale(R::HALF) }
+        Self {
+            real: q,
+            dual: (Quat::pure(t) * q).scale(R::HALF),
+        }
     }
 
     /// Checks and renormalises a general dual quaternion; `None` when its real
@@ -196,13 +214,20 @@ impl<R: Real> UnitDualQuat<R> {
         if !d.is_finite() {
             return None;
         }
-        Self { real: d.real, dual: d.dual }.try_renormalize()
+        Self {
+            real: d.real,
+            dual: d.dual,
+        }
+        .try_renormalize()
     }
 
     /// The 8 numbers as a general dual quaternion.
     #[inline]
     pub fn as_dual_quat(self) -> DualQuat<R> {
-        DualQuat { real: self.real, dual: self.dual }
+        DualQuat {
+            real: self.real,
+            dual: self.dual,
+        }
     }
 
     /// The rotation part `q_r`.
@@ -226,13 +251,19 @@ impl<R: Real> UnitDualQuat<R> {
     /// Back to translation and rotation.
     #[inline]
     pub fn to_pose(self) -> Pose<R> {
-        Pose { translation: self.translation(), rotation: self.real }
+        Pose {
+            translation: self.translation(),
+            rotation: self.real,
+        }
     }
 
     /// The conjugate of both parts; for a unit dual quaternion, the inverse.
     #[inline]
     pub fn conjugate(self) -> Self {
-        Self { real: self.real.conjugate(), dual: self.dual.conjugate() }
+        Self {
+            real: self.real.conjugate(),
+            dual: self.dual.conjugate(),
+        }
     }
 
     /// The inverse motion (equal to the conjugate).
@@ -254,7 +285,10 @@ impl<R: Real> UnitDualQuat<R> {
     /// Both parts negated: the same pose on the other sheet of the double cover.
     #[inline]
     pub fn negated(self) -> Self {
-        Self { real: -self.real, dual: -self.dual }
+        Self {
+            real: -self.real,
+            dual: -self.dual,
+        }
     }
 
     /// Restores `|q_r| = 1` and `q_r . q_d = 0`; `None` when the real part is
@@ -270,7 +304,11 @@ impl<R: Real> UnitDualQuat<R> {
         let d = self.dual.scale(inv);
         let d = d.add(r.scale(-r.dot(d)));
         let out = Self { real: r, dual: d };
-        if out.dual.is_finite() { Some(out) } else { None }
+        if out.dual.is_finite() {
+            Some(out)
+        } else {
+            None
+        }
     }
 
     /// [`try_renormalize`](Self::try_renormalize), keeping `self` when that fails.
@@ -293,7 +331,11 @@ impl<R: Real> UnitDualQuat<R> {
     /// with `u = vec(q_r)`, `t` the translation and `c = h cot h`,
     /// `vec(dual) = 0.5 [c t + (1 - c)/sin^2 h (t . u) u + (h / sin h) (t x u)]`.
     pub fn log(self) -> DualQuat<R> {
-        let q = if self.real.w < R::ZERO { self.negated() } else { self };
+        let q = if self.real.w < R::ZERO {
+            self.negated()
+        } else {
+            self
+        };
         let u = q.real.vector();
         let s = u.norm();
         let h = s.atan2(q.real.w);
@@ -311,7 +353,10 @@ impl<R: Real> UnitDualQuat<R> {
             (c, (R::ONE - c) / (s * s))
         };
         let dv = (t.scale(c) + u.scale(k * t.dot(u)) + t.cross(u).scale(k_ang)).scale(R::HALF);
-        DualQuat { real: Quat::pure(u.scale(k_ang)), dual: Quat::pure(dv) }
+        DualQuat {
+            real: Quat::pure(u.scale(k_ang)),
+            dual: Quat::pure(dv),
+        }
     }
 
     /// The exponential of a pure dual quaternion `[0, a] + eps [0, b]` (the
@@ -332,9 +377,19 @@ impl<R: Real> UnitDualQuat<R> {
             (cs - sc) / (h * h)
         };
         let ab = a.dot(b);
-        let real = Quat { w: cs, x: a.x * sc, y: a.y * sc, z: a.z * sc };
+        let real = Quat {
+            w: cs,
+            x: a.x * sc,
+            y: a.y * sc,
+            z: a.z * sc,
+        };
         let dv = b.scale(sc) + a.scale(c2 * ab);
-        let dual = Quat { w: -ab * sc, x: dv.x, y: dv.y, z: dv.z };
+        let dual = Quat {
+            w: -ab * sc,
+            x: dv.x,
+            y: dv.y,
+            z: dv.z,
+        };
         Self { real, dual }
     }
 
@@ -349,7 +404,11 @@ impl<R: Real> UnitDualQuat<R> {
     /// exactly 0, `o` is kept as given).
     #[inline]
     pub fn relative_shortest(self, o: Self) -> Self {
-        let o = if self.real.dot(o.real) < R::ZERO { o.negated() } else { o };
+        let o = if self.real.dot(o.real) < R::ZERO {
+            o.negated()
+        } else {
+            o
+        };
         self.conjugate().compose(o)
     }
 
@@ -383,7 +442,12 @@ impl<R: Real> UnitDualQuat<R> {
         let l = a.scale(R::ONE / h);
         let half_d = b.dot(l);
         let m = (b - l.scale(half_d)).scale(R::ONE / h);
-        Some(Screw { angle: h * R::TWO, displacement: half_d * R::TWO, axis: l, moment: m })
+        Some(Screw {
+            angle: h * R::TWO,
+            displacement: half_d * R::TWO,
+            axis: l,
+            moment: m,
+        })
     }
 }
 
@@ -407,13 +471,18 @@ impl<R: Real> ScrewPath<R> {
     /// The shortest screw path from `a` to `b`.
     #[inline]
     pub fn new(a: UnitDualQuat<R>, b: UnitDualQuat<R>) -> Self {
-        Self { start: a, xi: a.relative_shortest(b).log() }
+        Self {
+            start: a,
+            xi: a.relative_shortest(b).log(),
+        }
     }
 
     /// The pose at `s` in `[0, 1]`, renormalised.
     #[inline]
     pub fn at(&self, s: R) -> UnitDualQuat<R> {
-        self.start.compose(UnitDualQuat::exp(self.xi.scale(s))).renormalize()
+        self.start
+            .compose(UnitDualQuat::exp(self.xi.scale(s)))
+            .renormalize()
     }
 
     /// The length of the helix traced by the translation, `2 |vec(dual(xi))|`
@@ -450,7 +519,11 @@ impl<R: Real> DecoupledPath<R> {
     /// The decoupled path from pose `a` to pose `b`.
     #[inline]
     pub fn new(a: Pose<R>, b: Pose<R>) -> Self {
-        let qb = if a.rotation.dot(b.rotation) < R::ZERO { -b.rotation } else { b.rotation };
+        let qb = if a.rotation.dot(b.rotation) < R::ZERO {
+            -b.rotation
+        } else {
+            b.rotation
+        };
         let rel = a.rotation.conjugate() * qb;
         Self {
             ta: a.translation,
@@ -488,7 +561,9 @@ mod tests {
     use super::*;
 
     fn dq(t: [f64; 3], axis: [f64; 3], ang: f64) -> UnitDualQuat<f64> {
-        let ax = Vec3::from_array(axis).try_normalize().unwrap_or(Vec3::new(0.0, 0.0, 1.0));
+        let ax = Vec3::from_array(axis)
+            .try_normalize()
+            .unwrap_or(Vec3::new(0.0, 0.0, 1.0));
         UnitDualQuat::from_parts(Vec3::from_array(t), Quat::from_axis_angle(ax, ang))
     }
 

@@ -29,9 +29,19 @@ pub struct Quat<R> {
 
 impl<R: Real> Quat<R> {
     /// The identity rotation `1`.
-    pub const IDENTITY: Self = Self { w: R::ONE, x: R::ZERO, y: R::ZERO, z: R::ZERO };
+    pub const IDENTITY: Self = Self {
+        w: R::ONE,
+        x: R::ZERO,
+        y: R::ZERO,
+        z: R::ZERO,
+    };
     /// The zero quaternion.
-    pub const ZERO: Self = Self { w: R::ZERO, x: R::ZERO, y: R::ZERO, z: R::ZERO };
+    pub const ZERO: Self = Self {
+        w: R::ZERO,
+        x: R::ZERO,
+        y: R::ZERO,
+        z: R::ZERO,
+    };
 
     /// A quaternion from components, scalar first.
     #[inline]
@@ -42,7 +52,12 @@ impl<R: Real> Quat<R> {
     /// A quaternion from `[w, x, y, z]`.
     #[inline]
     pub const fn from_array(a: [R; 4]) -> Self {
-        Self { w: a[0], x: a[1], y: a[2], z: a[3] }
+        Self {
+            w: a[0],
+            x: a[1],
+            y: a[2],
+            z: a[3],
+        }
     }
 
     /// `[w, x, y, z]`.
@@ -54,7 +69,12 @@ impl<R: Real> Quat<R> {
     /// A pure quaternion `[0, v]`.
     #[inline]
     pub fn pure(v: Vec3<R>) -> Self {
-        Self { w: R::ZERO, x: v.x, y: v.y, z: v.z }
+        Self {
+            w: R::ZERO,
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        }
     }
 
     /// The vector part `[x, y, z]`.
@@ -68,13 +88,23 @@ impl<R: Real> Quat<R> {
     pub fn from_axis_angle(axis: Vec3<R>, angle: R) -> Self {
         let h = angle * R::HALF;
         let s = h.sin();
-        Self { w: h.cos(), x: axis.x * s, y: axis.y * s, z: axis.z * s }
+        Self {
+            w: h.cos(),
+            x: axis.x * s,
+            y: axis.y * s,
+            z: axis.z * s,
+        }
     }
 
     /// Conjugate `[w, -x, -y, -z]`: the inverse of a unit quaternion.
     #[inline]
     pub fn conjugate(self) -> Self {
-        Self { w: self.w, x: -self.x, y: -self.y, z: -self.z }
+        Self {
+            w: self.w,
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
     }
 
     /// Four-dimensional dot product.
@@ -98,13 +128,23 @@ impl<R: Real> Quat<R> {
     /// Multiplies every component by `s`.
     #[inline]
     pub fn scale(self, s: R) -> Self {
-        Self { w: self.w * s, x: self.x * s, y: self.y * s, z: self.z * s }
+        Self {
+            w: self.w * s,
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
     }
 
     /// Component-wise sum.
     #[inline]
     pub fn add(self, o: Self) -> Self {
-        Self { w: self.w + o.w, x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
+        Self {
+            w: self.w + o.w,
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
     }
 
     /// `true` when every component is finite.
@@ -118,7 +158,11 @@ impl<R: Real> Quat<R> {
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
         let n = self.norm();
-        if n > R::ZERO && n.is_finite() { Some(self.scale(R::ONE / n)) } else { None }
+        if n > R::ZERO && n.is_finite() {
+            Some(self.scale(R::ONE / n))
+        } else {
+            None
+        }
     }
 
     /// Rotates the vector `v`: `q [0, v] q*` (assumes `self` is unit).
@@ -178,7 +222,12 @@ impl<R: Real> Quat<R> {
         let h = a.norm();
         let (s, c) = (h.sin(), h.cos());
         let k = sinc(h, s);
-        Self { w: c, x: a.x * k, y: a.y * k, z: a.z * k }
+        Self {
+            w: c,
+            x: a.x * k,
+            y: a.y * k,
+            z: a.z * k,
+        }
     }
 
     /// Spherical linear interpolation on the shortest path: `s = 0` gives
@@ -251,7 +300,12 @@ impl<R: Real> Neg for Quat<R> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {
-        Self { w: -self.w, x: -self.x, y: -self.y, z: -self.z }
+        Self {
+            w: -self.w,
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
     }
 }
 
@@ -261,7 +315,9 @@ mod tests {
 
     #[test]
     fn rotate_matches_sandwich_product() {
-        let q = Quat::new(0.3f64, -0.5, 0.7, 0.1).try_normalize().unwrap_or(Quat::IDENTITY);
+        let q = Quat::new(0.3f64, -0.5, 0.7, 0.1)
+            .try_normalize()
+            .unwrap_or(Quat::IDENTITY);
         let v = Vec3::new(1.5, -2.0, 0.25);
         let p = q * Quat::pure(v) * q.conjugate();
         let r = q.rotate(v);
@@ -296,7 +352,9 @@ mod tests {
 
     #[test]
     fn log_exp_round_trip() {
-        let q = Quat::new(0.2f64, 0.4, -0.8, 0.1).try_normalize().unwrap_or(Quat::IDENTITY);
+        let q = Quat::new(0.2f64, 0.4, -0.8, 0.1)
+            .try_normalize()
+            .unwrap_or(Quat::IDENTITY);
         let back = Quat::exp_pure(q.log_shortest());
         assert!((back.dot(q).abs() - 1.0).abs() < 1e-15);
     }

@@ -244,14 +244,42 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f32, u32, 24, 0.2,
-    sqrt = libm::sqrtf, sin = libm::sinf, cos = libm::cosf, acos = libm::acosf,
-    asin = libm::asinf, atan2 = libm::atan2f, ln = libm::logf, exp = libm::expf,
-    pow = libm::powf, floor = libm::floorf, ceil = libm::ceilf, fabs = libm::fabsf);
-impl_real!(f64, u64, 53, 0.02,
-    sqrt = libm::sqrt, sin = libm::sin, cos = libm::cos, acos = libm::acos,
-    asin = libm::asin, atan2 = libm::atan2, ln = libm::log, exp = libm::exp,
-    pow = libm::pow, floor = libm::floor, ceil = libm::ceil, fabs = libm::fabs);
+impl_real!(
+    f32,
+    u32,
+    24,
+    0.2,
+    sqrt = libm::sqrtf,
+    sin = libm::sinf,
+    cos = libm::cosf,
+    acos = libm::acosf,
+    asin = libm::asinf,
+    atan2 = libm::atan2f,
+    ln = libm::logf,
+    exp = libm::expf,
+    pow = libm::powf,
+    floor = libm::floorf,
+    ceil = libm::ceilf,
+    fabs = libm::fabsf
+);
+impl_real!(
+    f64,
+    u64,
+    53,
+    0.02,
+    sqrt = libm::sqrt,
+    sin = libm::sin,
+    cos = libm::cos,
+    acos = libm::acos,
+    asin = libm::asin,
+    atan2 = libm::atan2,
+    ln = libm::log,
+    exp = libm::exp,
+    pow = libm::pow,
+    floor = libm::floor,
+    ceil = libm::ceil,
+    fabs = libm::fabs
+);
 
 #[cfg(test)]
 mod tests {

@@ -21,7 +21,11 @@ pub struct Vec3<R> {
 
 impl<R: Real> Vec3<R> {
     /// The zero vector.
-    pub const ZERO: Self = Self { x: R::ZERO, y: R::ZERO, z: R::ZERO };
+    pub const ZERO: Self = Self {
+        x: R::ZERO,
+        y: R::ZERO,
+        z: R::ZERO,
+    };
 
     /// A vector from components.
     #[inline]
@@ -32,7 +36,11 @@ impl<R: Real> Vec3<R> {
     /// A vector from an array `[x, y, z]`.
     #[inline]
     pub const fn from_array(a: [R; 3]) -> Self {
-        Self { x: a[0], y: a[1], z: a[2] }
+        Self {
+            x: a[0],
+            y: a[1],
+            z: a[2],
+        }
     }
 
     /// The components as `[x, y, z]`.
@@ -78,7 +86,11 @@ impl<R: Real> Vec3<R> {
     /// Multiplies every component by `s`.
     #[inline]
     pub fn scale(self, s: R) -> Self {
-        Self { x: self.x * s, y: self.y * s, z: self.z * s }
+        Self {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
     }
 
     /// `self + (o - self) * s`, computed as `(1 - s) self + s o` so that the
@@ -103,7 +115,11 @@ impl<R: Real> Vec3<R> {
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
         let n = self.norm();
-        if n > R::ZERO && n.is_finite() { Some(self.scale(R::ONE / n)) } else { None }
+        if n > R::ZERO && n.is_finite() {
+            Some(self.scale(R::ONE / n))
+        } else {
+            None
+        }
     }
 
     /// Component `i` (0, 1, 2); any other index gives `z`, so it never panics.
@@ -121,7 +137,11 @@ impl<R: Real> Add for Vec3<R> {
     type Output = Self;
     #[inline]
     fn add(self, o: Self) -> Self {
-        Self { x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
+        Self {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
     }
 }
 
@@ -129,7 +149,11 @@ impl<R: Real> Sub for Vec3<R> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
-        Self { x: self.x - o.x, y: self.y - o.y, z: self.z - o.z }
+        Self {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
     }
 }
 
@@ -137,7 +161,11 @@ impl<R: Real> Neg for Vec3<R> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {
-        Self { x: -self.x, y: -self.y, z: -self.z }
+        Self {
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
     }
 }
 

@@ -1,10 +1,10 @@
 //! Exact linear scan: production code for small trees and the oracle that
 //! the grid index is tested against.
 //!
-//! Cost: O(n) metric evaluations per query, but the rotation term (an
-//! `atan2`) is skipped whenever the translation term alone already loses.
+//! Cost: O(n) per query, but the full metric (its `atan2`) is computed only
+//! for the nodes that [`distance_within`] cannot rule out.
 
-use super::{NearestIndex, Neighbour, Neighbours};
+use super::{NearestIndex, Neighbour, Neighbours, distance_within};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -23,20 +23,13 @@ impl<R: Real> NearestIndex<R> for Linear {
 
     fn insert(&mut self, _: NodeId, _: &Pose<R>) {}
 
-    fn nearest(&self, nodes: &[Node<R>], metric: &Metric<R>, query: &Pose<R>) -> Option<Neighbour<R>> {
-        let mut best: Option<Neighbour<R>> = None;
-        for (i, n) in nodes.iter().enumerate() {
-            let bound = best.map_or(R::INFINITY, |b| b.distance);
-            let tt = metric.translation_term(n.pose(), query);
-            if tt > bound {
-                continue;
-            }
-            let d = tt + metric.rotation_term(n.pose(), query);
-            if d < bound {
-                best = Some(Neighbour { id: i as NodeId, distance: d });
-            }
-        }
-        best
+    fn nearest(
+        &self,
+        nodes: &[Node<R>],
+        metric: &Metric<R>,
+        query: &Pose<R>,
+    ) -> Option<Neighbour<R>> {
+        scan_nearest(nodes, metric, query)
     }
 
     fn within<const K: usize>(
@@ -47,12 +40,43 @@ impl<R: Real> NearestIndex<R> for Linear {
         radius: R,
         out: &mut Neighbours<R, K>,
     ) {
-        for (i, n) in nodes.iter().enumerate() {
-            let tt = metric.translation_term(n.pose(), query);
-            if tt > radius || tt > out.worst() {
-                continue;
+        scan_within(nodes, metric, query, radius, out);
+    }
+}
+
+/// The nearest of `nodes` (ties: lowest id), by scanning them all.
+pub(crate) fn scan_nearest<R: Real>(
+    nodes: &[Node<R>],
+    metric: &Metric<R>,
+    query: &Pose<R>,
+) -> Option<Neighbour<R>> {
+    let mut best: Option<Neighbour<R>> = None;
+    for (i, n) in nodes.iter().enumerate() {
+        let bound = best.map_or(R::INFINITY, |b| b.distance);
+        if let Some(d) = distance_within(metric, n.pose(), query, bound) {
+            // ascending ids and a strict test: a tie keeps the lower id
+            if d < bound {
+                best = Some(Neighbour {
+                    id: i as NodeId,
+                    distance: d,
+                });
             }
-            let d = tt + metric.rotation_term(n.pose(), query);
+        }
+    }
+    best
+}
+
+/// The nodes of `nodes` within `radius`, by scanning them all.
+pub(crate) fn scan_within<R: Real, const K: usize>(
+    nodes: &[Node<R>],
+    metric: &Metric<R>,
+    query: &Pose<R>,
+    radius: R,
+    out: &mut Neighbours<R, K>,
+) {
+    for (i, n) in nodes.iter().enumerate() {
+        let limit = radius.min(out.worst());
+        if let Some(d) = distance_within(metric, n.pose(), query, limit) {
             if d <= radius {
                 out.offer(i as NodeId, d);
             }

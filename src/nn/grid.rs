@@ -1,0 +1,736 @@
+//! Exact uniform-grid index over the translation.
+//!
+//! # Storage
+//! Two caller-provided `u32` arrays and nothing else: one list head per cell
+//! and one "next" link per node (a node is pushed on its cell's list when it
+//! is inserted; nodes never move, so nothing is ever unlinked). With the
+//! planner's node arena that is `4 + 4 * cells / capacity` bytes per node.
+//! [`Grid::required_cells`] sizes the heads for a problem, [`Grid::new`] takes
+//! two slices, [`Grid::from_block`] splits one block (the C API's shape), and
+//! [`GridStorage`] holds both arrays with the sizes in the type.
+//!
+//! # Cell size
+//! The cube edge is `L / 3` with `L = max(rewire radius, max_step) / w_t`
+//! (for the shrinking radius, `max_step`): the translation reach of the
+//! radius query, so one query looks at about `7^3` small cells instead of
+//! `3^3` cells eight times the volume of the ball. The edge grows (by 25 %
+//! steps) until the cells fit the heads given; [`Grid::required_cells`] asks
+//! for at most `capacity / 2` of them (at most 2 bytes per node). An axis of
+//! zero extent (a planar problem) gets one layer of cells.
+//!
+//! # Queries
+//! Both queries read poses from the node slice and evaluate candidates with
+//! [`distance_within`](super::distance_within), so they return exactly what
+//! [`Linear`](super::Linear) returns (same nearest, same tie rule, same
+//! radius set): a cell is skipped only when a lower bound of the translation
+//! term of every point in it, `w_t * distance-to-cell`, is above the limit.
+//! - `nearest`: rings of cells at Chebyshev distance `k = 0, 1, ...` around
+//!   the query's cell, stopping when the ring's lower bound exceeds the best
+//!   distance found;
+//! - `within`: the box of cells covering the radius, each pruned by its bound.
+//!
+//! The bounds are computed in cell units, where a node's cell is
+//! `floor((x - min) / edge)`: a per-axis slack of `4 eps (|u| + dims + 1)`
+//! covers the rounding of that formula for the node and the query, and a
+//! relative `16 eps` covers the rest. The outermost cells also hold anything
+//! beyond the bounds (they are treated as reaching to infinity), so any pose,
+//! even outside the bounds, is found.
+//!
+//! Cost: a query visits the cells whose box is within its reach, at most
+//! every cell once; a tree smaller than an eighth of the cell count is
+//! scanned linearly instead (same answer, fewer empty cells).
+
+use super::linear::{scan_nearest, scan_within};
+use super::{NearestIndex, Neighbour, Neighbours, distance_within};
+use crate::error::ConfigError;
+use crate::math::dual_quat::Pose;
+use crate::math::metric::Metric;
+use crate::math::real::Real;
+use crate::math::vec3::Vec3;
+use crate::planner::{Config, Rewire};
+use crate::space::Bounds;
+use crate::tree::{Node, NodeId};
+
+/// The "no node" link of the lists.
+const NIL: u32 = u32::MAX;
+
+/// Largest cell count along one axis (keeps cell coordinates exact in `f32`).
+const MAX_AXIS: u32 = 1 << 20;
+
+/// Cells per node slot asked for by [`Grid::required_cells`]: `1/2`.
+const CELLS_PER_NODE_DIV: usize = 2;
+
+/// The cell layout for one set of bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Layout<R> {
+    origin: Vec3<R>,
+    edge: R,
+    inv_edge: R,
+    dims: [u32; 3],
+    cells: usize,
+}
+
+impl<R: Real> Layout<R> {
+    /// The layout with the smallest edge `>= edge` (25 % steps) whose cell
+    /// count is at most `max_cells`; `None` for bad bounds or no storage.
+    fn new(bounds: &Bounds<R>, edge: R, max_cells: usize) -> Option<Self> {
+        let (lo, hi) = (bounds.min, bounds.max);
+        if !(lo.is_finite() && hi.is_finite()) || max_cells == 0 {
+            return None;
+        }
+        let ext = hi - lo;
+        if !(ext.x >= R::ZERO && ext.y >= R::ZERO && ext.z >= R::ZERO) {
+            return None;
+        }
+        let longest = ext.x.max(ext.y).max(ext.z);
+        let mut e = if edge > R::ZERO && edge.is_finite() {
+            edge
+        } else {
+            longest
+        };
+        if !(e > R::ZERO) {
+            // a single point: one cell
+            e = R::ONE;
+        }
+        let step = R::from_f64(1.25);
+        // each round shrinks every axis count by 1/1.25; 1000 rounds cover
+        // any finite ratio of extent to edge in f64
+        for _ in 0..1000 {
+            let axis = |x: R| -> Option<u32> {
+                if x > R::ZERO {
+                    let n = (x / e).ceil();
+                    if n >= R::from_u32(MAX_AXIS) || !n.is_finite() {
+                        None
+                    } else {
+                        Some(n.to_u32_saturating().max(1))
+                    }
+                } else {
+                    Some(1)
+                }
+            };
+            if let (Some(nx), Some(ny), Some(nz)) = (axis(ext.x), axis(ext.y), axis(ext.z)) {
+                let cells = (nx as u64) * (ny as u64) * (nz as u64);
+                if cells <= max_cells as u64 {
+                    let inv = R::ONE / e;
+                    if !(inv > R::ZERO && inv.is_finite()) {
+                        return None;
+                    }
+                    return Some(Self {
+                        origin: lo,
+                        edge: e,
+                        inv_edge: inv,
+                        dims: [nx, ny, nz],
+                        cells: cells as usize,
+                    });
+                }
+            }
+            e = e * step;
+            if !e.is_finite() {
+                return None;
+            }
+        }
+        None
+    }
+
+    /// Continuous cell coordinates of a point (not clamped).
+    #[inline]
+    fn coords(&self, p: Vec3<R>) -> [R; 3] {
+        [
+            (p.x - self.origin.x) * self.inv_edge,
+            (p.y - self.origin.y) * self.inv_edge,
+            (p.z - self.origin.z) * self.inv_edge,
+        ]
+    }
+
+    /// The cell index along an axis for a coordinate (clamped; NaN gives 0).
+    #[inline]
+    fn axis_cell(u: R, n: u32) -> u32 {
+        // truncation toward zero is floor for u >= 0; negatives and NaN give 0
+        u.to_u32_saturating().min(n - 1)
+    }
+
+    #[inline]
+    fn cell_of(&self, p: Vec3<R>) -> usize {
+        let u = self.coords(p);
+        let [nx, ny, nz] = self.dims;
+        let (i, j, k) = (
+            Self::axis_cell(u[0], nx),
+            Self::axis_cell(u[1], ny),
+            Self::axis_cell(u[2], nz),
+        );
+        self.flat(i, j, k)
+    }
+
+    #[inline]
+    fn flat(&self, i: u32, j: u32, k: u32) -> usize {
+        let [nx, ny, _] = self.dims;
+        i as usize + nx as usize * (j as usize + ny as usize * k as usize)
+    }
+}
+
+/// One query's view of the grid: its cell coordinates, its cell, the rounding
+/// slack per axis, and the scale from cell units to metric units.
+struct Probe<R> {
+    u: [R; 3],
+    cell: [u32; 3],
+    slack: [R; 3],
+    /// `(edge * w_t)^2 * (1 - 16 eps)`: a squared gap in cell units times this
+    /// is at most the squared translation term of any point across the gap.
+    scale2: R,
+}
+
+impl<R: Real> Probe<R> {
+    fn new(layout: &Layout<R>, metric: &Metric<R>, p: Vec3<R>) -> Self {
+        let u = layout.coords(p);
+        let d = layout.dims;
+        let four_eps = R::EPSILON * R::from_f64(4.0);
+        let slack = |a: usize| four_eps * (u[a].abs() + R::from_u32(d[a]) + R::ONE);
+        let ew = layout.edge * metric.w_t;
+        Self {
+            u,
+            cell: [
+                Layout::axis_cell(u[0], d[0]),
+                Layout::axis_cell(u[1], d[1]),
+                Layout::axis_cell(u[2], d[2]),
+            ],
+            slack: [slack(0), slack(1), slack(2)],
+            scale2: ew * ew * (R::ONE - R::EPSILON * R::from_f64(16.0)),
+        }
+    }
+
+    /// Gap (cell units, shrunk by the slack, `>= 0`) from the query to cell
+    /// `i` of an axis with `n` cells; the end cells reach to infinity.
+    #[inline]
+    fn gap(&self, a: usize, i: u32, n: u32) -> R {
+        let u = self.u[a];
+        let lo = R::from_u32(i);
+        let g = if i > 0 && u < lo {
+            lo - u
+        } else if i + 1 < n && u > lo + R::ONE {
+            u - (lo + R::ONE)
+        } else {
+            return R::ZERO;
+        };
+        (g - self.slack[a]).max(R::ZERO)
+    }
+
+    /// `true` when every point across a gap of `g2` (squared, cell units) is
+    /// farther than `limit` in the translation term alone.
+    #[inline]
+    fn beyond(&self, g2: R, limit: R) -> bool {
+        g2 * self.scale2 > limit * limit
+    }
+
+    /// Lower bound (cell units) of the gap to every cell of ring `k >= 1`
+    /// (Chebyshev distance `k` from the query's cell), or `None` when the ring
+    /// has no cell inside the grid.
+    fn ring_gap(&self, k: u32, dims: [u32; 3]) -> Option<R> {
+        let mut best: Option<R> = None;
+        for a in 0..3 {
+            let (c, n, u) = (self.cell[a], dims[a], self.u[a]);
+            // the cell at +k: its lower face is at c + k
+            if let Some(ci) = c.checked_add(k) {
+                if ci < n {
+                    let g = R::from_u32(ci) - u;
+                    best = Some(best.map_or(g, |b| b.min(g)));
+                }
+            }
+            // the cell at -k: its upper face is at c - k + 1
+            if k <= c {
+                let g = u - R::from_u32(c - k + 1);
+                best = Some(best.map_or(g, |b| b.min(g)));
+            }
+        }
+        let smax = self.slack[0].max(self.slack[1]).max(self.slack[2]);
+        best.map(|g| (g - smax).max(R::ZERO))
+    }
+}
+
+/// The exact grid index (see the module docs). Borrowed storage; made by
+/// [`Grid::new`], [`Grid::from_block`] or [`GridStorage::grid`], then handed
+/// to [`Planner::new`](crate::Planner::new), which calls
+/// [`reset`](NearestIndex::reset).
+#[derive(Debug)]
+pub struct Grid<'a, R> {
+    heads: &'a mut [u32],
+    next: &'a mut [u32],
+    /// The edge asked for (from the configuration).
+    edge: R,
+    layout: Option<Layout<R>>,
+    /// One past the highest id inserted.
+    len: u32,
+    /// An insert broke the contract (id out of order or storage too small):
+    /// queries scan linearly until the next reset.
+    broken: bool,
+}
+
+impl<'a, R: Real> Grid<'a, R> {
+    /// The cube edge the configuration asks for (see the module docs).
+    pub fn preferred_edge(config: &Config<R>) -> R {
+        let r = match config.rewire {
+            Rewire::Fixed(r) => r,
+            Rewire::Shrinking { .. } => config.max_step,
+        };
+        r.max(config.max_step) / config.w_t / R::from_f64(3.0)
+    }
+
+    /// Cell heads to give [`new`](Self::new) for these bounds, this
+    /// configuration and node capacity: the count at the preferred edge, but
+    /// at most `capacity / 2` (at least 1). Fewer heads also work (the cells
+    /// get larger); more are not used.
+    pub fn required_cells(bounds: &Bounds<R>, config: &Config<R>, capacity: usize) -> usize {
+        let max = (capacity / CELLS_PER_NODE_DIV).max(1);
+        Layout::new(bounds, Self::preferred_edge(config), max).map_or(1, |l| l.cells)
+    }
+
+    /// `u32` words for [`from_block`](Self::from_block): the cells of
+    /// [`required_cells`](Self::required_cells) plus one link per node.
+    pub fn required_words(bounds: &Bounds<R>, config: &Config<R>, capacity: usize) -> usize {
+        Self::required_cells(bounds, config, capacity).saturating_add(capacity)
+    }
+
+    /// A grid over `heads` (one per cell; any length `>= 1`) and `next` (one
+    /// per node slot: at least the planner's capacity). The layout is made in
+    /// [`reset`](NearestIndex::reset), which reports storage that is too small.
+    pub fn new(config: &Config<R>, heads: &'a mut [u32], next: &'a mut [u32]) -> Self {
+        Self {
+            heads,
+            next,
+            edge: Self::preferred_edge(config),
+            layout: None,
+            len: 0,
+            broken: false,
+        }
+    }
+
+    /// A grid over one block of `u32` words: the last `capacity` words are
+    /// the node links, the rest the cell heads. `Err(IndexSetup)` when the
+    /// block has no room for one head plus the links.
+    pub fn from_block(
+        config: &Config<R>,
+        capacity: usize,
+        block: &'a mut [u32],
+    ) -> Result<Self, ConfigError> {
+        let cut = block
+            .len()
+            .checked_sub(capacity)
+            .filter(|&c| c >= 1)
+            .ok_or(ConfigError::IndexSetup)?;
+        let (heads, next) = block.split_at_mut(cut);
+        Ok(Self::new(config, heads, next))
+    }
+
+    /// The cell edge in use (after a successful reset).
+    pub fn edge(&self) -> Option<R> {
+        self.layout.map(|l| l.edge)
+    }
+
+    /// Cells per axis in use (after a successful reset).
+    pub fn dims(&self) -> Option<[u32; 3]> {
+        self.layout.map(|l| l.dims)
+    }
+
+    /// Bytes of index storage in use: the heads in use plus the links.
+    pub fn bytes_used(&self) -> usize {
+        (self.layout.map_or(0, |l| l.cells) + self.next.len()) * core::mem::size_of::<u32>()
+    }
+
+    /// The layout to search with, or `None` to scan linearly.
+    #[inline]
+    fn searchable(&self, metric: &Metric<R>, live: usize) -> Option<&Layout<R>> {
+        let l = self.layout.as_ref()?;
+        if self.broken
+            || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
+            || live.saturating_mul(8) < l.cells
+        {
+            return None;
+        }
+        Some(l)
+    }
+
+    /// Walks the list of `cell`, calling `f(id, pose)` on every live node.
+    #[inline]
+    fn walk(&self, nodes: &[Node<R>], cell: usize, mut f: impl FnMut(NodeId, &Pose<R>)) {
+        let mut id = self.heads.get(cell).copied().unwrap_or(NIL);
+        while id != NIL {
+            if let Some(n) = nodes.get(id as usize) {
+                f(id, n.pose());
+            }
+            let nx = self.next.get(id as usize).copied().unwrap_or(NIL);
+            // lists are strictly decreasing (ids are inserted in order); the
+            // test also rules out a cycle
+            if nx != NIL && nx >= id {
+                break;
+            }
+            id = nx;
+        }
+    }
+}
+
+impl<R: Real> NearestIndex<R> for Grid<'_, R> {
+    fn reset(
+        &mut self,
+        bounds: &Bounds<R>,
+        metric: &Metric<R>,
+        capacity: usize,
+    ) -> Result<(), ConfigError> {
+        self.layout = None;
+        self.len = 0;
+        self.broken = false;
+        if capacity > self.next.len()
+            || capacity >= NIL as usize
+            || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
+        {
+            return Err(ConfigError::IndexSetup);
+        }
+        let layout =
+            Layout::new(bounds, self.edge, self.heads.len()).ok_or(ConfigError::IndexSetup)?;
+        if let Some(h) = self.heads.get_mut(..layout.cells) {
+            h.fill(NIL);
+        }
+        self.layout = Some(layout);
+        Ok(())
+    }
+
+    fn insert(&mut self, id: NodeId, pose: &Pose<R>) {
+        let Some(layout) = self.layout else { return };
+        if id < self.len || id == NIL {
+            self.broken = true;
+            return;
+        }
+        let cell = layout.cell_of(pose.translation);
+        match (self.heads.get_mut(cell), self.next.get_mut(id as usize)) {
+            (Some(h), Some(n)) => {
+                *n = *h;
+                *h = id;
+                self.len = id + 1;
+            }
+            _ => self.broken = true,
+        }
+    }
+
+    fn nearest(
+        &self,
+        nodes: &[Node<R>],
+        metric: &Metric<R>,
+        query: &Pose<R>,
+    ) -> Option<Neighbour<R>> {
+        let live = nodes.get(..self.len as usize).unwrap_or(nodes);
+        let Some(layout) = self.searchable(metric, live.len()) else {
+            return scan_nearest(live, metric, query);
+        };
+        let probe = Probe::new(layout, metric, query.translation);
+        let dims = layout.dims;
+        let mut best: Option<Neighbour<R>> = None;
+        let visit = |cell: usize, best: &mut Option<Neighbour<R>>| {
+            self.walk(live, cell, |id, pose| {
+                let bound = best.map_or(R::INFINITY, |b| b.distance);
+                if let Some(d) = distance_within(metric, pose, query, bound) {
+                    let better = match best {
+                        None => d < R::INFINITY,
+                        Some(b) => d < b.distance || (d == b.distance && id < b.id),
+                    };
+                    if better {
+                        *best = Some(Neighbour { id, distance: d });
+                    }
+                }
+            });
+        };
+        let [cx, cy, cz] = probe.cell;
+        visit(layout.flat(cx, cy, cz), &mut best);
+        let max_k = dims[0].max(dims[1]).max(dims[2]);
+        for k in 1..=max_k {
+            let Some(rg) = probe.ring_gap(k, dims) else {
+                break;
+            };
+            let limit = best.map_or(R::INFINITY, |b| b.distance);
+            if probe.beyond(rg * rg, limit) {
+                break;
+            }
+            let span = |c: u32, n: u32| (c.saturating_sub(k), (c + k).min(n - 1));
+            let (z0, z1) = span(cz, dims[2]);
+            let (y0, y1) = span(cy, dims[1]);
+            let (x0, x1) = span(cx, dims[0]);
+            for z in z0..=z1 {
+                let gz = probe.gap(2, z, dims[2]);
+                let ez = z.abs_diff(cz) == k;
+                for y in y0..=y1 {
+                    let gy = probe.gap(1, y, dims[1]);
+                    let full = ez || y.abs_diff(cy) == k;
+                    let g2 = gz * gz + gy * gy;
+                    let limit = best.map_or(R::INFINITY, |b| b.distance);
+                    if probe.beyond(g2, limit) {
+                        continue;
+                    }
+                    // on the ring's faces the whole row; inside it only the two ends
+                    let cell_x = |x: u32, best: &mut Option<Neighbour<R>>| {
+                        let limit = best.map_or(R::INFINITY, |b| b.distance);
+                        let gx = probe.gap(0, x, dims[0]);
+                        if !probe.beyond(g2 + gx * gx, limit) {
+                            visit(layout.flat(x, y, z), best);
+                        }
+                    };
+                    if full {
+                        for x in x0..=x1 {
+                            cell_x(x, &mut best);
+                        }
+                    } else {
+                        if k <= cx {
+                            cell_x(cx - k, &mut best);
+                        }
+                        if cx + k < dims[0] {
+                            cell_x(cx + k, &mut best);
+                        }
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    fn within<const K: usize>(
+        &self,
+        nodes: &[Node<R>],
+        metric: &Metric<R>,
+        query: &Pose<R>,
+        radius: R,
+        out: &mut Neighbours<R, K>,
+    ) {
+        let live = nodes.get(..self.len as usize).unwrap_or(nodes);
+        let Some(layout) = self.searchable(metric, live.len()) else {
+            return scan_within(live, metric, query, radius, out);
+        };
+        if !(radius >= R::ZERO) {
+            return;
+        }
+        let probe = Probe::new(layout, metric, query.translation);
+        let dims = layout.dims;
+        // reach in cell units, rounded up generously (only the range of cells
+        // looked at; each is still tested with its exact gap)
+        let reach = radius / (layout.edge * metric.w_t) * (R::ONE + R::EPSILON * R::from_f64(16.0));
+        let span = |a: usize| {
+            let n = dims[a];
+            let lo = (probe.u[a] - reach - probe.slack[a]).floor();
+            let hi = (probe.u[a] + reach + probe.slack[a]).floor();
+            (Layout::axis_cell(lo, n), Layout::axis_cell(hi, n))
+        };
+        let ((x0, x1), (y0, y1), (z0, z1)) = (span(0), span(1), span(2));
+        for z in z0..=z1 {
+            let gz = probe.gap(2, z, dims[2]);
+            for y in y0..=y1 {
+                let gy = probe.gap(1, y, dims[1]);
+                let g2 = gz * gz + gy * gy;
+                if probe.beyond(g2, radius.min(out.worst())) {
+                    continue;
+                }
+                for x in x0..=x1 {
+                    let gx = probe.gap(0, x, dims[0]);
+                    if probe.beyond(g2 + gx * gx, radius.min(out.worst())) {
+                        continue;
+                    }
+                    self.walk(live, layout.flat(x, y, z), |id, pose| {
+                        if let Some(d) =
+                            distance_within(metric, pose, query, radius.min(out.worst()))
+                        {
+                            if d <= radius {
+                                out.offer(id, d);
+                            }
+                        }
+                    });
+                }
+            }
+        }
+    }
+}
+
+/// Grid storage with its sizes in the type, for a `static` or a stack
+/// planner: `CELLS` heads and `NODES` links (the planner's capacity).
+#[derive(Clone, Debug)]
+pub struct GridStorage<const CELLS: usize, const NODES: usize> {
+    heads: [u32; CELLS],
+    next: [u32; NODES],
+}
+
+impl<const CELLS: usize, const NODES: usize> GridStorage<CELLS, NODES> {
+    /// Empty storage (`CELLS == 0` is refused at compile time).
+    pub const fn new() -> Self {
+        const { assert!(CELLS > 0, "a grid needs at least one cell") };
+        Self {
+            heads: [NIL; CELLS],
+            next: [NIL; NODES],
+        }
+    }
+
+    /// A grid over this storage for `config`.
+    pub fn grid<R: Real>(&mut self, config: &Config<R>) -> Grid<'_, R> {
+        Grid::new(config, &mut self.heads, &mut self.next)
+    }
+}
+
+impl<const CELLS: usize, const NODES: usize> Default for GridStorage<CELLS, NODES> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::quat::Quat;
+    use crate::nn::Linear;
+    use crate::rng::Rng;
+    use crate::tree::Tree;
+
+    fn cfg() -> Config<f64> {
+        Config::scenario_defaults()
+    }
+
+    /// Nodes at random poses in `b` (plus a few outside it and a few duplicates).
+    fn cloud(n: usize, b: &Bounds<f64>, seed: u64, planar: bool) -> Vec<Node<f64>> {
+        let mut rng = Rng::new(seed);
+        let mut slots = vec![Node::EMPTY; n];
+        let mut poses = Vec::with_capacity(n);
+        for i in 0..n {
+            let mut t = rng.point_in_box(b.min, b.max);
+            if i % 17 == 3 {
+                t.x = t.x + 30.0; // beyond the bounds
+            }
+            let q = if planar {
+                rng.rotation_about(Vec3::new(0.0, 0.0, 1.0))
+            } else {
+                rng.rotation()
+            };
+            let p = if i % 11 == 5 && i > 0 {
+                poses[i - 1]
+            } else {
+                Pose {
+                    translation: t,
+                    rotation: q,
+                }
+            };
+            poses.push(p);
+        }
+        {
+            let mut tree = Tree::with_root(&mut slots, poses[0]).unwrap_or_else(|| unreachable!());
+            for p in &poses[1..] {
+                let _ = tree.push(*p, 0.0, 0);
+            }
+        }
+        slots
+    }
+
+    fn check_agree(b: Bounds<f64>, planar: bool, heads_len: usize) {
+        let config = cfg();
+        let metric = config.metric();
+        let nodes = cloud(600, &b, 9, planar);
+        let mut heads = vec![0u32; heads_len];
+        let mut next = vec![0u32; nodes.len()];
+        let mut g = Grid::new(&config, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric, nodes.len()), Ok(()));
+        for (i, n) in nodes.iter().enumerate() {
+            g.insert(i as NodeId, n.pose());
+        }
+        let mut rng = Rng::new(77);
+        for t in 0..300 {
+            let mut q = Pose {
+                translation: rng.point_in_box(b.min, b.max),
+                rotation: rng.rotation(),
+            };
+            if t % 7 == 0 {
+                q.translation = q.translation + Vec3::new(-50.0, 10.0, 0.0);
+            }
+            if t % 13 == 0 {
+                q = *nodes[t % nodes.len()].pose(); // distance 0 and a duplicate: ties
+            }
+            let lin = Linear.nearest(&nodes, &metric, &q);
+            assert_eq!(g.nearest(&nodes, &metric, &q), lin, "query {t}");
+            for (radius, cap) in [(20.0, 64usize), (8.0, 5), (60.0, 64), (0.0, 3)] {
+                let mut a: Neighbours<f64, 64> = Neighbours::new(cap);
+                let mut l: Neighbours<f64, 64> = Neighbours::new(cap);
+                g.within(&nodes, &metric, &q, radius, &mut a);
+                Linear.within(&nodes, &metric, &q, radius, &mut l);
+                assert_eq!(a.as_slice(), l.as_slice(), "query {t} radius {radius}");
+            }
+        }
+    }
+
+    #[test]
+    fn agrees_with_linear_in_3d() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 100.0));
+        check_agree(b, false, 4096);
+        // few heads: larger cells, same answers
+        check_agree(b, false, 7);
+    }
+
+    #[test]
+    fn agrees_with_linear_when_planar() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 0.0));
+        check_agree(b, true, 4096);
+    }
+
+    #[test]
+    fn planar_bounds_get_one_layer() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 0.0));
+        let mut heads = [0u32; 4096];
+        let mut next = [0u32; 8];
+        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &cfg().metric(), 8), Ok(()));
+        assert_eq!(g.dims().map(|d| d[2]), Some(1));
+    }
+
+    #[test]
+    fn too_small_storage_is_an_error_not_a_panic() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 1.0, 1.0));
+        let mut heads = [0u32; 0];
+        let mut next = [0u32; 4];
+        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+        assert_eq!(
+            g.reset(&b, &cfg().metric(), 4),
+            Err(ConfigError::IndexSetup)
+        );
+        let mut heads = [0u32; 4];
+        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+        assert_eq!(
+            g.reset(&b, &cfg().metric(), 5),
+            Err(ConfigError::IndexSetup)
+        );
+        let mut block = [0u32; 4];
+        assert!(Grid::from_block(&cfg(), 4, &mut block).is_err());
+    }
+
+    #[test]
+    fn required_cells_respects_the_per_node_cap() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1000.0, 1000.0, 1000.0));
+        let c = Grid::required_cells(&b, &cfg(), 50_000);
+        assert!(c <= 25_000 && c > 1000, "{c}");
+        let mut block = vec![0u32; Grid::required_words(&b, &cfg(), 50_000)];
+        let mut g = Grid::from_block(&cfg(), 50_000, &mut block).unwrap_or_else(|_| unreachable!());
+        assert_eq!(g.reset(&b, &cfg().metric(), 50_000), Ok(()));
+        assert_eq!(
+            g.dims()
+                .map(|d| d[0] as usize * d[1] as usize * d[2] as usize),
+            Some(c)
+        );
+    }
+
+    #[test]
+    fn out_of_order_insert_falls_back_to_exact_scan() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(10.0, 10.0, 10.0));
+        let nodes = cloud(50, &b, 3, false);
+        let mut heads = [0u32; 64];
+        let mut next = [0u32; 50];
+        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &cfg().metric(), 50), Ok(()));
+        for i in (0..50u32).rev() {
+            g.insert(i, nodes[i as usize].pose());
+        }
+        let q = Pose {
+            translation: Vec3::new(5.0, 5.0, 5.0),
+            rotation: Quat::IDENTITY,
+        };
+        assert_eq!(
+            g.nearest(&nodes, &cfg().metric(), &q),
+            Linear.nearest(&nodes, &cfg().metric(), &q)
+        );
+    }
+}
