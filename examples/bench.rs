@@ -12,7 +12,9 @@
 //! Each line has: `scenario`, `seed`, `steering`, `index`, `precision`,
 //! `iterations`, `wall_ms`, `us_per_iter`, `first_solution_iteration`,
 //! `first_solution_ms`, `solved`, `cost`, `nodes`, `bytes` (planner, node
-//! arena and index storage) and `bytes_per_node` (`bytes / max_nodes`).
+//! arena and index storage) and `bytes_per_node` (`bytes / max_nodes`), plus
+//! `cpu_ms` / `cpu_us_per_iter` (the planning thread's CPU time, Linux only;
+//! steadier than the wall clock on a shared machine).
 //!
 //! `--scaling` runs scale-50k (or the given scenario) and prints one line per
 //! 1000 iterations (`iterations`, `nodes`, `ms_per_1000`), then one summary
@@ -152,6 +154,7 @@ fn one<R: dqrrt::Real>(
         cost_trace: Vec::new(),
         tree: Vec::new(),
         checkpoints: r.checkpoints,
+        cpu_ms: r.cpu_ms,
     })
 }
 
@@ -204,6 +207,8 @@ fn real_main() -> Result<(), String> {
                         "iterations": r.iterations,
                         "wall_ms": r.wall_ms,
                         "us_per_iter": 1e3 * r.wall_ms / f64::from(r.iterations.max(1)),
+                        "cpu_ms": r.cpu_ms,
+                        "cpu_us_per_iter": r.cpu_ms.map(|c| 1e3 * c / f64::from(r.iterations.max(1))),
                         "first_solution_iteration": r.first_solution_iteration,
                         "first_solution_ms": r.first_solution_ms,
                         "solved": r.solved,

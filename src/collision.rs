@@ -19,11 +19,35 @@
 //! The end pose first (the most likely to fail, and needed for the new node),
 //! then the interior poses in bisection order (`n/2`, then `n/4, 3n/4`, ...),
 //! computed arithmetically, with no queue.
+//!
+//! # The sphere fast path ([`MotionCheck::check_edge`])
+//! Spheres and bounds only constrain the translation, so the planner checks
+//! edges on their [`Track`] (the translation alone) and proves most tests
+//! unnecessary before computing any point:
+//! - **broad phase**: every point of a path of arc length `L` between `a`
+//!   and `b` lies within `L / 2` of the chord's midpoint `m`
+//!   (`p - m = ((p - a) + (p - b)) / 2`). A helix is at most `pi/2` times
+//!   its chord (its angle is at most `pi`), so before any logarithm the ball
+//!   `(m, pi/4 |b - a|)` (`|b - a| / 2` for a line) holds the path. Only the
+//!   zones whose inflated sphere meets that ball (radii grown by a rounding
+//!   slack) are tested at all; when none does, no interior point can fail a
+//!   sphere test;
+//! - **bounds**: when the ball lies inside the box on every free axis, and on
+//!   each fixed axis the path provably stays within the planar tolerance
+//!   ([`Track::reach_along`]), interior points are not tested against the
+//!   bounds (the end pose always is);
+//! - otherwise the exact arc length gives the sample count `n` as above and
+//!   the points are tested in the order above, against the remaining zones.
+//!
+//! Skipped tests are ones the exact path passes, so the continuous-path
+//! guarantee above is unchanged. For the root's first piece the clearances
+//! are the minima over the remaining zones: a zone left out is farther than
+//! the margin from every point, so its own sum is above `2 margin >= delta`.
 
 use crate::math::dual_quat::Pose;
 use crate::math::real::Real;
 use crate::math::vec3::Vec3;
-use crate::space::{Bounds, Edge};
+use crate::space::{Bounds, Edge, Steering, Track};
 
 /// A spherical keep-out zone: a valid path keeps every pose's translation
 /// strictly outside.
@@ -162,6 +186,334 @@ impl<R: Real> MotionCheck<R> {
             let mut i = stride;
             while i < n {
                 if !self.pose_ok(v, &edge.at(R::from_u32(i) / nf)) {
+                    return false;
+                }
+                i = match i.checked_add(stride * 2) {
+                    Some(j) => j,
+                    None => break,
+                };
+            }
+            stride /= 2;
+        }
+        true
+    }
+}
+
+/// Indices of the zones near a point, gathered once per planner iteration so
+/// that each edge looks at a handful of zones, not all of them. Holds up to
+/// `N`; with more, [`as_slice`](Self::as_slice) is `None` (use every zone).
+#[derive(Clone, Copy, Debug)]
+pub struct NearZones<const N: usize> {
+    idx: [u32; N],
+    len: usize,
+    overflow: bool,
+}
+
+impl<const N: usize> Default for NearZones<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// `reach` grown by a rounding slack for points of size `scale`.
+#[inline]
+fn slacked<R: Real>(reach: R, scale: R) -> R {
+    reach + R::EPSILON * R::from_f64(64.0) * (R::ONE + scale + reach)
+}
+
+/// `true` when the sphere `s`, inflated by `margin`, may meet the ball
+/// `(center, reach)` (`reach` already slacked).
+#[inline]
+fn meets<R: Real>(s: &Sphere<R>, center: Vec3<R>, reach: R, margin: R) -> bool {
+    let r = reach + s.radius + margin;
+    let r = r + R::EPSILON
+        * R::from_f64(64.0)
+        * (r + s.center.x.abs() + s.center.y.abs() + s.center.z.abs());
+    (s.center - center).norm_squared() <= r * r
+}
+
+impl<const N: usize> NearZones<N> {
+    /// No zones.
+    pub const fn new() -> Self {
+        Self {
+            idx: [0; N],
+            len: 0,
+            overflow: false,
+        }
+    }
+
+    /// Keeps the zones of `zones` whose sphere inflated by `margin` comes
+    /// within `reach` of `center` (a superset: rounding slack is added).
+    pub fn gather<R: Real>(&mut self, zones: &[Sphere<R>], center: Vec3<R>, reach: R, margin: R) {
+        self.len = 0;
+        self.overflow = false;
+        let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
+        for (i, s) in zones.iter().enumerate() {
+            if meets(s, center, reach, margin) {
+                match self.idx.get_mut(self.len) {
+                    Some(slot) => {
+                        *slot = i as u32;
+                        self.len += 1;
+                    }
+                    None => {
+                        self.overflow = true;
+                        return;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The gathered indices, or `None` after an overflow (then every zone
+    /// counts).
+    pub fn as_slice(&self) -> Option<&[u32]> {
+        if self.overflow {
+            None
+        } else {
+            self.idx.get(..self.len)
+        }
+    }
+}
+
+/// A set of zones: a list of indices, or all of them.
+#[derive(Clone, Copy)]
+enum Zones<'z> {
+    Some(&'z [u32]),
+    All,
+}
+
+/// Calls `f` on each zone of the set until it returns `false`; returns
+/// whether it never did.
+#[inline]
+fn all_zones<R: Real>(
+    zones: &[Sphere<R>],
+    set: Zones<'_>,
+    mut f: impl FnMut(&Sphere<R>) -> bool,
+) -> bool {
+    match set {
+        Zones::All => zones.iter().all(f),
+        Zones::Some(idx) => idx
+            .iter()
+            .all(|&i| zones.get(i as usize).is_none_or(&mut f)),
+    }
+}
+
+#[inline]
+fn clear_of<R: Real>(zones: &[Sphere<R>], set: Zones<'_>, p: Vec3<R>, margin: R) -> bool {
+    all_zones(zones, set, |s| {
+        let r = s.radius + margin;
+        (p - s.center).norm_squared() > r * r
+    })
+}
+
+#[inline]
+fn clearance_of<R: Real>(zones: &[Sphere<R>], set: Zones<'_>, p: Vec3<R>) -> R {
+    let mut m = R::INFINITY;
+    all_zones(zones, set, |s| {
+        m = m.min(p.distance(s.center) - s.radius);
+        true
+    });
+    m
+}
+
+/// The zones of `src` that may meet the ball, in a small buffer; when more
+/// meet than fit, the whole of `src`.
+struct EdgeZones {
+    idx: [u32; 16],
+    len: usize,
+    overflow: bool,
+}
+
+impl EdgeZones {
+    #[inline]
+    fn gather<R: Real>(
+        zones: &[Sphere<R>],
+        src: Zones<'_>,
+        center: Vec3<R>,
+        reach: R,
+        margin: R,
+    ) -> Self {
+        let mut e = Self {
+            idx: [0; 16],
+            len: 0,
+            overflow: false,
+        };
+        let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
+        let mut push = |i: u32, s: &Sphere<R>| {
+            if meets(s, center, reach, margin) {
+                match e.idx.get_mut(e.len) {
+                    Some(slot) => {
+                        *slot = i;
+                        e.len += 1;
+                        true
+                    }
+                    None => {
+                        e.overflow = true;
+                        false
+                    }
+                }
+            } else {
+                true
+            }
+        };
+        match src {
+            Zones::All => {
+                for (i, s) in zones.iter().enumerate() {
+                    if !push(i as u32, s) {
+                        break;
+                    }
+                }
+            }
+            Zones::Some(idx) => {
+                for &i in idx {
+                    if let Some(s) = zones.get(i as usize)
+                        && !push(i, s)
+                    {
+                        break;
+                    }
+                }
+            }
+        }
+        e
+    }
+
+    #[inline]
+    fn is_empty(&self) -> bool {
+        !self.overflow && self.len == 0
+    }
+
+    /// The set to test: the kept indices, or `src` after an overflow.
+    #[inline]
+    fn set<'z>(&'z self, src: Zones<'z>) -> Zones<'z> {
+        if self.overflow {
+            src
+        } else {
+            Zones::Some(self.idx.get(..self.len).unwrap_or(&[]))
+        }
+    }
+
+    /// Drops the kept zones that do not meet a smaller ball.
+    #[inline]
+    fn refine<R: Real>(&mut self, zones: &[Sphere<R>], center: Vec3<R>, reach: R, margin: R) {
+        if self.overflow {
+            return;
+        }
+        let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
+        let mut k = 0;
+        for j in 0..self.len {
+            let i = self.idx.get(j).copied().unwrap_or(0);
+            if zones
+                .get(i as usize)
+                .is_some_and(|s| meets(s, center, reach, margin))
+            {
+                if let Some(slot) = self.idx.get_mut(k) {
+                    *slot = i;
+                }
+                k += 1;
+            }
+        }
+        self.len = k;
+    }
+}
+
+impl<R: Real> MotionCheck<R> {
+    /// `true` when every point of the ball `(center, reach)` (slacked) lies in
+    /// the box on each free axis, and `track` stays within the planar
+    /// tolerance on each fixed axis.
+    fn ball_inside(
+        &self,
+        center: Vec3<R>,
+        reach: R,
+        track: Option<&Track<R>>,
+        start: Vec3<R>,
+    ) -> bool {
+        let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
+        (0..3).all(|a| {
+            let (lo, hi) = (self.bounds.min.axis(a), self.bounds.max.axis(a));
+            if lo == hi {
+                match track {
+                    Some(t) => {
+                        let dev = (start.axis(a) - lo).abs() + t.reach_along(a);
+                        slacked(dev, lo.abs() + start.axis(a).abs()) <= self.planar_tol
+                    }
+                    None => false,
+                }
+            } else {
+                let c = center.axis(a);
+                c - reach >= lo && c + reach <= hi
+            }
+        })
+    }
+
+    /// The edge check of the module docs for keep-out spheres, on the
+    /// translation alone, with the broad phase. `near` (from
+    /// [`NearZones`]) lists the only zones that can matter, or `None` for all
+    /// of them; `tight_start` as in [`check`](Self::check).
+    pub fn check_edge(
+        &self,
+        zones: &[Sphere<R>],
+        near: Option<&[u32]>,
+        steering: Steering,
+        from: &Pose<R>,
+        to: &Pose<R>,
+        tight_start: bool,
+    ) -> bool {
+        let margin = self.resolution * R::HALF;
+        let (a, b) = (from.translation, to.translation);
+        if !self.bounds.contains(b, self.planar_tol) {
+            return false;
+        }
+        let src = match near {
+            Some(idx) => Zones::Some(idx),
+            None => Zones::All,
+        };
+        let mid = (a + b).scale(R::HALF);
+        let chord = a.distance(b);
+        let k = match steering {
+            Steering::Screw => R::FRAC_PI_2 * R::HALF,
+            Steering::Decoupled => R::HALF,
+        };
+        let mut reach = chord * k;
+        let mut local = EdgeZones::gather(zones, src, mid, reach, margin);
+        let planar = (0..3).any(|i| self.bounds.is_fixed(i));
+        if local.is_empty() && !planar && self.ball_inside(mid, reach, None, a) {
+            return true;
+        }
+        let track = Track::new(steering, from, to);
+        let length = track.length();
+        if let Steering::Screw = steering {
+            let exact = length * R::HALF;
+            if exact < reach {
+                reach = exact;
+                local.refine(zones, mid, reach, margin);
+            }
+        }
+        let check_bounds = !self.ball_inside(mid, reach, Some(&track), a);
+        if local.is_empty() && !check_bounds {
+            return true;
+        }
+        let set = local.set(src);
+        if !clear_of(zones, set, b, margin) {
+            return false;
+        }
+        let n = self.samples(length);
+        let nf = R::from_u32(n);
+        if tight_start {
+            let delta = length / nf;
+            let p1 = if n == 1 { b } else { track.at(R::ONE / nf) };
+            if !(clearance_of(zones, set, a) + clearance_of(zones, set, p1) > delta) {
+                return false;
+            }
+        }
+        let mut stride = n.checked_next_power_of_two().unwrap_or(1 << 31) / 2;
+        while stride >= 1 {
+            let mut i = stride;
+            while i < n {
+                let p = track.at(R::from_u32(i) / nf);
+                if check_bounds && !self.bounds.contains(p, self.planar_tol) {
+                    return false;
+                }
+                if !clear_of(zones, set, p, margin) {
                     return false;
                 }
                 i = match i.checked_add(stride * 2) {

@@ -30,7 +30,7 @@
 //! `cost(v) >= cost(x)` (edge costs are non-negative and float addition of a
 //! non-negative number never decreases), so the test fails.
 
-use crate::collision::{KeepOut, MotionCheck, Sphere, Validity};
+use crate::collision::{KeepOut, MotionCheck, NearZones, Sphere, Validity};
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -160,7 +160,12 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
     best: Option<NodeId>,
     first_solution_iteration: Option<u32>,
     nbrs: Neighbours<R, K>,
+    /// The zones that can matter for this iteration's edges.
+    zones: NearZones<ZONES>,
 }
+
+/// Zones remembered per iteration (more than this: all are tested).
+const ZONES: usize = 64;
 
 impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// Validates everything and makes a planner whose tree holds the start.
@@ -206,6 +211,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             best: None,
             first_solution_iteration: None,
             nbrs: Neighbours::new(config.max_neighbours as usize),
+            zones: NearZones::new(),
         };
         p.consider_goal(0);
         Ok(p)
@@ -384,10 +390,44 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     }
 
     /// Is the edge `from -> to` free (the motion check of the module docs)?
+    /// One end is this iteration's pose, so only [`Self::zones`] can matter.
     fn edge_free(&self, from: NodeId, from_pose: &Pose<R>, to: &Pose<R>) -> bool {
-        let e = Edge::new(self.config.steering, from_pose, to);
-        self.check
-            .check(&self.world(), &e, from_pose, from == 0 && self.root_tight)
+        self.check.check_edge(
+            self.problem.keep_out,
+            self.zones.as_slice(),
+            self.config.steering,
+            from_pose,
+            to,
+            from == 0 && self.root_tight,
+        )
+    }
+
+    /// Gathers the zones that an edge with one end at `x` and the other end
+    /// within translation `reach` of it can meet: every point of such an edge
+    /// is within `reach (1/2 + pi/4)` of `x` (see [`MotionCheck::check_edge`]).
+    fn gather_zones(&mut self, x: &Pose<R>, reach: R) {
+        let r = reach * (R::HALF + R::FRAC_PI_2 * R::HALF);
+        self.zones.gather(
+            self.problem.keep_out,
+            x.translation,
+            r,
+            self.config.edge_resolution * R::HALF,
+        );
+    }
+
+    /// `true` when `p` clears the gathered zones by the margin (`p` is the
+    /// center they were gathered around).
+    fn zones_clear(&self, p: &Pose<R>) -> bool {
+        let world = self.world();
+        match self.zones.as_slice() {
+            None => world.is_clear(p, self.config.edge_resolution * R::HALF),
+            Some(idx) => idx.iter().all(|&i| {
+                self.problem.keep_out.get(i as usize).is_none_or(|s| {
+                    let r = s.radius + self.config.edge_resolution * R::HALF;
+                    (p.translation - s.center).norm_squared() > r * r
+                })
+            }),
+        }
     }
 
     fn consider_goal(&mut self, id: NodeId) {
@@ -439,10 +479,19 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         let Some(new) = Pose::try_new(new.translation, new.rotation) else {
             return;
         };
-        if !self.check.pose_ok(&self.world(), &new) {
+        let radius = self.radius();
+        // every edge of this iteration ends at `new` and starts at a neighbour
+        // (translation term <= radius) or at `near`
+        let reach = (radius / self.metric.w_t).max(near_pose.translation.distance(new.translation));
+        self.gather_zones(&new, reach);
+        if !self
+            .check
+            .bounds
+            .contains(new.translation, self.check.planar_tol)
+            || !self.zones_clear(&new)
+        {
             return;
         }
-        let radius = self.radius();
         self.nbrs.reset(self.config.max_neighbours as usize);
         self.index.within(
             self.tree.nodes(),
@@ -465,14 +514,14 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// Sorts the candidates (the neighbours, plus `near` when missing) by the
     /// cost they give `pose`, and returns the first with a free edge.
     fn choose_parent(&mut self, pose: &Pose<R>, near: Option<Neighbour<R>>) -> Option<(NodeId, R)> {
-        if let Some(n) = near {
-            if !self.nbrs.as_slice().iter().any(|x| x.id == n.id) {
-                // the nearest is always a candidate, even past the cap or radius
-                if !self.nbrs.push_unsorted(n.id, n.distance) {
-                    let last = self.nbrs.len().saturating_sub(1);
-                    if let Some(slot) = self.nbrs.as_mut_slice().get_mut(last) {
-                        *slot = n;
-                    }
+        if let Some(n) = near
+            && !self.nbrs.as_slice().iter().any(|x| x.id == n.id)
+        {
+            // the nearest is always a candidate, even past the cap or radius
+            if !self.nbrs.push_unsorted(n.id, n.distance) {
+                let last = self.nbrs.len().saturating_sub(1);
+                if let Some(slot) = self.nbrs.as_mut_slice().get_mut(last) {
+                    *slot = n;
                 }
             }
         }
@@ -547,10 +596,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
                 }
             },
         );
-        if improved {
-            if let Some((b, _)) = best {
-                self.best = Some(b);
-            }
+        if improved && let Some((b, _)) = best {
+            self.best = Some(b);
         }
         // the best node itself may sit in the subtree with a lower cost now
         // (its id is unchanged, so nothing else to do)
@@ -563,6 +610,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         let pose = *self.tree.get(x).pose();
         let radius = self.radius();
+        self.gather_zones(&pose, radius / self.metric.w_t);
         self.nbrs.reset(self.config.max_neighbours as usize);
         self.index.within(
             self.tree.nodes(),
@@ -580,12 +628,13 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         self.nbrs = keep.clone();
         let old = self.tree.get(x).cost();
-        if let Some((p, cost)) = self.choose_parent(&pose, None) {
-            if cost < old && Some(p) != self.tree.get(x).parent() {
-                self.tree.reparent(x, p, cost);
-                self.consider_goal(x);
-                self.propagate(x);
-            }
+        if let Some((p, cost)) = self.choose_parent(&pose, None)
+            && cost < old
+            && Some(p) != self.tree.get(x).parent()
+        {
+            self.tree.reparent(x, p, cost);
+            self.consider_goal(x);
+            self.propagate(x);
         }
         self.nbrs = keep;
         self.rewire_through(x);

@@ -3,7 +3,7 @@
 //! Knows poses and the metric; knows nothing of obstacles or the tree.
 
 use crate::math::dual_quat::{DecoupledPath, Pose, ScrewPath};
-use crate::math::quat::Quat;
+use crate::math::quat::{Quat, sinc};
 use crate::math::real::Real;
 use crate::math::vec3::Vec3;
 use crate::rng::Rng;
@@ -64,6 +64,12 @@ impl<R: Real> Bounds<R> {
     /// The length of the box's diagonal.
     pub fn diagonal(&self) -> R {
         self.min.distance(self.max)
+    }
+
+    /// `true` when axis `i` (0, 1, 2) has zero extent.
+    #[inline]
+    pub fn is_fixed(&self, i: usize) -> bool {
+        self.min.axis(i) == self.max.axis(i)
     }
 }
 
@@ -142,6 +148,113 @@ impl<R: Real> Edge<R> {
         match self {
             Edge::Screw(p) => p.angle(),
             Edge::Decoupled(p) => p.angle(),
+        }
+    }
+}
+
+/// The translation of an edge alone, as a function of `s` in `[0, 1]`: what
+/// the keep-out and bounds tests need, at a fraction of the cost of a pose.
+///
+/// For a screw edge with logarithm `[0, a] + eps [0, b]` (in the start's
+/// frame, `h = |a|` the half angle), the origin's path is the helix
+/// `t(s) = 2s b_par + 2s sinc(2hs) b_perp + 2s^2 sinc(hs)^2 (a x b)`, where
+/// `b_par`, `b_perp` split `b` along and across `a`; with
+/// `sinc(2x) = sinc(x) cos(x)` one point costs one `sin` and one `cos`
+/// (no product, no renormalisation). At `h = 0` it is the straight line
+/// `2s b`. The three vectors are rotated into the world frame once.
+#[derive(Clone, Copy, Debug)]
+pub enum Track<R> {
+    /// A straight line (decoupled steering).
+    Line {
+        /// Start.
+        a: Vec3<R>,
+        /// End.
+        b: Vec3<R>,
+    },
+    /// A helix (screw steering): `t0 + p s + q s sinc(hs) cos(hs) + c (s sinc(hs))^2`.
+    Helix {
+        /// Start.
+        t0: Vec3<R>,
+        /// `2 R b_par`.
+        p: Vec3<R>,
+        /// `2 R b_perp`.
+        q: Vec3<R>,
+        /// `2 R (a x b)`.
+        c: Vec3<R>,
+        /// Half angle `|a|`.
+        h: R,
+        /// Arc length `2 |b|`.
+        length: R,
+    },
+}
+
+impl<R: Real> Track<R> {
+    /// The translation path of the edge `from -> to` under `steering`.
+    #[inline]
+    pub fn new(steering: Steering, from: &Pose<R>, to: &Pose<R>) -> Self {
+        match steering {
+            Steering::Decoupled => Track::Line {
+                a: from.translation,
+                b: to.translation,
+            },
+            Steering::Screw => {
+                let xi = ScrewPath::new(from.to_dual_quat(), to.to_dual_quat()).log();
+                let a = xi.real.vector();
+                let b = xi.dual.vector();
+                let h2 = a.norm_squared();
+                // below this the split of `b` does not matter (sinc(2hs) = 1)
+                let b_par = if h2 > R::from_f64(1e-30) {
+                    a.scale(a.dot(b) / h2)
+                } else {
+                    b
+                };
+                let b_perp = b - b_par;
+                let r = from.rotation;
+                Track::Helix {
+                    t0: from.translation,
+                    p: r.rotate(b_par.scale(R::TWO)),
+                    q: r.rotate(b_perp.scale(R::TWO)),
+                    c: r.rotate(a.cross(b).scale(R::TWO)),
+                    h: h2.sqrt(),
+                    length: b.norm() * R::TWO,
+                }
+            }
+        }
+    }
+
+    /// The translation at `s`.
+    #[inline]
+    pub fn at(&self, s: R) -> Vec3<R> {
+        match self {
+            Track::Line { a, b } => a.lerp(*b, s),
+            Track::Helix { t0, p, q, c, h, .. } => {
+                let x = *h * s;
+                let (sn, cs) = (x.sin(), x.cos());
+                let sx = s * sinc(x, sn);
+                *t0 + p.scale(s) + q.scale(sx * cs) + c.scale(sx * sx)
+            }
+        }
+    }
+
+    /// The arc length (the same number as [`Edge::translation_length`]).
+    #[inline]
+    pub fn length(&self) -> R {
+        match self {
+            Track::Line { a, b } => a.distance(*b),
+            Track::Helix { length, .. } => *length,
+        }
+    }
+
+    /// Largest deviation from the start along `axis` (0, 1, 2) over the
+    /// whole path, bounded from the coefficients (every factor of `s` is in
+    /// `[0, 1]`): a planar edge has exactly 0 here.
+    #[inline]
+    pub fn reach_along(&self, axis: usize) -> R {
+        match self {
+            Track::Line { a, b } => (b.axis(axis) - a.axis(axis)).abs(),
+            Track::Helix { p, q, c, .. } => {
+                p.axis(axis).abs() + q.axis(axis).abs() + c.axis(axis).abs()
+            }
         }
     }
 }

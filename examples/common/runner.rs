@@ -29,6 +29,16 @@ pub struct RunResult<R> {
     /// `(iterations, nodes, ms since the start)` every `checkpoint_every`
     /// iterations (only with [`run_with`] and a non-zero period).
     pub checkpoints: Vec<(u32, u32, f64)>,
+    /// CPU time of the planning thread (ms), where the OS reports it
+    /// (Linux: `/proc/thread-self/schedstat`); on a loaded machine it is
+    /// steadier than `wall_ms`.
+    pub cpu_ms: Option<f64>,
+}
+
+/// Nanoseconds this thread has run on a CPU (Linux), `None` elsewhere.
+pub fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
 }
 
 /// The nearest-neighbour index of a run.
@@ -125,6 +135,7 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
     let config = s.config::<R>(o.steering, o.seed);
     let mut planner: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
         .map_err(|e| format!("invalid problem: {e}"))?;
+    let cpu0 = thread_cpu_ns();
     let t0 = Instant::now();
     let mut first_ms = None;
     let mut trace = Vec::new();
@@ -145,6 +156,10 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
         }
     }
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let cpu_ms = match (cpu0, thread_cpu_ns()) {
+        (Some(a), Some(b)) => Some(b.saturating_sub(a) as f64 * 1e-6),
+        _ => None,
+    };
     let p = planner.progress();
     let mut path = Vec::new();
     if let Some(n) = planner.path_len() {
@@ -171,6 +186,7 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
             Vec::new()
         },
         checkpoints,
+        cpu_ms,
     })
 }
 

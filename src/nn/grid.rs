@@ -41,7 +41,7 @@
 //! scanned linearly instead (same answer, fewer empty cells).
 
 use super::linear::{scan_nearest, scan_within};
-use super::{NearestIndex, Neighbour, Neighbours, distance_within};
+use super::{NearestIndex, Neighbour, Neighbours, Scorer};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -124,7 +124,7 @@ impl<R: Real> Layout<R> {
                     });
                 }
             }
-            e = e * step;
+            e *= step;
             if !e.is_finite() {
                 return None;
             }
@@ -221,19 +221,36 @@ impl<R: Real> Probe<R> {
         g2 * self.scale2 > limit * limit
     }
 
+    /// The cells `[lo, hi]` along axis `a` (clamped to `[0, n)`) that can
+    /// hold a point whose gap on this axis is at most `sqrt(g2_left)` (cell
+    /// units): a superset of those that `gap` keeps.
+    #[inline]
+    fn span(&self, a: usize, n: u32, g2_left: R) -> (u32, u32) {
+        let w =
+            g2_left.max(R::ZERO).sqrt() * (R::ONE + R::EPSILON * R::from_f64(16.0)) + self.slack[a];
+        let u = self.u[a];
+        // truncation is floor here: negatives clamp to cell 0 anyway
+        (Layout::axis_cell(u - w, n), Layout::axis_cell(u + w, n))
+    }
+
+    /// `limit` as a squared gap in cell units (infinite for an infinite limit).
+    #[inline]
+    fn budget(&self, limit: R) -> R {
+        limit * limit / self.scale2
+    }
+
     /// Lower bound (cell units) of the gap to every cell of ring `k >= 1`
     /// (Chebyshev distance `k` from the query's cell), or `None` when the ring
     /// has no cell inside the grid.
     fn ring_gap(&self, k: u32, dims: [u32; 3]) -> Option<R> {
         let mut best: Option<R> = None;
-        for a in 0..3 {
-            let (c, n, u) = (self.cell[a], dims[a], self.u[a]);
+        for ((&c, &n), &u) in self.cell.iter().zip(dims.iter()).zip(self.u.iter()) {
             // the cell at +k: its lower face is at c + k
-            if let Some(ci) = c.checked_add(k) {
-                if ci < n {
-                    let g = R::from_u32(ci) - u;
-                    best = Some(best.map_or(g, |b| b.min(g)));
-                }
+            if let Some(ci) = c.checked_add(k)
+                && ci < n
+            {
+                let g = R::from_u32(ci) - u;
+                best = Some(best.map_or(g, |b| b.min(g)));
             }
             // the cell at -k: its upper face is at c - k + 1
             if k <= c {
@@ -349,7 +366,7 @@ impl<'a, R: Real> Grid<'a, R> {
     }
 
     /// Walks the list of `cell`, calling `f(id, pose)` on every live node.
-    #[inline]
+    #[inline(always)]
     fn walk(&self, nodes: &[Node<R>], cell: usize, mut f: impl FnMut(NodeId, &Pose<R>)) {
         let mut id = self.heads.get(cell).copied().unwrap_or(NIL);
         while id != NIL {
@@ -419,13 +436,14 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         let Some(layout) = self.searchable(metric, live.len()) else {
             return scan_nearest(live, metric, query);
         };
+        let scorer = Scorer::new(metric, query);
         let probe = Probe::new(layout, metric, query.translation);
         let dims = layout.dims;
         let mut best: Option<Neighbour<R>> = None;
         let visit = |cell: usize, best: &mut Option<Neighbour<R>>| {
             self.walk(live, cell, |id, pose| {
                 let bound = best.map_or(R::INFINITY, |b| b.distance);
-                if let Some(d) = distance_within(metric, pose, query, bound) {
+                if let Some(d) = scorer.score(pose, bound) {
                     let better = match best {
                         None => d < R::INFINITY,
                         Some(b) => d < b.distance || (d == b.distance && id < b.id),
@@ -447,39 +465,35 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             if probe.beyond(rg * rg, limit) {
                 break;
             }
-            let span = |c: u32, n: u32| (c.saturating_sub(k), (c + k).min(n - 1));
-            let (z0, z1) = span(cz, dims[2]);
-            let (y0, y1) = span(cy, dims[1]);
-            let (x0, x1) = span(cx, dims[0]);
+            let around = |c: u32, n: u32| (c.saturating_sub(k), (c + k).min(n - 1));
+            let (z0, z1) = around(cz, dims[2]);
+            let (y0, y1) = around(cy, dims[1]);
+            let (x0, x1) = around(cx, dims[0]);
             for z in z0..=z1 {
                 let gz = probe.gap(2, z, dims[2]);
                 let ez = z.abs_diff(cz) == k;
                 for y in y0..=y1 {
                     let gy = probe.gap(1, y, dims[1]);
-                    let full = ez || y.abs_diff(cy) == k;
                     let g2 = gz * gz + gy * gy;
-                    let limit = best.map_or(R::INFINITY, |b| b.distance);
-                    if probe.beyond(g2, limit) {
+                    let left = probe.budget(best.map_or(R::INFINITY, |b| b.distance)) - g2;
+                    if left < R::ZERO {
                         continue;
                     }
-                    // on the ring's faces the whole row; inside it only the two ends
-                    let cell_x = |x: u32, best: &mut Option<Neighbour<R>>| {
-                        let limit = best.map_or(R::INFINITY, |b| b.distance);
-                        let gx = probe.gap(0, x, dims[0]);
-                        if !probe.beyond(g2 + gx * gx, limit) {
-                            visit(layout.flat(x, y, z), best);
-                        }
-                    };
-                    if full {
-                        for x in x0..=x1 {
-                            cell_x(x, &mut best);
+                    let row = layout.flat(0, y, z);
+                    if ez || y.abs_diff(cy) == k {
+                        // a face of the ring: the part of the row within reach
+                        let (a, b) = probe.span(0, dims[0], left);
+                        for x in a.max(x0)..=b.min(x1) {
+                            visit(row + x as usize, &mut best);
                         }
                     } else {
-                        if k <= cx {
-                            cell_x(cx - k, &mut best);
+                        // inside the ring's faces: only the row's two ends
+                        let (a, b) = probe.span(0, dims[0], left);
+                        if k <= cx && cx - k >= a {
+                            visit(row + (cx - k) as usize, &mut best);
                         }
-                        if cx + k < dims[0] {
-                            cell_x(cx + k, &mut best);
+                        if cx + k < dims[0] && cx + k <= b {
+                            visit(row + (cx + k) as usize, &mut best);
                         }
                     }
                 }
@@ -503,38 +517,34 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         if !(radius >= R::ZERO) {
             return;
         }
+        let scorer = Scorer::new(metric, query);
         let probe = Probe::new(layout, metric, query.translation);
         let dims = layout.dims;
-        // reach in cell units, rounded up generously (only the range of cells
-        // looked at; each is still tested with its exact gap)
-        let reach = radius / (layout.edge * metric.w_t) * (R::ONE + R::EPSILON * R::from_f64(16.0));
-        let span = |a: usize| {
-            let n = dims[a];
-            let lo = (probe.u[a] - reach - probe.slack[a]).floor();
-            let hi = (probe.u[a] + reach + probe.slack[a]).floor();
-            (Layout::axis_cell(lo, n), Layout::axis_cell(hi, n))
-        };
-        let ((x0, x1), (y0, y1), (z0, z1)) = (span(0), span(1), span(2));
+        let budget = probe.budget(radius);
+        let mut limit = radius.min(out.worst());
+        let (z0, z1) = probe.span(2, dims[2], budget);
         for z in z0..=z1 {
             let gz = probe.gap(2, z, dims[2]);
+            let left_z = budget - gz * gz;
+            if left_z < R::ZERO {
+                continue;
+            }
+            let (y0, y1) = probe.span(1, dims[1], left_z);
             for y in y0..=y1 {
                 let gy = probe.gap(1, y, dims[1]);
-                let g2 = gz * gz + gy * gy;
-                if probe.beyond(g2, radius.min(out.worst())) {
+                let left = left_z - gy * gy;
+                if left < R::ZERO {
                     continue;
                 }
+                let (x0, x1) = probe.span(0, dims[0], left);
+                let row = layout.flat(0, y, z);
                 for x in x0..=x1 {
-                    let gx = probe.gap(0, x, dims[0]);
-                    if probe.beyond(g2 + gx * gx, radius.min(out.worst())) {
-                        continue;
-                    }
-                    self.walk(live, layout.flat(x, y, z), |id, pose| {
-                        if let Some(d) =
-                            distance_within(metric, pose, query, radius.min(out.worst()))
+                    self.walk(live, row + x as usize, |id, pose| {
+                        if let Some(d) = scorer.score(pose, limit)
+                            && d <= radius
                         {
-                            if d <= radius {
-                                out.offer(id, d);
-                            }
+                            out.offer(id, d);
+                            limit = radius.min(out.worst());
                         }
                     });
                 }
@@ -593,7 +603,7 @@ mod tests {
         for i in 0..n {
             let mut t = rng.point_in_box(b.min, b.max);
             if i % 17 == 3 {
-                t.x = t.x + 30.0; // beyond the bounds
+                t.x += 30.0; // beyond the bounds
             }
             let q = if planar {
                 rng.rotation_about(Vec3::new(0.0, 0.0, 1.0))

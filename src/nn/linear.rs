@@ -2,9 +2,9 @@
 //! the grid index is tested against.
 //!
 //! Cost: O(n) per query, but the full metric (its `atan2`) is computed only
-//! for the nodes that [`distance_within`] cannot rule out.
+//! for the nodes that [`distance_within`](super::distance_within) cannot rule out.
 
-use super::{NearestIndex, Neighbour, Neighbours, distance_within};
+use super::{NearestIndex, Neighbour, Neighbours, Scorer};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -50,10 +50,11 @@ pub(crate) fn scan_nearest<R: Real>(
     metric: &Metric<R>,
     query: &Pose<R>,
 ) -> Option<Neighbour<R>> {
+    let scorer = Scorer::new(metric, query);
     let mut best: Option<Neighbour<R>> = None;
     for (i, n) in nodes.iter().enumerate() {
         let bound = best.map_or(R::INFINITY, |b| b.distance);
-        if let Some(d) = distance_within(metric, n.pose(), query, bound) {
+        if let Some(d) = scorer.score(n.pose(), bound) {
             // ascending ids and a strict test: a tie keeps the lower id
             if d < bound {
                 best = Some(Neighbour {
@@ -74,12 +75,13 @@ pub(crate) fn scan_within<R: Real, const K: usize>(
     radius: R,
     out: &mut Neighbours<R, K>,
 ) {
+    let scorer = Scorer::new(metric, query);
     for (i, n) in nodes.iter().enumerate() {
         let limit = radius.min(out.worst());
-        if let Some(d) = distance_within(metric, n.pose(), query, limit) {
-            if d <= radius {
-                out.offer(i as NodeId, d);
-            }
+        if let Some(d) = scorer.score(n.pose(), limit)
+            && d <= radius
+        {
+            out.offer(i as NodeId, d);
         }
     }
 }

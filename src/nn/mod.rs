@@ -132,15 +132,16 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
 /// is skipped when a cheaper bound already decides:
 /// 1. translation only: `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` (no square root);
 /// 2. the exact translation term `tt > limit`;
-/// 3. a lower bound of the half angle: with `s = |vec(q1* q2)|`, `c = |q1.q2|`,
-///    `x = s / max(s^2 + c^2, 1) <= sin(angle)` and
-///    `angle >= asin(x) >= x + x^3/6 + 3x^5/40`; the bound is shrunk by `16 eps`
-///    to cover the rounding of `s`, of libm's `atan2` (< 1 ulp) and of the
-///    products, so `tt + w_r * bound > limit` implies that the computed
-///    distance is above `limit` too (rounding is monotonic).
+/// 3. a lower bound of the half angle `h` from the dot product alone
+///    (`c = |q1.q2|`, 7 flops, no cross product): `cos h <= C`, with
+///    `C = c (1 + 16 eps) / min(|q1|^2 |q2|^2 (1 - 12 eps), 1)` (the minimum
+///    makes it an upper bound for any norms), and `h >= 2 sin(h/2) =
+///    sqrt(2 (1 - cos h)) >= sqrt(2 (1 - C))`; shrunk by `4 eps` for the
+///    rounding of libm's `atan2` (which the metric uses) and of the square
+///    root. Then `tt + w_r * bound > limit` implies that the computed distance
+///    is above `limit` too (rounding is monotonic).
 ///
-/// Non-unit quaternions only weaken the bound (the `max(.., 1)`); a negative
-/// or NaN weight disables every shortcut.
+/// A negative or NaN weight disables every shortcut.
 #[inline]
 pub fn distance_within<R: Real>(
     metric: &Metric<R>,
@@ -148,39 +149,70 @@ pub fn distance_within<R: Real>(
     query: &Pose<R>,
     limit: R,
 ) -> Option<R> {
-    let (wt, wr) = (metric.w_t, metric.w_r);
-    if !(wt >= R::ZERO && wr >= R::ZERO) {
-        return Some(metric.distance(node, query));
-    }
-    let slack = R::ONE - R::EPSILON * R::from_f64(16.0);
-    if limit < R::ZERO {
-        return None;
-    }
-    let dt = node.translation - query.translation;
-    if dt.norm_squared() * (wt * wt) * slack > limit * limit {
-        return None;
-    }
-    let tt = metric.translation_term(node, query);
-    if tt > limit {
-        return None;
-    }
-    if wr > R::ZERO {
-        let (q1, q2) = (node.rotation, query.rotation);
-        let (v1, v2) = (q1.vector(), q2.vector());
-        let v = v2.scale(q1.w) - v1.scale(q2.w) - v1.cross(v2);
-        let s2 = v.norm_squared();
-        let c = q1.dot(q2).abs();
-        let n2 = s2 + c * c;
-        let s = s2.sqrt();
-        let x = if n2 > R::ONE { s / n2 } else { s };
-        let x = x * slack;
-        let x2 = x * x;
-        let asin_lb = x * (R::ONE + x2 * (R::from_f64(1.0 / 6.0) + x2 * R::from_f64(3.0 / 40.0)));
-        if tt + wr * (asin_lb * slack) > limit {
-            return None;
+    Scorer::new(metric, query).score(node, limit)
+}
+
+/// [`distance_within`] with the per-query numbers computed once.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scorer<'m, R> {
+    metric: &'m Metric<R>,
+    query: Pose<R>,
+    /// `w_t^2 (1 - 16 eps)`.
+    wt2: R,
+    /// `|q2|^2 (1 - 12 eps)`: with the node's squared norm, a lower bound of
+    /// the product of the squared norms.
+    qn2: R,
+    /// Both weights are non-negative: the shortcuts are sound.
+    sound: bool,
+}
+
+impl<'m, R: Real> Scorer<'m, R> {
+    #[inline(always)]
+    pub(crate) fn new(metric: &'m Metric<R>, query: &Pose<R>) -> Self {
+        let slack = R::ONE - R::EPSILON * R::from_f64(16.0);
+        Self {
+            metric,
+            query: *query,
+            wt2: metric.w_t * metric.w_t * slack,
+            qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
+            sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
         }
     }
-    Some(tt + metric.rotation_term(node, query))
+
+    #[inline(always)]
+    pub(crate) fn score(&self, node: &Pose<R>, limit: R) -> Option<R> {
+        let (metric, query) = (self.metric, &self.query);
+        if !self.sound {
+            return Some(metric.distance(node, query));
+        }
+        if limit < R::ZERO {
+            return None;
+        }
+        let dt = node.translation - query.translation;
+        let s2t = dt.norm_squared();
+        if s2t * self.wt2 > limit * limit {
+            return None;
+        }
+        // the same operations as `Metric::translation_term`, so the same bits
+        let tt = metric.w_t * s2t.sqrt();
+        if tt > limit {
+            return None;
+        }
+        let wr = metric.w_r;
+        if wr > R::ZERO {
+            let q1 = node.rotation;
+            let c = q1.dot(self.query.rotation).abs();
+            let n12 = q1.norm_squared() * self.qn2;
+            let up = c * (R::ONE + R::EPSILON * R::from_f64(16.0));
+            let cos_up = if n12 >= R::ONE { up } else { up / n12 };
+            let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
+                * (R::ONE - R::EPSILON * R::from_f64(4.0));
+            if tt + wr * lb > limit {
+                return None;
+            }
+        }
+        Some(tt + metric.rotation_term(node, query))
+    }
 }
 
 /// A nearest-neighbour index (the planner's seam; cf. OMPL's
