@@ -4,8 +4,9 @@
 //! ```text
 //! cargo run --release --example bench -- [--scenario NAME|FILE]... [--seeds 1-10|1,2,5]
 //!     [--steering screw,decoupled] [--index linear,grid] [--iterations N]
-//!     [--precision f64|f32] [--scaling]
+//!     [--precision f64|f32] [--scaling] [--no-shortcut]
 //! ```
+//! `--no-shortcut` runs plain RRT* (the planner's best-path shortcut off).
 //! Defaults: every built-in scenario, seeds 1-10, both steerings, both
 //! indexes, each scenario's own `max_iterations`, f64.
 //!
@@ -40,6 +41,7 @@ struct Args {
     iterations: Option<u32>,
     f32: bool,
     scaling: bool,
+    no_shortcut: bool,
 }
 
 fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
@@ -75,6 +77,7 @@ fn parse_args() -> Result<Args, String> {
         iterations: None,
         f32: false,
         scaling: false,
+        no_shortcut: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -109,10 +112,12 @@ fn parse_args() -> Result<Args, String> {
                 }
             }
             "--scaling" => a.scaling = true,
+            "--no-shortcut" => a.no_shortcut = true,
             "-h" | "--help" => {
                 println!(
                     "usage: bench [--scenario NAME|FILE[,..]]... [--seeds 1-10|1,2,5] [--steering screw,decoupled]\n\
                      \x20            [--index linear,grid] [--iterations N] [--precision f64|f32] [--scaling]\n\
+                     \x20            [--no-shortcut]\n\
                      built-in scenarios: {}",
                     ALL.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
                 );
@@ -185,6 +190,7 @@ fn real_main() -> Result<(), String> {
                     };
                     let x = Extras {
                         checkpoint_every: if a.scaling { 1000 } else { 0 },
+                        no_shortcut: a.no_shortcut,
                     };
                     let r = if a.f32 {
                         one::<f32>(s, o, index, x)?
@@ -197,6 +203,7 @@ fn real_main() -> Result<(), String> {
                         "steering": steering_name(steering),
                         "index": index.name(),
                         "precision": precision,
+                        "shortcut": !a.no_shortcut,
                     });
                     if a.scaling {
                         scaling_lines(&base, &r, s.planner.max_nodes);

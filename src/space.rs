@@ -304,3 +304,64 @@ pub fn sample<R: Real>(
         rotation,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The track's points are the translations of the full edge's poses.
+    #[test]
+    fn track_matches_the_pose_path() {
+        let mut rng = Rng::new(5);
+        let lo = Vec3::new(-50.0f64, -50.0, -50.0);
+        let hi = Vec3::new(50.0, 50.0, 50.0);
+        for k in 0..400 {
+            let a = Pose {
+                translation: rng.point_in_box(lo, hi),
+                rotation: rng.rotation(),
+            };
+            let mut b = Pose {
+                translation: rng.point_in_box(lo, hi),
+                rotation: rng.rotation(),
+            };
+            match k % 5 {
+                0 => b.rotation = a.rotation, // pure translation
+                1 => b.rotation = a.rotation * Quat::exp_pure(Vec3::new(1e-9, 0.0, 0.0)), // tiny turn
+                2 => {
+                    b.rotation =
+                        a.rotation * Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 3.1415)
+                } // near pi
+                _ => {}
+            }
+            for steering in [Steering::Screw, Steering::Decoupled] {
+                let e = Edge::new(steering, &a, &b);
+                let t = Track::new(steering, &a, &b);
+                assert_eq!(t.length().to_bits(), e.translation_length().to_bits());
+                for i in 0..=16 {
+                    let s = f64::from(i) / 16.0;
+                    let d = (t.at(s) - e.at(s).translation).norm();
+                    assert!(d < 1e-9 * (1.0 + t.length()), "k={k} s={s} d={d}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn planar_track_has_no_reach_off_the_plane() {
+        let z = Vec3::new(0.0f64, 0.0, 1.0);
+        let a = Pose {
+            translation: Vec3::new(1.0, 2.0, 0.0),
+            rotation: Quat::from_axis_angle(z, 0.3),
+        };
+        let b = Pose {
+            translation: Vec3::new(9.0, -4.0, 0.0),
+            rotation: Quat::from_axis_angle(z, 2.9),
+        };
+        assert_eq!(Track::new(Steering::Screw, &a, &b).reach_along(2), 0.0);
+        let c = Pose {
+            translation: Vec3::new(9.0, -4.0, 0.0),
+            rotation: Quat::from_axis_angle(Vec3::new(1.0, 0.0, 0.0), 0.5),
+        };
+        assert!(Track::new(Steering::Screw, &a, &c).reach_along(2) > 0.01);
+    }
+}

@@ -72,6 +72,8 @@ impl IndexKind {
 pub struct Extras {
     /// Record a checkpoint every this many iterations (0: never).
     pub checkpoint_every: u32,
+    /// Plain RRT*: the best-path shortcut off.
+    pub no_shortcut: bool,
 }
 
 /// Options of a run.
@@ -136,6 +138,9 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
     let mut planner: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
         .map_err(|e| format!("invalid problem: {e}"))?;
     let cpu0 = thread_cpu_ns();
+    if x.no_shortcut {
+        planner.set_path_shortcut(false);
+    }
     let t0 = Instant::now();
     let mut first_ms = None;
     let mut trace = Vec::new();
