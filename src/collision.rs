@@ -34,7 +34,8 @@
 //!   sphere test;
 //! - **bounds**: when the ball lies inside the box on every free axis, and on
 //!   each fixed axis the path provably stays within the planar tolerance
-//!   ([`Track::reach_along`]), interior points are not tested against the
+//!   (from the end poses alone when it can, see `stays_planar`, else from
+//!   [`Track::reach_along`]), interior points are not tested against the
 //!   bounds (the end pose always is);
 //! - otherwise the exact arc length gives the sample count `n` as above and
 //!   the points are tested in the order above, against the remaining zones.
@@ -418,8 +419,8 @@ impl EdgeZones {
 
 impl<R: Real> MotionCheck<R> {
     /// `true` when every point of the ball `(center, reach)` (slacked) lies in
-    /// the box on each free axis, and `track` stays within the planar
-    /// tolerance on each fixed axis.
+    /// the box on each free axis, and `track` (when given) stays within the
+    /// planar tolerance on each fixed axis.
     fn ball_inside(
         &self,
         center: Vec3<R>,
@@ -436,11 +437,44 @@ impl<R: Real> MotionCheck<R> {
                         let dev = (start.axis(a) - lo).abs() + t.reach_along(a);
                         slacked(dev, lo.abs() + start.axis(a).abs()) <= self.planar_tol
                     }
-                    None => false,
+                    // the caller proves the fixed axes otherwise
+                    None => true,
                 }
             } else {
                 let c = center.axis(a);
                 c - reach >= lo && c + reach <= hi
+            }
+        })
+    }
+
+    /// `true` when the exact path provably keeps every fixed axis within the
+    /// planar tolerance, without computing it: a line between two poses that
+    /// are within the tolerance stays so (convexity); a screw motion between
+    /// two poses at the same height whose rotations both turn about that axis
+    /// only (the other two vector components exactly 0) is a rotation about
+    /// that axis plus an in-plane slide, so it stays at that height.
+    #[inline]
+    fn stays_planar(&self, steering: Steering, from: &Pose<R>, to: &Pose<R>) -> bool {
+        (0..3).all(|i| {
+            if !self.bounds.is_fixed(i) {
+                return true;
+            }
+            let lo = self.bounds.min.axis(i);
+            let (fa, ta) = (from.translation.axis(i), to.translation.axis(i));
+            match steering {
+                Steering::Decoupled => {
+                    (fa - lo).abs() <= self.planar_tol && (ta - lo).abs() <= self.planar_tol
+                }
+                Steering::Screw => {
+                    let about_axis = |q: crate::math::quat::Quat<R>| {
+                        let v = q.vector();
+                        (0..3).all(|j| j == i || v.axis(j) == R::ZERO)
+                    };
+                    fa == ta
+                        && (fa - lo).abs() <= self.planar_tol
+                        && about_axis(from.rotation)
+                        && about_axis(to.rotation)
+                }
             }
         })
     }
@@ -475,8 +509,10 @@ impl<R: Real> MotionCheck<R> {
         };
         let mut reach = chord * k;
         let mut local = EdgeZones::gather(zones, src, mid, reach, margin);
-        let planar = (0..3).any(|i| self.bounds.is_fixed(i));
-        if local.is_empty() && !planar && self.ball_inside(mid, reach, None, a) {
+        if local.is_empty()
+            && self.ball_inside(mid, reach, None, a)
+            && self.stays_planar(steering, from, to)
+        {
             return true;
         }
         let track = Track::new(steering, from, to);

@@ -182,6 +182,8 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
     best: Option<NodeId>,
     first_solution_iteration: Option<u32>,
     nbrs: Neighbours<R, K>,
+    /// Choose-parent scratch: `(candidate, cost through it)`.
+    via: heapless::Vec<Neighbour<R>, K>,
     /// The zones that can matter for this iteration's edges.
     zones: NearZones<ZONES>,
     /// The best-path node the shortcut step looks at next.
@@ -239,6 +241,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             best: None,
             first_solution_iteration: None,
             nbrs: Neighbours::new(config.max_neighbours as usize),
+            via: heapless::Vec::new(),
             zones: NearZones::new(),
             cursor: NONE_ID,
             shortcut_on: true,
@@ -619,14 +622,29 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
                 }
             }
         }
-        // total cost via each candidate, stored in `distance`; sort by (cost, id)
-        let tree = &self.tree;
-        for c in self.nbrs.as_mut_slice().iter_mut() {
-            c.distance = tree.get(c.id).cost() + c.distance;
+        // total cost via each candidate, sorted by (cost, id); `nbrs` keeps
+        // the edge lengths for the rewiring
+        self.via.clear();
+        for c in self.nbrs.as_slice() {
+            let _ = self.via.push(Neighbour {
+                id: c.id,
+                distance: self.tree.get(c.id).cost() + c.distance,
+            });
         }
-        insertion_sort(self.nbrs.as_mut_slice());
-        for i in 0..self.nbrs.len() {
-            let Some(&c) = self.nbrs.as_slice().get(i) else {
+        // in (cost, id) order, picking the next smallest each time: the first
+        // free edge usually comes first, so this is O(K), not a full sort
+        let n = self.via.len();
+        for i in 0..n {
+            let mut m = i;
+            for j in i + 1..n {
+                if let (Some(a), Some(b)) = (self.via.get(j), self.via.get(m))
+                    && (a.distance < b.distance || (a.distance == b.distance && a.id < b.id))
+                {
+                    m = j;
+                }
+            }
+            self.via.swap(i, m);
+            let Some(&c) = self.via.get(i) else {
                 break;
             };
             let from = *self.tree.get(c.id).pose();
@@ -638,8 +656,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     }
 
     /// Moves every neighbour that `id` makes cheaper under `id`.
-    /// `self.nbrs` holds `(neighbour, cost via its own best)`, so the edge
-    /// length is recomputed here.
+    /// `self.nbrs` holds `(neighbour, metric distance to id)`.
     fn rewire_through(&mut self, id: NodeId) {
         let pose = *self.tree.get(id).pose();
         let base = self.tree.get(id).cost();
@@ -651,15 +668,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
                 continue;
             }
             let old = self.tree.get(c.id).cost();
-            // lower bound first: cost(id) + translation term
-            let tt = self
-                .metric
-                .translation_term(&pose, self.tree.get(c.id).pose());
-            if !(base + tt < old) {
-                continue;
-            }
-            let d = tt + self.metric.rotation_term(&pose, self.tree.get(c.id).pose());
-            let new_cost = base + d;
+            // `c.distance` is the metric from `c` to `id` (symmetric to the bit)
+            let new_cost = base + c.distance;
             if !(new_cost < old) {
                 continue;
             }
@@ -732,25 +742,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         self.nbrs = keep;
         self.rewire_through(x);
-    }
-}
-
-/// Sorts by (distance, id): small lists, stable, no allocation.
-fn insertion_sort<R: Real>(v: &mut [Neighbour<R>]) {
-    for i in 1..v.len() {
-        let mut j = i;
-        while j > 0 {
-            let (a, b) = match (v.get(j - 1), v.get(j)) {
-                (Some(a), Some(b)) => (*a, *b),
-                _ => break,
-            };
-            if b.distance < a.distance || (b.distance == a.distance && b.id < a.id) {
-                v.swap(j - 1, j);
-                j -= 1;
-            } else {
-                break;
-            }
-        }
     }
 }
 

@@ -92,11 +92,8 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
         }
         let before =
             |n: &Neighbour<R>| n.distance < distance || (n.distance == distance && n.id < id);
-        let pos = self
-            .items
-            .iter()
-            .position(|n| !before(n))
-            .unwrap_or(self.items.len());
+        // the entries are sorted, so `before` is true on a prefix: bisect it
+        let pos = self.items.partition_point(before);
         if pos >= self.cap {
             return;
         }
