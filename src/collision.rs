@@ -233,6 +233,25 @@ fn meets<R: Real>(s: &Sphere<R>, center: Vec3<R>, reach: R, margin: R) -> bool {
     (s.center - center).norm_squared() <= r * r
 }
 
+/// `true` when the sphere `s`, inflated by `margin`, may meet the prolate
+/// spheroid `{p : |p - a| + |p - b| <= sum}` (which holds every point of a
+/// path of length `sum` from `a` to `b`): a point `p` of both would give
+/// `|c - a| + |c - b| <= |p - a| + |p - b| + 2 |c - p| <= sum + 2 (r + margin)`.
+/// A rounding slack is added, so `false` is certain.
+#[inline]
+fn meets_spheroid<R: Real>(s: &Sphere<R>, a: Vec3<R>, b: Vec3<R>, sum: R, margin: R) -> bool {
+    let lim = sum + (s.radius + margin) * R::TWO;
+    let scale = lim
+        + s.center.x.abs()
+        + s.center.y.abs()
+        + s.center.z.abs()
+        + a.x.abs()
+        + a.y.abs()
+        + a.z.abs();
+    let lim = lim + R::EPSILON * R::from_f64(64.0) * (R::ONE + scale);
+    s.center.distance(a) + s.center.distance(b) <= lim
+}
+
 impl<const N: usize> NearZones<N> {
     /// No zones.
     pub const fn new() -> Self {
@@ -317,31 +336,35 @@ fn clearance_of<R: Real>(zones: &[Sphere<R>], set: Zones<'_>, p: Vec3<R>) -> R {
     m
 }
 
-/// The zones of `src` that may meet the ball, in a small buffer; when more
+/// Chunks of an edge's points that are proven clear as a whole.
+const CHUNKS: u32 = 32;
+
+/// The zones of `src` that may meet a spheroid, in a small buffer; when more
 /// meet than fit, the whole of `src`.
-struct EdgeZones {
-    idx: [u32; 16],
+struct EdgeZones<const N: usize> {
+    idx: [u32; N],
     len: usize,
     overflow: bool,
 }
 
-impl EdgeZones {
+impl<const N: usize> EdgeZones<N> {
+    /// The zones of `src` that may meet the spheroid `(a, b, sum)`.
     #[inline]
     fn gather<R: Real>(
         zones: &[Sphere<R>],
         src: Zones<'_>,
-        center: Vec3<R>,
-        reach: R,
+        a: Vec3<R>,
+        b: Vec3<R>,
+        sum: R,
         margin: R,
     ) -> Self {
         let mut e = Self {
-            idx: [0; 16],
+            idx: [0; N],
             len: 0,
             overflow: false,
         };
-        let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
         let mut push = |i: u32, s: &Sphere<R>| {
-            if meets(s, center, reach, margin) {
+            if meets_spheroid(s, a, b, sum, margin) {
                 match e.idx.get_mut(e.len) {
                     Some(slot) => {
                         *slot = i;
@@ -391,29 +414,6 @@ impl EdgeZones {
         } else {
             Zones::Some(self.idx.get(..self.len).unwrap_or(&[]))
         }
-    }
-
-    /// Drops the kept zones that do not meet a smaller ball.
-    #[inline]
-    fn refine<R: Real>(&mut self, zones: &[Sphere<R>], center: Vec3<R>, reach: R, margin: R) {
-        if self.overflow {
-            return;
-        }
-        let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
-        let mut k = 0;
-        for j in 0..self.len {
-            let i = self.idx.get(j).copied().unwrap_or(0);
-            if zones
-                .get(i as usize)
-                .is_some_and(|s| meets(s, center, reach, margin))
-            {
-                if let Some(slot) = self.idx.get_mut(k) {
-                    *slot = i;
-                }
-                k += 1;
-            }
-        }
-        self.len = k;
     }
 }
 
@@ -504,27 +504,28 @@ impl<R: Real> MotionCheck<R> {
         let mid = (a + b).scale(R::HALF);
         let chord = a.distance(b);
         let k = match steering {
-            Steering::Screw => R::FRAC_PI_2 * R::HALF,
-            Steering::Decoupled => R::HALF,
+            Steering::Screw => R::FRAC_PI_2,
+            Steering::Decoupled => R::ONE,
         };
-        let mut reach = chord * k;
-        let mut local = EdgeZones::gather(zones, src, mid, reach, margin);
+        // a path of length <= k * chord: in the spheroid with that sum, which
+        // lies in the ball (mid, sum / 2)
+        let mut sum = chord * k;
+        let mut local = EdgeZones::<64>::gather(zones, src, a, b, sum, margin);
         if local.is_empty()
-            && self.ball_inside(mid, reach, None, a)
+            && self.ball_inside(mid, sum * R::HALF, None, a)
             && self.stays_planar(steering, from, to)
         {
             return true;
         }
         let track = Track::new(steering, from, to);
         let length = track.length();
-        if let Steering::Screw = steering {
-            let exact = length * R::HALF;
-            if exact < reach {
-                reach = exact;
-                local.refine(zones, mid, reach, margin);
-            }
+        if let Steering::Screw = steering
+            && length < sum
+        {
+            sum = length;
+            local = EdgeZones::<64>::gather(zones, local.set(src), a, b, sum, margin);
         }
-        let check_bounds = !self.ball_inside(mid, reach, Some(&track), a);
+        let check_bounds = !self.ball_inside(mid, sum * R::HALF, Some(&track), a);
         if local.is_empty() && !check_bounds {
             return true;
         }
@@ -541,23 +542,67 @@ impl<R: Real> MotionCheck<R> {
                 return false;
             }
         }
-        let mut stride = n.checked_next_power_of_two().unwrap_or(1 << 31) / 2;
+        // Two levels: the chunk boundaries (every `c`-th point) in bisection
+        // order, then the inside of each chunk whose own spheroid a zone (or
+        // the box) may meet; the other chunks' points provably pass.
+        let c = n.div_ceil(CHUNKS).max(8);
+        let m = n.div_ceil(c); // chunks, at most CHUNKS
+        let mut ends = [a; CHUNKS as usize + 1];
+        if let Some(e) = ends.get_mut(m as usize) {
+            *e = b;
+        }
+        let point_ok = |p: Vec3<R>, set: Zones<'_>| {
+            !(check_bounds && !self.bounds.contains(p, self.planar_tol))
+                && clear_of(zones, set, p, margin)
+        };
+        let mut stride = m.checked_next_power_of_two().unwrap_or(1 << 31) / 2;
         while stride >= 1 {
-            let mut i = stride;
-            while i < n {
-                let p = track.at(R::from_u32(i) / nf);
-                if check_bounds && !self.bounds.contains(p, self.planar_tol) {
+            let mut j = stride;
+            while j < m {
+                let p = track.at(R::from_u32(j * c) / nf);
+                if !point_ok(p, set) {
                     return false;
                 }
-                if !clear_of(zones, set, p, margin) {
-                    return false;
+                if let Some(e) = ends.get_mut(j as usize) {
+                    *e = p;
                 }
-                i = match i.checked_add(stride * 2) {
-                    Some(j) => j,
-                    None => break,
-                };
+                j += stride * 2;
             }
             stride /= 2;
+        }
+        for j in 0..m {
+            let lo = j * c;
+            let hi = (lo + c).min(n);
+            if hi - lo < 2 {
+                continue;
+            }
+            let (p0, p1) = match (ends.get(j as usize), ends.get(j as usize + 1)) {
+                (Some(&p0), Some(&p1)) => (p0, p1),
+                _ => (a, b),
+            };
+            let arc = length * R::from_u32(hi - lo) / nf;
+            let inner = EdgeZones::<16>::gather(zones, set, p0, p1, arc, margin);
+            let inner_bounds = check_bounds
+                && !self.ball_inside((p0 + p1).scale(R::HALF), arc * R::HALF, Some(&track), a);
+            if inner.is_empty() && !inner_bounds {
+                continue;
+            }
+            let iset = inner.set(set);
+            let w = hi - lo;
+            let mut stride = w.checked_next_power_of_two().unwrap_or(1 << 31) / 2;
+            while stride >= 1 {
+                let mut i = stride;
+                while i < w {
+                    let p = track.at(R::from_u32(lo + i) / nf);
+                    if (inner_bounds && !self.bounds.contains(p, self.planar_tol))
+                        || !clear_of(zones, iset, p, margin)
+                    {
+                        return false;
+                    }
+                    i += stride * 2;
+                }
+                stride /= 2;
+            }
         }
         true
     }

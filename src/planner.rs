@@ -186,13 +186,37 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
     via: heapless::Vec<Neighbour<R>, K>,
     /// The zones that can matter for this iteration's edges.
     zones: NearZones<ZONES>,
-    /// The best-path node the shortcut step looks at next.
-    cursor: NodeId,
+    /// The shortcut step's state.
+    sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
     shortcut_on: bool,
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
+
+/// Where the best-path shortcut is: one pass walks the path from the goal
+/// end to the root; a pass that changes nothing makes it idle until the best
+/// cost falls, so a failed edge is not checked again and again.
+#[derive(Clone, Copy, Debug)]
+struct Shortcut<R> {
+    cursor: NodeId,
+    /// Best cost when the pass began.
+    pass_cost: R,
+    /// A node was moved in this pass.
+    progress: bool,
+    idle: bool,
+}
+
+impl<R: Real> Shortcut<R> {
+    fn new() -> Self {
+        Self {
+            cursor: NONE_ID,
+            pass_cost: R::INFINITY,
+            progress: false,
+            idle: false,
+        }
+    }
+}
 
 /// Zones remembered per iteration (more than this: all are tested).
 const ZONES: usize = 64;
@@ -243,7 +267,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             nbrs: Neighbours::new(config.max_neighbours as usize),
             via: heapless::Vec::new(),
             zones: NearZones::new(),
-            cursor: NONE_ID,
+            sc: Shortcut::new(),
             shortcut_on: true,
         };
         p.consider_goal(0);
@@ -263,7 +287,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         self.iterations = 0;
         self.best = None;
         self.first_solution_iteration = None;
-        self.cursor = NONE_ID;
+        self.sc = Shortcut::new();
         self.consider_goal(0);
     }
 
@@ -271,7 +295,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// it is on by default. Off, the planner is plain RRT*.
     pub fn set_path_shortcut(&mut self, on: bool) {
         self.shortcut_on = on;
-        self.cursor = NONE_ID;
+        self.sc = Shortcut::new();
     }
 
     /// Runs `n` iterations (bounded work; see the module docs) and reports.
@@ -504,16 +528,37 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// its grandparent (cheaper by the triangle inequality), else moves up.
     fn shortcut(&mut self) {
         let Some(best) = self.best else { return };
-        let mut x = self.cursor;
+        let best_cost = self.tree.get(best).cost();
+        if self.sc.idle {
+            // nothing left to try on this path: wait until it changes
+            if !(best_cost < self.sc.pass_cost) {
+                return;
+            }
+            self.sc = Shortcut {
+                cursor: best,
+                pass_cost: best_cost,
+                progress: false,
+                idle: false,
+            };
+        }
+        let mut x = self.sc.cursor;
         if x == NONE_ID || x >= self.tree.len() {
             x = best;
         }
-        let Some(p) = self.tree.get(x).parent() else {
-            self.cursor = best;
-            return;
-        };
-        let Some(pp) = self.tree.get(p).parent() else {
-            self.cursor = best;
+        let pp = self
+            .tree
+            .get(x)
+            .parent()
+            .and_then(|p| Some((p, self.tree.get(p).parent()?)));
+        let Some((p, pp)) = pp else {
+            // end of a pass: idle when it changed nothing, else pass again
+            let unchanged = !self.sc.progress && !(best_cost < self.sc.pass_cost);
+            self.sc = Shortcut {
+                cursor: best,
+                pass_cost: best_cost,
+                progress: false,
+                idle: unchanged,
+            };
             return;
         };
         let (xp, ppp) = (*self.tree.get(x).pose(), *self.tree.get(pp).pose());
@@ -531,9 +576,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             self.tree.reparent(x, pp, c);
             self.consider_goal(x);
             self.propagate(x);
-            self.cursor = x;
+            self.sc.progress = true;
         } else {
-            self.cursor = p;
+            self.sc.cursor = p;
         }
     }
 
