@@ -90,18 +90,29 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
         if self.cap == 0 {
             return;
         }
-        let before =
-            |n: &Neighbour<R>| n.distance < distance || (n.distance == distance && n.id < id);
-        // the entries are sorted, so `before` is true on a prefix: bisect it
-        let pos = self.items.partition_point(before);
-        if pos >= self.cap {
+        // `a` goes before `b` in (distance, id) order
+        let before = |a: &Neighbour<R>, b: &Neighbour<R>| {
+            a.distance < b.distance || (a.distance == b.distance && a.id < b.id)
+        };
+        let new = Neighbour { id, distance };
+        if self.items.len() >= self.cap {
+            match self.items.last_mut() {
+                Some(last) if before(&new, last) => *last = new,
+                _ => return,
+            }
+        } else if self.items.push(new).is_err() {
             return;
         }
-        if self.items.len() >= self.cap {
-            self.items.pop();
+        // insertion from the back: predictable, and no memmove call
+        let v = self.items.as_mut_slice();
+        let mut j = v.len().saturating_sub(1);
+        while j > 0 {
+            match (v.get(j - 1), v.get(j)) {
+                (Some(a), Some(b)) if before(b, a) => v.swap(j - 1, j),
+                _ => break,
+            }
+            j -= 1;
         }
-        // cannot fail: one slot was freed or len < cap <= K
-        let _ = self.items.insert(pos, Neighbour { id, distance });
     }
 
     /// Adds an entry at the end, ignoring order and the limit (capacity `K`
@@ -127,12 +138,12 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
 ///
 /// The expensive part of the metric is the `atan2` of the rotation term. It
 /// is skipped when a cheaper bound already decides:
-/// 1. translation only: `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` (no square root);
-/// 2. the exact translation term `tt > limit`;
-/// 3. a lower bound of the half angle `h` from the dot product alone
+/// 1. the exact translation term `tt > limit`;
+/// 2. a lower bound of the half angle `h` from the dot product alone
 ///    (`c = |q1.q2|`, 7 flops, no cross product): `cos h <= C`, with
-///    `C = c (1 + 16 eps) / min(|q1|^2 |q2|^2 (1 - 12 eps), 1)` (the minimum
-///    makes it an upper bound for any norms), and `h >= 2 sin(h/2) =
+///    `C = c (1 + 20 eps) / min(|q1|^2 |q2|^2 (1 - 12 eps), 1)` (the minimum
+///    makes it an upper bound for any norms; `1/x <= 3 - 2x` on `[1/2, 1]`
+///    replaces the division for near-unit ones), and `h >= 2 sin(h/2) =
 ///    sqrt(2 (1 - cos h)) >= sqrt(2 (1 - C))`; shrunk by `4 eps` for the
 ///    rounding of libm's `atan2` (which the metric uses) and of the square
 ///    root. Then `tt + w_r * bound > limit` implies that the computed distance
@@ -154,8 +165,6 @@ pub fn distance_within<R: Real>(
 pub(crate) struct Scorer<'m, R> {
     metric: &'m Metric<R>,
     query: Pose<R>,
-    /// `w_t^2 (1 - 16 eps)`.
-    wt2: R,
     /// `|q2|^2 (1 - 12 eps)`: with the node's squared norm, a lower bound of
     /// the product of the squared norms.
     qn2: R,
@@ -166,11 +175,9 @@ pub(crate) struct Scorer<'m, R> {
 impl<'m, R: Real> Scorer<'m, R> {
     #[inline(always)]
     pub(crate) fn new(metric: &'m Metric<R>, query: &Pose<R>) -> Self {
-        let slack = R::ONE - R::EPSILON * R::from_f64(16.0);
         Self {
             metric,
             query: *query,
-            wt2: metric.w_t * metric.w_t * slack,
             qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
         }
@@ -182,31 +189,28 @@ impl<'m, R: Real> Scorer<'m, R> {
         if !self.sound {
             return Some(metric.distance(node, query));
         }
-        if limit < R::ZERO {
-            return None;
-        }
+        // every bound is computed and one branch decides: the individual tests
+        // are data-dependent coin flips, so branching on each costs more in
+        // mispredictions than computing all of them
         let dt = node.translation - query.translation;
-        let s2t = dt.norm_squared();
-        if s2t * self.wt2 > limit * limit {
-            return None;
-        }
         // the same operations as `Metric::translation_term`, so the same bits
-        let tt = metric.w_t * s2t.sqrt();
-        if tt > limit {
+        let tt = metric.w_t * dt.norm_squared().sqrt();
+        let q1 = node.rotation;
+        let c = q1.dot(self.query.rotation).abs();
+        let n12 = q1.norm_squared() * self.qn2;
+        // an upper bound of 1 / min(n12, 1): 3 - 2x >= 1/x on [1/2, 1]
+        let inv = if n12 >= R::HALF {
+            (R::from_f64(3.0) - R::TWO * n12).max(R::ONE)
+        } else {
+            R::ONE / n12
+        };
+        let cos_up = c * (R::ONE + R::EPSILON * R::from_f64(20.0)) * inv;
+        let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
+            * (R::ONE - R::EPSILON * R::from_f64(4.0));
+        // `tt + w_r lb >= tt`, so this also rejects `tt > limit`, a negative
+        // limit and NaN
+        if !(tt + metric.w_r * lb <= limit) {
             return None;
-        }
-        let wr = metric.w_r;
-        if wr > R::ZERO {
-            let q1 = node.rotation;
-            let c = q1.dot(self.query.rotation).abs();
-            let n12 = q1.norm_squared() * self.qn2;
-            let up = c * (R::ONE + R::EPSILON * R::from_f64(16.0));
-            let cos_up = if n12 >= R::ONE { up } else { up / n12 };
-            let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
-                * (R::ONE - R::EPSILON * R::from_f64(4.0));
-            if tt + wr * lb > limit {
-                return None;
-            }
         }
         Some(tt + metric.rotation_term(node, query))
     }
