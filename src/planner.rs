@@ -804,7 +804,7 @@ fn validate<R: Real>(
     if capacity == 0 {
         return Err(E::ZeroCapacity);
     }
-    if capacity >= u32::MAX as usize {
+    if capacity > crate::tree::MAX_NODES {
         return Err(E::CapacityTooLarge);
     }
     if !(positive(c.max_step)) {

@@ -1,7 +1,9 @@
 //! The node arena: a fixed-capacity tree with index links.
 //!
-//! Each node holds its pose, its cost from the root, and three `u32` links:
-//! parent, first child and next sibling. The child lists make cost
+//! Each node holds its pose, its cost from the root, and three links:
+//! parent, first child and next sibling, packed as 21-bit ids into one
+//! `u64` (so a node is 40 bytes in `f32`; capacity at most [`MAX_NODES`]).
+//! The child lists make cost
 //! propagation a walk over the subtree, done **without recursion and without
 //! a stack**: down through first children, across through siblings, up
 //! through parents. The arena is caller memory (`&mut [Node]`); a full arena
@@ -19,31 +21,107 @@ pub type NodeId = u32;
 /// The "no node" link.
 pub const NONE: NodeId = u32::MAX;
 
+/// Bits of one packed link.
+const LINK_BITS: u32 = 21;
+/// The packed "no node".
+const LINK_NONE: u64 = (1 << LINK_BITS) - 1;
+
+/// The largest node capacity: ids must fit a 21-bit link next to the
+/// "no node" value (2,097,151 nodes, 84 MB of `f32` nodes).
+pub const MAX_NODES: usize = LINK_NONE as usize;
+
 /// One tree node.
 ///
 /// # Storage
-/// `#[repr(C)]`: pose (7 scalars), cost, then `parent`, `first_child`,
-/// `next_sibling` as `u32`: 44 bytes in `f32`, 80 in `f64` (with padding).
+/// `#[repr(C)]`: pose (7 scalars), cost, then one `u64` holding `parent`
+/// (bits 0..21), `first_child` (21..42) and `next_sibling` (42..63), each
+/// `2^21 - 1` for "none": 40 bytes in `f32`, 72 in `f64`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[repr(C)]
 pub struct Node<R> {
     pose: Pose<R>,
     cost: R,
-    parent: NodeId,
-    first_child: NodeId,
-    next_sibling: NodeId,
+    links: u64,
 }
+
+/// Packs an id (`NONE` or below [`MAX_NODES`]) into a link field.
+#[inline]
+const fn pack(id: NodeId) -> u64 {
+    if id as u64 >= LINK_NONE {
+        LINK_NONE
+    } else {
+        id as u64
+    }
+}
+
+#[inline]
+const fn unpack(l: u64) -> NodeId {
+    let v = l & LINK_NONE;
+    if v == LINK_NONE { NONE } else { v as NodeId }
+}
+
+const ALL_NONE: u64 = LINK_NONE | (LINK_NONE << LINK_BITS) | (LINK_NONE << (2 * LINK_BITS));
 
 impl<R: Real> Node<R> {
     /// An unused slot (for initialising storage).
     pub const EMPTY: Self = Self {
         pose: Pose::IDENTITY,
         cost: R::ZERO,
-        parent: NONE,
-        first_child: NONE,
-        next_sibling: NONE,
+        links: ALL_NONE,
     };
+
+    #[inline]
+    fn linked(
+        pose: Pose<R>,
+        cost: R,
+        parent: NodeId,
+        first_child: NodeId,
+        next_sibling: NodeId,
+    ) -> Self {
+        Self {
+            pose,
+            cost,
+            links: pack(parent)
+                | (pack(first_child) << LINK_BITS)
+                | (pack(next_sibling) << (2 * LINK_BITS)),
+        }
+    }
+
+    #[inline]
+    fn par(&self) -> NodeId {
+        unpack(self.links)
+    }
+
+    #[inline]
+    fn first(&self) -> NodeId {
+        unpack(self.links >> LINK_BITS)
+    }
+
+    #[inline]
+    fn next(&self) -> NodeId {
+        unpack(self.links >> (2 * LINK_BITS))
+    }
+
+    #[inline]
+    fn set(&mut self, shift: u32, id: NodeId) {
+        self.links = (self.links & !(LINK_NONE << shift)) | (pack(id) << shift);
+    }
+
+    #[inline]
+    fn set_par(&mut self, id: NodeId) {
+        self.set(0, id);
+    }
+
+    #[inline]
+    fn set_first(&mut self, id: NodeId) {
+        self.set(LINK_BITS, id);
+    }
+
+    #[inline]
+    fn set_next(&mut self, id: NodeId) {
+        self.set(2 * LINK_BITS, id);
+    }
 
     /// The node's pose.
     #[inline]
@@ -60,11 +138,8 @@ impl<R: Real> Node<R> {
     /// The parent's id, `None` for the root.
     #[inline]
     pub fn parent(&self) -> Option<NodeId> {
-        if self.parent == NONE {
-            None
-        } else {
-            Some(self.parent)
-        }
+        let p = self.par();
+        if p == NONE { None } else { Some(p) }
     }
 }
 
@@ -82,14 +157,10 @@ pub struct Arena<R, const N: usize> {
 }
 
 impl<R: Real, const N: usize> Arena<R, N> {
-    /// Empty storage for `N` nodes (`N = 0` is refused at compile time).
+    /// Empty storage for `N` nodes (`N = 0` or above [`MAX_NODES`] is
+    /// refused at compile time).
     pub const fn new() -> Self {
-        const {
-            assert!(
-                N > 0 && N < u32::MAX as usize,
-                "capacity must be in 1..u32::MAX"
-            )
-        };
+        const { assert!(N > 0 && N <= MAX_NODES, "capacity must be in 1..=MAX_NODES") };
         Self {
             nodes: [Node::EMPTY; N],
         }
@@ -136,7 +207,7 @@ impl<'a, R: Real> Tree<'a, R> {
     pub(crate) fn truncate_to_root(&mut self) {
         self.len = 1;
         if let Some(r) = self.nodes.first_mut() {
-            r.first_child = NONE;
+            r.set_first(NONE);
         }
     }
 
@@ -183,23 +254,14 @@ impl<'a, R: Real> Tree<'a, R> {
     /// Appends a child of `parent`; `Err(Full)` when no slot is left.
     pub fn push(&mut self, pose: Pose<R>, cost: R, parent: NodeId) -> Result<NodeId, Full> {
         let id = self.len;
-        if id as usize >= self.nodes.len() || parent >= id {
+        if id as usize >= self.nodes.len() || id as usize >= MAX_NODES || parent >= id {
             return Err(Full);
         }
-        let sibling = self
-            .nodes
-            .get(parent as usize)
-            .map_or(NONE, |p| p.first_child);
+        let sibling = self.nodes.get(parent as usize).map_or(NONE, |p| p.first());
         let slot = self.nodes.get_mut(id as usize).ok_or(Full)?;
-        *slot = Node {
-            pose,
-            cost,
-            parent,
-            first_child: NONE,
-            next_sibling: sibling,
-        };
+        *slot = Node::linked(pose, cost, parent, NONE, sibling);
         if let Some(p) = self.nodes.get_mut(parent as usize) {
-            p.first_child = id;
+            p.set_first(id);
         }
         self.len += 1;
         Ok(id)
@@ -209,24 +271,24 @@ impl<'a, R: Real> Tree<'a, R> {
     /// guarantees that `new_parent` is not in `child`'s subtree (RRT*'s strict
     /// cost decrease does: see the planner).
     pub(crate) fn reparent(&mut self, child: NodeId, new_parent: NodeId, cost: R) {
-        let old = self.get(child).parent;
+        let old = self.get(child).par();
         if old == NONE || child == 0 {
             return;
         }
         // unlink from the old parent's child list
-        let next = self.get(child).next_sibling;
-        if self.get(old).first_child == child {
+        let next = self.get(child).next();
+        if self.get(old).first() == child {
             if let Some(p) = self.get_mut(old) {
-                p.first_child = next;
+                p.set_first(next);
             }
         } else {
-            let mut c = self.get(old).first_child;
+            let mut c = self.get(old).first();
             let mut guard = self.len;
             while c != NONE && guard > 0 {
-                let n = self.get(c).next_sibling;
+                let n = self.get(c).next();
                 if n == child {
                     if let Some(x) = self.get_mut(c) {
-                        x.next_sibling = next;
+                        x.set_next(next);
                     }
                     break;
                 }
@@ -234,14 +296,14 @@ impl<'a, R: Real> Tree<'a, R> {
                 guard -= 1;
             }
         }
-        let head = self.get(new_parent).first_child;
+        let head = self.get(new_parent).first();
         if let Some(x) = self.get_mut(child) {
-            x.parent = new_parent;
-            x.next_sibling = head;
+            x.set_par(new_parent);
+            x.set_next(head);
             x.cost = cost;
         }
         if let Some(p) = self.get_mut(new_parent) {
-            p.first_child = child;
+            p.set_first(child);
         }
     }
 
@@ -254,11 +316,11 @@ impl<'a, R: Real> Tree<'a, R> {
         mut edge_cost: impl FnMut(&Pose<R>, &Pose<R>) -> R,
         mut visit: impl FnMut(NodeId, &Node<R>),
     ) {
-        let mut cur = self.get(top).first_child;
+        let mut cur = self.get(top).first();
         let mut budget = self.len; // a tree has fewer edges than nodes
         while cur != NONE && budget > 0 {
             budget -= 1;
-            let parent = self.get(cur).parent;
+            let parent = self.get(cur).par();
             let pc = self.get(parent).cost;
             let c = pc + edge_cost(&self.get(parent).pose, &self.get(cur).pose);
             if let Some(n) = self.get_mut(cur) {
@@ -266,7 +328,7 @@ impl<'a, R: Real> Tree<'a, R> {
             }
             visit(cur, self.get(cur));
             // next in pre-order, not leaving the subtree of `top`
-            let fc = self.get(cur).first_child;
+            let fc = self.get(cur).first();
             if fc != NONE {
                 cur = fc;
                 continue;
@@ -276,12 +338,12 @@ impl<'a, R: Real> Tree<'a, R> {
                     cur = NONE;
                     break;
                 }
-                let ns = self.get(cur).next_sibling;
+                let ns = self.get(cur).next();
                 if ns != NONE {
                     cur = ns;
                     break;
                 }
-                cur = self.get(cur).parent;
+                cur = self.get(cur).par();
                 if cur == NONE || cur == top {
                     cur = NONE;
                     break;
@@ -296,7 +358,7 @@ impl<'a, R: Real> Tree<'a, R> {
         let mut c = id;
         while c != NONE && n <= self.len as usize {
             n += 1;
-            c = self.get(c).parent;
+            c = self.get(c).par();
         }
         n
     }
@@ -312,7 +374,7 @@ impl<'a, R: Real> Tree<'a, R> {
             if let Some(slot) = out.get_mut(i) {
                 *slot = self.get(c).pose;
             }
-            c = self.get(c).parent;
+            c = self.get(c).par();
         }
         d
     }
@@ -339,6 +401,28 @@ mod tests {
     }
 
     #[test]
+    fn packed_links_round_trip_and_node_size() {
+        assert_eq!(core::mem::size_of::<Node<f32>>(), 40);
+        assert_eq!(core::mem::size_of::<Node<f64>>(), 72);
+        let top = (MAX_NODES - 1) as NodeId;
+        for (a, b, c) in [
+            (0, 1, 2),
+            (top, NONE, top - 1),
+            (NONE, NONE, NONE),
+            (5, top, NONE),
+        ] {
+            let mut n = Node::<f32>::linked(Pose::IDENTITY, 1.0, a, b, c);
+            assert_eq!((n.par(), n.first(), n.next()), (a, b, c));
+            n.set_first(7);
+            assert_eq!((n.par(), n.first(), n.next()), (a, 7, c));
+            n.set_par(NONE);
+            n.set_next(3);
+            assert_eq!((n.par(), n.first(), n.next()), (NONE, 7, 3));
+            assert_eq!(n.parent(), None);
+        }
+    }
+
+    #[test]
     fn reparent_and_propagate() {
         let mut a = Arena::<f64, 8>::new();
         let mut t = Tree::with_root(a.as_mut_slice(), p(0.0)).unwrap_or_else(|| unreachable!());
@@ -360,6 +444,6 @@ mod tests {
         assert_eq!(out[1].translation.x, 1.0);
         assert_eq!(out[3].translation.x, 7.0);
         // node 1 lost its only child
-        assert_eq!(t.get(n1).first_child, NONE);
+        assert_eq!(t.get(n1).first(), NONE);
     }
 }
