@@ -71,6 +71,17 @@ impl<R: Real> Node<R> {
         links: ALL_NONE,
     };
 
+    /// A node at `pose` with cost `cost` and no links (the root of nothing):
+    /// for testing a [`NearestIndex`](crate::NearestIndex) on hand-made
+    /// clouds and for tools; the planner's tree makes its own nodes.
+    pub const fn new(pose: Pose<R>, cost: R) -> Self {
+        Self {
+            pose,
+            cost,
+            links: ALL_NONE,
+        }
+    }
+
     #[inline]
     fn linked(
         pose: Pose<R>,
