@@ -552,7 +552,7 @@ impl<R: Real> MotionCheck<R> {
             *e = b;
         }
         let point_ok = |p: Vec3<R>, set: Zones<'_>| {
-            !(check_bounds && !self.bounds.contains(p, self.planar_tol))
+            (!check_bounds || self.bounds.contains(p, self.planar_tol))
                 && clear_of(zones, set, p, margin)
         };
         let mut stride = m.checked_next_power_of_two().unwrap_or(1 << 31) / 2;
