@@ -1,0 +1,125 @@
+//! Micro-benchmarks: ScLERP, the metric, one edge check, and a nearest query
+//! at 1k / 10k / 50k nodes (grid and linear), in f64.
+//!
+//! `cargo bench --bench micro` (add `-- --quick` for a short run).
+
+#[path = "../examples/common/scenario.rs"]
+#[allow(dead_code)]
+mod scenario;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use dqrrt::nn::Grid;
+use dqrrt::{
+    Linear, Metric, MotionCheck, NearestIndex, Node, Planner, Pose, Problem, Quat, Rng, Steering, UnitDualQuat, Vec3,
+};
+use scenario::Scenario;
+use std::hint::black_box;
+
+fn poses(n: usize, seed: u64, lo: f64, hi: f64) -> Vec<Pose<f64>> {
+    let mut rng = Rng::new(seed);
+    let (lo, hi) = (Vec3::new(lo, lo, lo), Vec3::new(hi, hi, hi));
+    (0..n).map(|_| Pose { translation: rng.point_in_box(lo, hi), rotation: rng.rotation() }).collect()
+}
+
+fn sclerp(c: &mut Criterion) {
+    let p = poses(2, 1, 0.0, 10.0);
+    let (a, b) = (p[0].to_dual_quat(), p[1].to_dual_quat());
+    c.bench_function("sclerp", |bn| bn.iter(|| black_box(a).sclerp(black_box(b), black_box(0.37))));
+    let path = dqrrt::ScrewPath::new(a, b);
+    c.bench_function("screw_path_at", |bn| bn.iter(|| black_box(&path).at(black_box(0.37))));
+    let _: UnitDualQuat<f64> = a;
+}
+
+fn metric(c: &mut Criterion) {
+    let m = Metric::new(1.0, 10.0);
+    let p = poses(2, 2, 0.0, 10.0);
+    c.bench_function("metric_distance", |bn| bn.iter(|| m.distance(black_box(&p[0]), black_box(&p[1]))));
+    // the bounded evaluation the indexes use, when the bound decides
+    c.bench_function("distance_within_pruned", |bn| {
+        bn.iter(|| dqrrt::nn::distance_within(&m, black_box(&p[0]), black_box(&p[1]), black_box(1.0)))
+    });
+}
+
+fn edge(c: &mut Criterion) {
+    let s = Scenario::default_scenario();
+    let zones = s.spheres::<f64>();
+    let (bounds, ..) = s.parts::<f64>();
+    let check = MotionCheck { resolution: 0.5, bounds, planar_tol: 1e-12 };
+    // an 8 m edge grazing the first sphere (points are computed), and one in
+    // open space (the broad phase decides alone)
+    let z = zones[0];
+    let dir = Vec3::new(1.0, 0.0, 0.0);
+    let side = Vec3::new(0.0, 1.0, 0.0).scale(z.radius + 0.6);
+    let q = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 0.4);
+    let a = Pose { translation: z.center + side - dir.scale(4.0), rotation: Quat::IDENTITY };
+    let b = Pose { translation: z.center + side + dir.scale(4.0), rotation: q };
+    let far = Pose { translation: Vec3::new(1.0, 1.0, 1.0), rotation: Quat::IDENTITY };
+    let far2 = Pose { translation: Vec3::new(6.0, 5.0, 2.0), rotation: q };
+    for (name, st) in [("screw", Steering::Screw), ("decoupled", Steering::Decoupled)] {
+        c.bench_function(&format!("edge_check_near_sphere_{name}"), |bn| {
+            bn.iter(|| check.check_edge(&zones, None, st, black_box(&a), black_box(&b), false))
+        });
+        c.bench_function(&format!("edge_check_open_{name}"), |bn| {
+            bn.iter(|| check.check_edge(&zones, None, st, black_box(&far), black_box(&far2), false))
+        });
+    }
+}
+
+/// A tree grown on scale-50k (the planner's own node distribution).
+fn scale_tree() -> (Scenario, Vec<Node<f64>>) {
+    let s = Scenario::parse(scenario::ALL[5].1).unwrap_or_else(|e| panic!("{e}"));
+    let zones = s.spheres::<f64>();
+    let (bounds, start, goal, goal_tolerance) = s.parts::<f64>();
+    let problem = Problem { bounds, start, goal, goal_tolerance, keep_out: &zones };
+    let config = s.config::<f64>(Steering::Screw, 1);
+    let cap = s.planner.max_nodes;
+    let mut nodes = vec![Node::EMPTY; cap];
+    let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
+    let mut next = vec![0u32; cap];
+    let grid = Grid::new(&config, &mut heads, &mut next);
+    let mut p: Planner<'_, f64, Grid<'_, f64>> =
+        Planner::new(problem, config, &mut nodes, grid).unwrap_or_else(|e| panic!("{e}"));
+    while (p.progress().nodes as usize) < cap && p.progress().iterations < 200_000 {
+        p.run(1000);
+    }
+    let tree = p.nodes().to_vec();
+    (s, tree)
+}
+
+fn nearest(c: &mut Criterion) {
+    let (s, tree) = scale_tree();
+    let (bounds, ..) = s.parts::<f64>();
+    let config = s.config::<f64>(Steering::Screw, 1);
+    let metric = config.metric();
+    let queries = poses(64, 7, 0.0, 1000.0);
+    let mut g = c.benchmark_group("nearest");
+    for n in [1_000usize, 10_000, 50_000] {
+        let nodes = &tree[..n.min(tree.len())];
+        let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, s.planner.max_nodes)];
+        let mut next = vec![0u32; nodes.len()];
+        let mut grid = Grid::new(&config, &mut heads, &mut next);
+        if grid.reset(&bounds, &metric, nodes.len()).is_err() {
+            panic!("grid storage");
+        }
+        for (i, nd) in nodes.iter().enumerate() {
+            grid.insert(i as u32, nd.pose());
+        }
+        let mut k = 0;
+        g.bench_with_input(BenchmarkId::new("grid", n), &n, |bn, _| {
+            bn.iter(|| {
+                k = (k + 1) % queries.len();
+                grid.nearest(nodes, &metric, &queries[k])
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("linear", n), &n, |bn, _| {
+            bn.iter(|| {
+                k = (k + 1) % queries.len();
+                Linear.nearest(nodes, &metric, &queries[k])
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, sclerp, metric, edge, nearest);
+criterion_main!(benches);
