@@ -10,7 +10,8 @@ mod scenario;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use dqrrt::nn::Grid;
 use dqrrt::{
-    Linear, Metric, MotionCheck, NearestIndex, Node, Planner, Pose, Problem, Quat, Rng, Steering, UnitDualQuat, Vec3,
+    Linear, Metric, MotionCheck, NearestIndex, Node, Planner, Pose, Problem, Quat, Rng, Steering,
+    UnitDualQuat, Vec3,
 };
 use scenario::Scenario;
 use std::hint::black_box;
@@ -18,25 +19,38 @@ use std::hint::black_box;
 fn poses(n: usize, seed: u64, lo: f64, hi: f64) -> Vec<Pose<f64>> {
     let mut rng = Rng::new(seed);
     let (lo, hi) = (Vec3::new(lo, lo, lo), Vec3::new(hi, hi, hi));
-    (0..n).map(|_| Pose { translation: rng.point_in_box(lo, hi), rotation: rng.rotation() }).collect()
+    (0..n)
+        .map(|_| Pose {
+            translation: rng.point_in_box(lo, hi),
+            rotation: rng.rotation(),
+        })
+        .collect()
 }
 
 fn sclerp(c: &mut Criterion) {
     let p = poses(2, 1, 0.0, 10.0);
     let (a, b) = (p[0].to_dual_quat(), p[1].to_dual_quat());
-    c.bench_function("sclerp", |bn| bn.iter(|| black_box(a).sclerp(black_box(b), black_box(0.37))));
+    c.bench_function("sclerp", |bn| {
+        bn.iter(|| black_box(a).sclerp(black_box(b), black_box(0.37)))
+    });
     let path = dqrrt::ScrewPath::new(a, b);
-    c.bench_function("screw_path_at", |bn| bn.iter(|| black_box(&path).at(black_box(0.37))));
+    c.bench_function("screw_path_at", |bn| {
+        bn.iter(|| black_box(&path).at(black_box(0.37)))
+    });
     let _: UnitDualQuat<f64> = a;
 }
 
 fn metric(c: &mut Criterion) {
     let m = Metric::new(1.0, 10.0);
     let p = poses(2, 2, 0.0, 10.0);
-    c.bench_function("metric_distance", |bn| bn.iter(|| m.distance(black_box(&p[0]), black_box(&p[1]))));
+    c.bench_function("metric_distance", |bn| {
+        bn.iter(|| m.distance(black_box(&p[0]), black_box(&p[1])))
+    });
     // the bounded evaluation the indexes use, when the bound decides
     c.bench_function("distance_within_pruned", |bn| {
-        bn.iter(|| dqrrt::nn::distance_within(&m, black_box(&p[0]), black_box(&p[1]), black_box(1.0)))
+        bn.iter(|| {
+            dqrrt::nn::distance_within(&m, black_box(&p[0]), black_box(&p[1]), black_box(1.0))
+        })
     });
 }
 
@@ -44,18 +58,47 @@ fn edge(c: &mut Criterion) {
     let s = Scenario::default_scenario();
     let zones = s.spheres::<f64>();
     let (bounds, ..) = s.parts::<f64>();
-    let check = MotionCheck { resolution: 0.5, bounds, planar_tol: 1e-12 };
+    let check = MotionCheck {
+        resolution: 0.5,
+        bounds,
+        planar_tol: 1e-12,
+    };
     // an 8 m edge grazing the first sphere (points are computed), and one in
     // open space (the broad phase decides alone)
     let z = zones[0];
     let dir = Vec3::new(1.0, 0.0, 0.0);
     let side = Vec3::new(0.0, 1.0, 0.0).scale(z.radius + 0.6);
     let q = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 0.4);
-    let a = Pose { translation: z.center + side - dir.scale(4.0), rotation: Quat::IDENTITY };
-    let b = Pose { translation: z.center + side + dir.scale(4.0), rotation: q };
-    let far = Pose { translation: Vec3::new(1.0, 1.0, 1.0), rotation: Quat::IDENTITY };
-    let far2 = Pose { translation: Vec3::new(6.0, 5.0, 2.0), rotation: q };
-    for (name, st) in [("screw", Steering::Screw), ("decoupled", Steering::Decoupled)] {
+    let a = Pose {
+        translation: z.center + side - dir.scale(4.0),
+        rotation: Quat::IDENTITY,
+    };
+    let b = Pose {
+        translation: z.center + side + dir.scale(4.0),
+        rotation: q,
+    };
+    // an 8 m edge with no sphere within 20 m of its midpoint, inside the box
+    let mut rng = Rng::new(3);
+    let (far, far2) = loop {
+        let m = rng.point_in_box(Vec3::new(20.0, 20.0, 20.0), Vec3::new(80.0, 80.0, 80.0));
+        if zones.iter().all(|s| s.center.distance(m) > s.radius + 20.0) {
+            let d = Vec3::new(4.0, 0.0, 0.0);
+            break (
+                Pose {
+                    translation: m - d,
+                    rotation: Quat::IDENTITY,
+                },
+                Pose {
+                    translation: m + d,
+                    rotation: q,
+                },
+            );
+        }
+    };
+    for (name, st) in [
+        ("screw", Steering::Screw),
+        ("decoupled", Steering::Decoupled),
+    ] {
         c.bench_function(&format!("edge_check_near_sphere_{name}"), |bn| {
             bn.iter(|| check.check_edge(&zones, None, st, black_box(&a), black_box(&b), false))
         });
@@ -70,7 +113,13 @@ fn scale_tree() -> (Scenario, Vec<Node<f64>>) {
     let s = Scenario::parse(scenario::ALL[5].1).unwrap_or_else(|e| panic!("{e}"));
     let zones = s.spheres::<f64>();
     let (bounds, start, goal, goal_tolerance) = s.parts::<f64>();
-    let problem = Problem { bounds, start, goal, goal_tolerance, keep_out: &zones };
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
     let config = s.config::<f64>(Steering::Screw, 1);
     let cap = s.planner.max_nodes;
     let mut nodes = vec![Node::EMPTY; cap];

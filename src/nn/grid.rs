@@ -37,8 +37,8 @@
 //! even outside the bounds, is found.
 //!
 //! Cost: a query visits the cells whose box is within its reach, at most
-//! every cell once; a tree smaller than an eighth of the cell count is
-//! scanned linearly instead (same answer, fewer empty cells).
+//! every cell once; a tree of fewer than `sqrt(cells / 2)` nodes is scanned
+//! linearly instead (same answer, fewer empty cells).
 
 use super::linear::{scan_nearest, scan_within};
 use super::{NearestIndex, Neighbour, Neighbours, Scorer};
@@ -356,9 +356,12 @@ impl<'a, R: Real> Grid<'a, R> {
     #[inline]
     fn searchable(&self, metric: &Metric<R>, live: usize) -> Option<&Layout<R>> {
         let l = self.layout.as_ref()?;
+        // a tiny tree in many cells: a ring search would visit about
+        // `cells / live` empty cells per node it finds, a scan `live` nodes
+        let live = live as u64;
         if self.broken
             || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
-            || live.saturating_mul(8) < l.cells
+            || live * live * 2 < l.cells as u64
         {
             return None;
         }

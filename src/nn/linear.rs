@@ -54,7 +54,7 @@ pub(crate) fn scan_nearest<R: Real>(
     let mut best: Option<Neighbour<R>> = None;
     for (i, n) in nodes.iter().enumerate() {
         let bound = best.map_or(R::INFINITY, |b| b.distance);
-        if let Some(d) = scorer.score(n.pose(), bound) {
+        if let Some(d) = scorer.score_far_first(n.pose(), bound) {
             // ascending ids and a strict test: a tie keeps the lower id
             if d < bound {
                 best = Some(Neighbour {
@@ -78,7 +78,7 @@ pub(crate) fn scan_within<R: Real, const K: usize>(
     let scorer = Scorer::new(metric, query);
     for (i, n) in nodes.iter().enumerate() {
         let limit = radius.min(out.worst());
-        if let Some(d) = scorer.score(n.pose(), limit)
+        if let Some(d) = scorer.score_far_first(n.pose(), limit)
             && d <= radius
         {
             out.offer(i as NodeId, d);

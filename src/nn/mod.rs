@@ -165,6 +165,8 @@ pub fn distance_within<R: Real>(
 pub(crate) struct Scorer<'m, R> {
     metric: &'m Metric<R>,
     query: Pose<R>,
+    /// `w_t^2 (1 - 16 eps)`.
+    wt2: R,
     /// `|q2|^2 (1 - 12 eps)`: with the node's squared norm, a lower bound of
     /// the product of the squared norms.
     qn2: R,
@@ -178,9 +180,22 @@ impl<'m, R: Real> Scorer<'m, R> {
         Self {
             metric,
             query: *query,
+            wt2: metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0)),
             qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
         }
+    }
+
+    /// [`score`](Self::score) behind a cheap translation-only test with its
+    /// own branch: for scans where most nodes are far (the branch is then
+    /// predictable). `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`.
+    #[inline(always)]
+    pub(crate) fn score_far_first(&self, node: &Pose<R>, limit: R) -> Option<R> {
+        let dt = node.translation - self.query.translation;
+        if self.sound && dt.norm_squared() * self.wt2 > limit * limit {
+            return None;
+        }
+        self.score(node, limit)
     }
 
     #[inline(always)]
