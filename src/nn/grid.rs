@@ -472,6 +472,14 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             let (z0, z1) = around(cz, dims[2]);
             let (y0, y1) = around(cy, dims[1]);
             let (x0, x1) = around(cx, dims[0]);
+            // a sparse tree: when the cells left to look at outnumber the
+            // nodes (an empty cell costs about a third of a scanned node), a
+            // scan of every node is cheaper, and gives the same answer
+            let span = |a: u32, b: u32| u64::from(b - a + 1);
+            let cube = span(x0, x1) * span(y0, y1) * span(z0, z1);
+            if cube > 3 * live.len() as u64 {
+                return scan_nearest(live, metric, query);
+            }
             for z in z0..=z1 {
                 let gz = probe.gap(2, z, dims[2]);
                 let ez = z.abs_diff(cz) == k;
