@@ -47,7 +47,7 @@ for line in open(sys.argv[1]):
         assert not missing, f"missing {missing} in {line}"
         assert r["iterations"] > 0 and r["nodes"] >= 1 and r["bytes"] > 0, line
         runs += 1
-assert runs == 2 * 2 * 2 * 2 + 4 + 1, runs
+assert runs == 2 * 2 * 2 * 2 + 4 + 2, runs
 assert scal == 2 and summ == 3, (scal, summ)
 print(f"perf: {runs} run lines, {scal} scaling lines, {summ} summary lines: OK")
 EOF
