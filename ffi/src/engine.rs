@@ -861,10 +861,10 @@ pub(crate) unsafe fn path<P: Precision>(
     if let Err(s) = check_ptr(len_out) {
         return s;
     }
-    if len > 0 {
-        if let Err(s) = check_ptr(buf) {
-            return s;
-        }
+    if len > 0
+        && let Err(s) = check_ptr(buf)
+    {
+        return s;
     }
     let p = match ready(inner) {
         Ok(p) => p,
