@@ -91,7 +91,7 @@ enum dqrrt_config_field
  {
   /// No field (the last call succeeded, or failed for another reason).
   DQRRT_CONFIG_FIELD_NONE = 0,
-  /// `max_nodes` is 0 or `UINT32_MAX`, or the memory it needs overflows
+  /// `max_nodes` is 0 or above 2097151 (node ids are packed in 21 bits), or the memory it needs overflows
   /// `size_t`.
   DQRRT_CONFIG_FIELD_MAX_NODES = 1,
   /// The memory `max_keep_out` zones need overflows `size_t`.
@@ -227,7 +227,7 @@ typedef struct dqrrt_config {
   double rewire_gamma;
   /// PRNG seed: the same inputs and seed give a bit-identical path.
   uint64_t seed;
-  /// Node capacity of the tree (1 to `UINT32_MAX - 1`); sizes the memory.
+  /// Node capacity of the tree (1 to 2097151: node ids are packed in 21 bits); sizes the memory.
   uint32_t max_nodes;
   /// Keep-out zone capacity (may be 0); sizes the memory.
   uint32_t max_keep_out;
@@ -390,7 +390,7 @@ const char *dqrrt_config_field_name(int32_t field);
 
 /// Bytes of memory a double-precision planner with these capacities needs
 /// (header, `max_nodes` tree nodes, `max_keep_out` zones). Returns 0 when no
-/// planner can have them (`max_nodes` 0 or `UINT32_MAX`, or the size
+/// planner can have them (`max_nodes` 0 or above 2097151, or the size
 /// overflows `size_t`). Pure; the same on every call.
 size_t dqrrt_planner_size(uint32_t max_nodes, uint32_t max_keep_out);
 

@@ -109,7 +109,7 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
 
 /// Bytes of memory a double-precision planner with these capacities needs
 /// (header, `max_nodes` tree nodes, `max_keep_out` zones). Returns 0 when no
-/// planner can have them (`max_nodes` 0 or `UINT32_MAX`, or the size
+/// planner can have them (`max_nodes` 0 or above 2097151, or the size
 /// overflows `size_t`). Pure; the same on every call.
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_size(max_nodes: u32, max_keep_out: u32) -> usize {

@@ -226,7 +226,7 @@ pub(crate) const fn block_align<P: Precision>() -> usize {
 
 /// Bytes for these capacities, 0 when no planner can have them.
 pub(crate) fn block_size<P: Precision>(max_nodes: u32, max_keep_out: u32) -> usize {
-    if max_nodes == 0 || max_nodes == u32::MAX {
+    if max_nodes == 0 || max_nodes as usize > dqrrt::tree::MAX_NODES {
         return 0;
     }
     layout::<P>(max_nodes, max_keep_out).map_or(0, |l| l.total)
@@ -338,7 +338,7 @@ pub(crate) fn settings<R: Real>(c: &RawConfig<R>) -> Result<Settings<R>, Field> 
         },
         _ => return Err(Field::Rewire),
     };
-    if c.max_nodes == 0 || c.max_nodes == u32::MAX {
+    if c.max_nodes == 0 || c.max_nodes as usize > dqrrt::tree::MAX_NODES {
         return Err(Field::MaxNodes);
     }
     let s = Settings {

@@ -63,7 +63,7 @@ pub enum dqrrt_status {
 pub enum dqrrt_config_field {
     /// No field (the last call succeeded, or failed for another reason).
     None = 0,
-    /// `max_nodes` is 0 or `UINT32_MAX`, or the memory it needs overflows
+    /// `max_nodes` is 0 or above 2097151 (node ids are packed in 21 bits), or the memory it needs overflows
     /// `size_t`.
     MaxNodes = 1,
     /// The memory `max_keep_out` zones need overflows `size_t`.
@@ -262,7 +262,7 @@ pub struct dqrrt_config {
     pub rewire_gamma: f64,
     /// PRNG seed: the same inputs and seed give a bit-identical path.
     pub seed: u64,
-    /// Node capacity of the tree (1 to `UINT32_MAX - 1`); sizes the memory.
+    /// Node capacity of the tree (1 to 2097151: node ids are packed in 21 bits); sizes the memory.
     pub max_nodes: u32,
     /// Keep-out zone capacity (may be 0); sizes the memory.
     pub max_keep_out: u32,

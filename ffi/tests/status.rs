@@ -38,14 +38,21 @@ use dqrrt_status as S;
 
 fn size_grows_by_one_node_per_node<A: Api>() {
     assert_eq!(A::size(0, 5), 0, "no planner without nodes");
-    assert_eq!(A::size(u32::MAX, 0), 0, "node ids must fit u32 with a NONE");
+    assert_eq!(
+        A::size(u32::MAX, 0),
+        0,
+        "node ids must fit the packed links"
+    );
+    let max = dqrrt::tree::MAX_NODES as u32;
+    assert_eq!(A::size(max + 1, 0), 0, "one past the largest capacity");
+    assert!(A::size(max, 0) > 0, "the largest capacity is accepted");
     let a = A::align();
     assert!(a.is_power_of_two() && a >= 4, "{}: align {a}", A::NAME);
     let node = A::size(101, 3) - A::size(100, 3);
     let zone = A::size(100, 4) - A::size(100, 3);
-    // 7 pose scalars + cost + 3 u32 links, rounded to the scalar's alignment
+    // 7 pose scalars + cost + one u64 of packed links
     let scalar = std::mem::size_of::<A::R>();
-    let want_node = (8 * scalar + 12).div_ceil(scalar) * scalar;
+    let want_node = 8 * scalar + 8;
     assert_eq!(node, want_node, "{}", A::NAME);
     assert_eq!(zone, 4 * scalar, "{}", A::NAME);
     // capacity is chosen at run time: a million nodes is just more memory
