@@ -1,0 +1,340 @@
+//! The default scenario, planned the same way everywhere, with a portable
+//! hash of the result.
+//!
+//! The host program (`embedded/host`) and every firmware (`embedded/m4`,
+//! `embedded/leon3`, `embedded/r5`) call [`plan`] with the same seed,
+//! iteration budget and precision and print [`Outcome`]'s one-line
+//! `Display`. Equal lines mean bit-identical planning: the hashes cover every
+//! bit of the path's poses and of the whole tree (poses, costs and parent
+//! links).
+//!
+//! # The hash
+//! 64-bit FNV-1a over each scalar's IEEE bits in **little-endian** byte order
+//! (4 bytes for `f32`, 8 for `f64`), whatever the target's own order, with
+//! every NaN first replaced by the canonical quiet NaN: targets disagree on
+//! the bits of a NaN they make (x86 `0xffc00000`, ARM `0x7fc00000`, LEON3
+//! `0x7fffffff`), and such a difference is not a planning difference.
+//! Integers (parent ids) are hashed as 4 little-endian bytes; "no parent" is
+//! `u32::MAX`. The path is hashed start first, seven scalars per pose:
+//! translation `x, y, z`, then rotation `w, x, y, z` (the order of
+//! [`Pose`]'s fields). The tree is hashed node by node in id order: seven
+//! pose scalars, the cost, the parent.
+//!
+//! # Storage
+//! Nothing here allocates: the caller passes the node slots (a `static`
+//! [`Arena`](dqrrt::Arena) on the targets) and the keep-out zones live on
+//! the stack of [`plan`]. The path is hashed by walking parent links, with no
+//! buffer.
+
+#![cfg_attr(not(test), no_std)]
+#![deny(missing_docs)]
+
+pub mod scenario;
+
+use core::fmt;
+use dqrrt::{
+    Bounds, Config, ConfigError, GoalTolerance, Linear, Node, NodeId, Planner, Pose, Problem, Progress, Quat,
+    Real, Rewire, Sphere, Steering, Vec3,
+};
+
+// ---------------------------------------------------------------------------
+// FNV-1a
+// ---------------------------------------------------------------------------
+
+/// 64-bit FNV-1a (Fowler, Noll, Vo): tiny, no tables, the same on every
+/// target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fnv1a(u64);
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Fnv1a {
+    const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+
+    /// The empty hash (the offset basis).
+    pub const fn new() -> Self {
+        Self(Self::OFFSET)
+    }
+
+    /// Hashes bytes in order.
+    pub fn bytes(&mut self, b: &[u8]) {
+        for &x in b {
+            self.0 ^= u64::from(x);
+            self.0 = self.0.wrapping_mul(Self::PRIME);
+        }
+    }
+
+    /// Hashes a `u32` as 4 little-endian bytes.
+    pub fn u32(&mut self, x: u32) {
+        self.bytes(&x.to_le_bytes());
+    }
+
+    /// Hashes a scalar: NaN canonicalised, then its `R::BYTES` bytes in
+    /// little-endian order.
+    pub fn scalar<R: Real>(&mut self, x: R) {
+        let bits = canonical_bits(x);
+        let le = bits.to_le_bytes();
+        // the low R::BYTES bytes of the widened bits are the scalar's bits
+        self.bytes(le.get(..R::BYTES).unwrap_or(&le));
+    }
+
+    /// Hashes a pose's seven scalars in field order.
+    pub fn pose<R: Real>(&mut self, p: &Pose<R>) {
+        let t = p.translation;
+        let q = p.rotation;
+        for x in [t.x, t.y, t.z, q.w, q.x, q.y, q.z] {
+            self.scalar(x);
+        }
+    }
+
+    /// The hash value.
+    pub const fn finish(self) -> u64 {
+        self.0
+    }
+}
+
+/// The scalar's bits, with any NaN replaced by the canonical quiet NaN
+/// (sign clear, only the top mantissa bit set).
+pub fn canonical_bits<R: Real>(x: R) -> u64 {
+    if x.is_nan() {
+        if R::BYTES == 4 { 0x7fc0_0000 } else { 0x7ff8_0000_0000_0000 }
+    } else {
+        x.to_bits_u64()
+    }
+}
+
+/// The hash of a list of poses (e.g. what [`Planner::path`] writes).
+pub fn hash_poses<R: Real>(poses: &[Pose<R>]) -> u64 {
+    let mut h = Fnv1a::new();
+    for p in poses {
+        h.pose(p);
+    }
+    h.finish()
+}
+
+// ---------------------------------------------------------------------------
+// The problem
+// ---------------------------------------------------------------------------
+
+fn v3<R: Real>(a: [f64; 3]) -> Vec3<R> {
+    Vec3::new(R::from_f64(a[0]), R::from_f64(a[1]), R::from_f64(a[2]))
+}
+
+fn quat<R: Real>(q: [f64; 4]) -> Quat<R> {
+    Quat::new(R::from_f64(q[0]), R::from_f64(q[1]), R::from_f64(q[2]), R::from_f64(q[3]))
+}
+
+/// The keep-out zones in precision `R`.
+pub fn keep_out<R: Real>() -> [Sphere<R>; 30] {
+    scenario::KEEP_OUT.map(|(c, r)| Sphere { center: v3(c), radius: R::from_f64(r) })
+}
+
+/// The problem over `keep_out` (from [`keep_out`]).
+pub fn problem<R: Real>(keep_out: &[Sphere<R>]) -> Problem<'_, R> {
+    use scenario::*;
+    Problem {
+        bounds: Bounds::new(v3(BOUNDS_MIN), v3(BOUNDS_MAX)),
+        start: Pose { translation: v3(START_POSITION), rotation: quat(START_ORIENTATION) },
+        goal: Pose { translation: v3(GOAL_POSITION), rotation: quat(GOAL_ORIENTATION) },
+        goal_tolerance: GoalTolerance {
+            translation: R::from_f64(GOAL_TOL_TRANSLATION),
+            rotation: R::from_f64(GOAL_TOL_ROTATION),
+        },
+        keep_out,
+    }
+}
+
+/// The planner settings of the file, with screw steering and `seed`.
+pub fn config<R: Real>(seed: u64) -> Config<R> {
+    use scenario::planner::*;
+    Config {
+        max_step: R::from_f64(MAX_STEP),
+        goal_bias: R::from_f64(GOAL_BIAS),
+        w_t: R::from_f64(W_T),
+        w_r: R::from_f64(W_R),
+        edge_resolution: R::from_f64(EDGE_RESOLUTION),
+        rewire: Rewire::Fixed(R::from_f64(REWIRE_RADIUS)),
+        max_neighbours: MAX_NEIGHBOURS,
+        seed,
+        steering: Steering::Screw,
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Running and reporting
+// ---------------------------------------------------------------------------
+
+/// Hooks around the measured call (`planner.run(n)`): instruction-count
+/// markers, stack painting. Both default to nothing.
+pub trait Probe {
+    /// Called right before `planner.run(n)`.
+    fn before_run(&mut self) {}
+    /// Called right after it.
+    fn after_run(&mut self) {}
+}
+
+/// A probe that does nothing (the host).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoProbe;
+
+impl Probe for NoProbe {}
+
+/// The two precisions, each with its own non-generic, never-inlined run
+/// function so that the stack analysis can find one planning step per
+/// precision by name.
+pub trait Precision: Real {
+    /// `"f32"` or `"f64"`.
+    const NAME: &'static str;
+    /// `planner.run(n)`, through [`run_f32`] or [`run_f64`].
+    fn run(p: &mut Planner<'_, Self>, n: u32) -> Progress<Self>;
+}
+
+impl Precision for f32 {
+    const NAME: &'static str = "f32";
+    fn run(p: &mut Planner<'_, Self>, n: u32) -> Progress<Self> {
+        run_f32(p, n)
+    }
+}
+
+impl Precision for f64 {
+    const NAME: &'static str = "f64";
+    fn run(p: &mut Planner<'_, Self>, n: u32) -> Progress<Self> {
+        run_f64(p, n)
+    }
+}
+
+/// `p.run(n)` in `f32`. Never inlined: its stack bound is "one planning
+/// step" (`run` only loops over the iteration).
+#[inline(never)]
+pub fn run_f32(p: &mut Planner<'_, f32>, n: u32) -> Progress<f32> {
+    p.run(n)
+}
+
+/// `p.run(n)` in `f64` (see [`run_f32`]).
+#[inline(never)]
+pub fn run_f64(p: &mut Planner<'_, f64>, n: u32) -> Progress<f64> {
+    p.run(n)
+}
+
+/// What one planning run produced: the line every target prints.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome<R> {
+    /// `"f32"` or `"f64"`.
+    pub precision: &'static str,
+    /// PRNG seed.
+    pub seed: u64,
+    /// Iterations run.
+    pub iterations: u32,
+    /// A node reached the goal region.
+    pub solved: bool,
+    /// Nodes in the tree.
+    pub nodes: u32,
+    /// Poses in the best path (0 when unsolved).
+    pub path_poses: u32,
+    /// Best path cost (infinite when unsolved).
+    pub cost: R,
+    /// [`hash_poses`] of the best path, start first (the empty hash when
+    /// unsolved).
+    pub path_hash: u64,
+    /// The hash of every node: pose, cost, parent.
+    pub tree_hash: u64,
+}
+
+impl<R: Real> fmt::Display for Outcome<R> {
+    /// `dqrrt-hash f32 seed=1 iterations=4000 solved=true nodes=.. poses=..
+    /// cost=.. cost_bits=.. path=.. tree=..`: one line, identical on every
+    /// target when planning was bit-identical.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let width = 2 * R::BYTES;
+        write!(
+            f,
+            "dqrrt-hash {} seed={} iterations={} solved={} nodes={} poses={} cost={} cost_bits={:0w$x} path={:016x} tree={:016x}",
+            self.precision,
+            self.seed,
+            self.iterations,
+            self.solved,
+            self.nodes,
+            self.path_poses,
+            self.cost,
+            canonical_bits(self.cost),
+            self.path_hash,
+            self.tree_hash,
+            w = width
+        )
+    }
+}
+
+/// The planner for the default scenario over `nodes` and `keep_out` (from
+/// [`keep_out`]), with the linear index.
+pub fn build<'a, R: Real>(
+    nodes: &'a mut [Node<R>],
+    keep_out: &'a [Sphere<R>],
+    seed: u64,
+) -> Result<Planner<'a, R>, ConfigError> {
+    Planner::new(problem(keep_out), config(seed), nodes, Linear)
+}
+
+/// The outcome of a planner after its run.
+pub fn outcome<R: Precision>(p: &Planner<'_, R>, seed: u64) -> Outcome<R> {
+    let prog = p.progress();
+    let nodes = p.nodes();
+    let mut path = Fnv1a::new();
+    let mut poses = 0u32;
+    if let Some(best) = p.best_node() {
+        // start first, without a buffer: the i-th pose from the start is
+        // (depth - 1 - i) parent links above the best node
+        let depth = p.path_len().unwrap_or(0);
+        poses = depth as u32;
+        for i in 0..depth {
+            let mut id: NodeId = best;
+            for _ in 0..(depth - 1 - i) {
+                id = nodes.get(id as usize).and_then(Node::parent).unwrap_or(id);
+            }
+            if let Some(n) = nodes.get(id as usize) {
+                path.pose(n.pose());
+            }
+        }
+    }
+    let mut tree = Fnv1a::new();
+    for n in nodes {
+        tree.pose(n.pose());
+        tree.scalar(n.cost());
+        tree.u32(n.parent().unwrap_or(u32::MAX));
+    }
+    Outcome {
+        precision: R::NAME,
+        seed,
+        iterations: prog.iterations,
+        solved: prog.solved,
+        nodes: prog.nodes,
+        path_poses: poses,
+        cost: prog.best_cost,
+        path_hash: path.finish(),
+        tree_hash: tree.finish(),
+    }
+}
+
+/// Plans the default scenario with `iterations` iterations over `nodes`,
+/// calling the probe around `planner.run(iterations)` (and nothing else in
+/// between), and reports.
+pub fn plan<R: Precision, P: Probe>(
+    nodes: &mut [Node<R>],
+    seed: u64,
+    iterations: u32,
+    probe: &mut P,
+) -> Result<Outcome<R>, ConfigError> {
+    let zones = keep_out::<R>();
+    let mut planner = build(nodes, &zones, seed)?;
+    probe.before_run();
+    let _ = R::run(&mut planner, iterations);
+    probe.after_run();
+    Ok(outcome(&planner, seed))
+}
+
+#[cfg(test)]
+mod tests;

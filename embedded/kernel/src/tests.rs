@@ -1,0 +1,142 @@
+use super::*;
+use serde_json::Value;
+
+const FILE: &str = include_str!("../../../scenarios/multi-obstacle-3d.json");
+
+fn fnv(b: &[u8]) -> u64 {
+    let mut h = Fnv1a::new();
+    h.bytes(b);
+    h.finish()
+}
+
+#[test]
+fn fnv1a_64_matches_the_published_test_vectors() {
+    // from the FNV reference test suite (Landon Curt Noll's fnv_test.c)
+    assert_eq!(fnv(b""), 0xcbf29ce484222325);
+    assert_eq!(fnv(b"a"), 0xaf63dc4c8601ec8c);
+    assert_eq!(fnv(b"foobar"), 0x85944171f73967e8);
+}
+
+#[test]
+fn scalars_are_hashed_little_endian_whatever_the_host() {
+    let mut h = Fnv1a::new();
+    h.scalar(1.0f32);
+    assert_eq!(h.finish(), fnv(&[0x00, 0x00, 0x80, 0x3f]));
+    let mut h = Fnv1a::new();
+    h.scalar(-2.0f64);
+    assert_eq!(h.finish(), fnv(&[0, 0, 0, 0, 0, 0, 0x00, 0xc0]));
+    let mut h = Fnv1a::new();
+    h.u32(0x0102_0304);
+    assert_eq!(h.finish(), fnv(&[4, 3, 2, 1]));
+}
+
+#[test]
+fn every_nan_hashes_alike_and_unlike_numbers() {
+    let one = |x: f32| {
+        let mut h = Fnv1a::new();
+        h.scalar(x);
+        h.finish()
+    };
+    // the three NaNs seen on x86_64, ARM and LEON3, and a signalling one
+    let nans = [0xffc0_0000u32, 0x7fc0_0000, 0x7fff_ffff, 0x7f80_0001].map(f32::from_bits);
+    for n in nans {
+        assert!(n.is_nan());
+        assert_eq!(one(n), one(nans[1]));
+    }
+    assert_ne!(one(f32::INFINITY), one(nans[0]));
+    assert_ne!(one(0.0), one(-0.0));
+    let d = |x: f64| {
+        let mut h = Fnv1a::new();
+        h.scalar(x);
+        h.finish()
+    };
+    assert_eq!(d(f64::from_bits(0xfff8_0000_0000_0001)), d(f64::NAN));
+}
+
+fn nums<const N: usize>(v: &Value) -> [f64; N] {
+    let a = v.as_array().unwrap_or_else(|| panic!("not an array: {v}"));
+    assert_eq!(a.len(), N);
+    core::array::from_fn(|i| a[i].as_f64().unwrap_or(f64::NAN))
+}
+
+#[test]
+fn constants_equal_the_scenario_file() {
+    let v: Value = serde_json::from_str(FILE).unwrap_or(Value::Null);
+    assert_eq!(v["name"], "multi-obstacle-3d");
+    assert_eq!(nums::<3>(&v["bounds"]["min"]), scenario::BOUNDS_MIN);
+    assert_eq!(nums::<3>(&v["bounds"]["max"]), scenario::BOUNDS_MAX);
+    assert_eq!(nums::<3>(&v["start"]["position"]), scenario::START_POSITION);
+    assert_eq!(nums::<4>(&v["start"]["orientation"]), scenario::START_ORIENTATION);
+    assert_eq!(nums::<3>(&v["goal"]["position"]), scenario::GOAL_POSITION);
+    assert_eq!(nums::<4>(&v["goal"]["orientation"]), scenario::GOAL_ORIENTATION);
+    assert_eq!(v["goal_tolerance"]["translation"].as_f64(), Some(scenario::GOAL_TOL_TRANSLATION));
+    assert_eq!(v["goal_tolerance"]["rotation"].as_f64(), Some(scenario::GOAL_TOL_ROTATION));
+    let zones = v["keep_out"].as_array().map(Vec::as_slice).unwrap_or(&[]);
+    assert_eq!(zones.len(), scenario::KEEP_OUT.len());
+    for (z, (c, r)) in zones.iter().zip(scenario::KEEP_OUT) {
+        assert_eq!(nums::<3>(&z["center"]), c);
+        assert_eq!(z["radius"].as_f64(), Some(r));
+    }
+    let p = &v["planner"];
+    use scenario::planner::*;
+    assert_eq!(p["max_nodes"].as_u64(), Some(MAX_NODES as u64));
+    assert_eq!(p["max_iterations"].as_u64(), Some(u64::from(MAX_ITERATIONS)));
+    assert_eq!(p["seed"].as_u64(), Some(SEED));
+    for (k, want) in [
+        ("max_step", MAX_STEP),
+        ("goal_bias", GOAL_BIAS),
+        ("w_t", W_T),
+        ("w_r", W_R),
+        ("edge_resolution", EDGE_RESOLUTION),
+        ("rewire_radius", REWIRE_RADIUS),
+    ] {
+        assert_eq!(p[k].as_f64(), Some(want), "planner.{k}");
+    }
+}
+
+/// The buffer-free walk in `outcome` hashes what `Planner::path` writes.
+#[test]
+fn walked_path_hash_equals_the_hash_of_planner_path() {
+    let mut nodes = vec![Node::<f64>::EMPTY; 2048];
+    let zones = keep_out::<f64>();
+    let mut p = build(&mut nodes, &zones, 1).unwrap_or_else(|e| panic!("{e}"));
+    // run until solved (bounded), so the path is not trivial
+    let mut n = 0;
+    while !p.progress().solved && n < 2000 {
+        p.run(50);
+        n += 50;
+    }
+    assert!(p.progress().solved, "not solved in {n} iterations");
+    let o = outcome(&p, 1);
+    let mut path = vec![Pose::IDENTITY; p.path_len().unwrap_or(0)];
+    let k = p.path(&mut path).unwrap_or(0);
+    assert!(k >= 2);
+    assert_eq!(o.path_poses as usize, k);
+    assert_eq!(o.path_hash, hash_poses(&path[..k]));
+    assert_eq!(path[0], p.nodes()[0].pose().clone());
+    // and a different list hashes differently
+    path.swap(0, 1);
+    assert_ne!(o.path_hash, hash_poses(&path[..k]));
+}
+
+#[test]
+fn the_same_seed_gives_the_same_line_and_another_seed_another() {
+    let run = |seed| {
+        let mut nodes = vec![Node::<f32>::EMPTY; 512];
+        plan::<f32, _>(&mut nodes, seed, 300, &mut NoProbe).unwrap_or_else(|e| panic!("{e}"))
+    };
+    let (a, b, c) = (run(1), run(1), run(2));
+    assert_eq!(a.to_string(), b.to_string());
+    assert_ne!(a.tree_hash, c.tree_hash);
+    assert!(a.to_string().starts_with("dqrrt-hash f32 seed=1 iterations=300 "));
+}
+
+#[test]
+fn unsolved_cost_prints_as_inf_with_its_bits() {
+    let mut nodes = vec![Node::<f32>::EMPTY; 4];
+    let o = plan::<f32, _>(&mut nodes, 1, 1, &mut NoProbe).unwrap_or_else(|e| panic!("{e}"));
+    assert!(!o.solved);
+    assert_eq!(o.path_poses, 0);
+    let s = o.to_string();
+    assert!(s.contains(" cost=inf cost_bits=7f800000 "), "{s}");
+}
