@@ -245,13 +245,101 @@ macro_rules! impl_real {
 }
 
 impl_real!(f32, u32, 24, 0.2,
-    sqrt = libm::sqrtf, sin = libm::sinf, cos = libm::cosf, acos = libm::acosf,
+    sqrt = sqrt_f32, sin = libm::sinf, cos = libm::cosf, acos = libm::acosf,
     asin = libm::asinf, atan2 = libm::atan2f, ln = libm::logf, exp = libm::expf,
     pow = libm::powf, floor = libm::floorf, ceil = libm::ceilf, fabs = libm::fabsf);
 impl_real!(f64, u64, 53, 0.02,
-    sqrt = libm::sqrt, sin = libm::sin, cos = libm::cos, acos = libm::acos,
+    sqrt = sqrt_f64, sin = libm::sin, cos = libm::cos, acos = libm::acos,
     asin = libm::asin, atan2 = libm::atan2, ln = libm::log, exp = libm::exp,
     pow = libm::pow, floor = libm::floor, ceil = libm::ceil, fabs = libm::fabs);
+
+// Square roots. On 32-bit ARM hard-float targets libm's `sqrtf`/`sqrt` have
+// no fast path (a bit-by-bit integer algorithm: about 50 instructions for
+// `f32`, more for `f64`), while the FPU has `vsqrt`. Measured on the default
+// scenario (4000 iterations, instructions per iteration): Cortex-M4F f32
+// 399,853 -> 223,985; Cortex-R5F f32 322,826 -> 144,753, f64 457,274 ->
+// 133,577; every hash unchanged (docs/embedded.md). The bits cannot differ:
+// IEEE 754 requires a correctly rounded square root and libm's is correctly
+// rounded too, so every input that is not NaN gives the same result (a NaN
+// result may differ in its payload only; the planner never looks at NaN
+// bits). This holds with the FPU's reset settings (round to nearest, no
+// flush to zero), which every other operation needs as well for host/target
+// identity. These two functions are the crate's only `unsafe` code.
+
+/// `f32` square root: `vsqrt.f32` on ARM `eabihf`, `libm::sqrtf` elsewhere.
+#[inline(always)]
+fn sqrt_f32(x: f32) -> f32 {
+    #[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
+    {
+        vsqrt_f32(x)
+    }
+    #[cfg(not(all(target_arch = "arm", target_abi = "eabihf")))]
+    {
+        libm::sqrtf(x)
+    }
+}
+
+/// `f64` square root: `vsqrt.f64` on ARM `eabihf` with a double-precision
+/// FPU (Rust's `vfp2` feature: Cortex-R5F, not the M4F), `libm::sqrt`
+/// elsewhere (on the M4F f64 is soft-float anyway).
+#[inline(always)]
+fn sqrt_f64(x: f64) -> f64 {
+    #[cfg(all(target_arch = "arm", target_abi = "eabihf", target_feature = "vfp2"))]
+    {
+        vsqrt_f64(x)
+    }
+    #[cfg(not(all(target_arch = "arm", target_abi = "eabihf", target_feature = "vfp2")))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// `vsqrt.f32` through core registers (an `sreg` operand would need Rust's
+/// `vfp2`, i.e. double-precision, feature, which the Cortex-M4F lacks).
+#[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
+#[allow(unsafe_code)]
+#[inline(always)]
+fn vsqrt_f32(x: f32) -> f32 {
+    let r: u32;
+    // SAFETY: register-only instructions: move `x` into s0, take its square
+    // root, move the result out; s0 is declared clobbered. No memory, stack
+    // or condition flags are touched (vsqrt sets only FPSCR's cumulative
+    // exception bits, which nothing here reads). Every `eabihf` target has a
+    // VFP unit (the ABI passes floats in its registers) and every VFP version
+    // has vsqrt.f32.
+    unsafe {
+        core::arch::asm!(
+            "vmov s0, {x}",
+            "vsqrt.f32 s0, s0",
+            "vmov {r}, s0",
+            x = in(reg) x.to_bits(),
+            r = lateout(reg) r,
+            out("s0") _,
+            options(pure, nomem, nostack, preserves_flags)
+        );
+    }
+    f32::from_bits(r)
+}
+
+/// `vsqrt.f64` on a double-precision VFP (the `vfp2` feature guarantees it).
+#[cfg(all(target_arch = "arm", target_abi = "eabihf", target_feature = "vfp2"))]
+#[allow(unsafe_code)]
+#[inline(always)]
+fn vsqrt_f64(x: f64) -> f64 {
+    let r: f64;
+    // SAFETY: one register-only instruction on d0..d15 (`dreg_low16`, which
+    // `vfp2` provides); no memory, stack or condition flags touched (see
+    // vsqrt_f32).
+    unsafe {
+        core::arch::asm!(
+            "vsqrt.f64 {r}, {x}",
+            x = in(dreg_low16) x,
+            r = lateout(dreg_low16) r,
+            options(pure, nomem, nostack, preserves_flags)
+        );
+    }
+    r
+}
 
 #[cfg(test)]
 mod tests {

@@ -48,7 +48,11 @@ fn exit(ok: bool) -> ! {
     loop {}
 }
 
-/// Semihosting console output, in NUL-terminated chunks (SYS_WRITE0).
+/// Semihosting console output, in NUL-terminated chunks (SYS_WRITE0): run
+/// QEMU with `-chardev stdio,id=con -semihosting-config ...,chardev=con` to
+/// get it on stdout (stderr otherwise). SYS_OPEN(":tt") + SYS_WRITE, whose
+/// arguments are a block in memory, printed nothing on this big-endian guest
+/// under QEMU 7.2; SYS_WRITE0 takes its pointer in r1 directly.
 struct Console;
 
 impl Write for Console {

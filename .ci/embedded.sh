@@ -1,0 +1,367 @@
+#!/usr/bin/env bash
+# Bare-metal builds and emulated runs of the default scenario (docs/embedded.md).
+#
+#   bash .ci/embedded.sh            # check
+#   bash .ci/embedded.sh --bless    # also rewrite .ci/expected/embedded-*.txt
+#
+# Steps (each prints a loud `SKIP:` line when its tools cannot be had):
+#  1. tools: apt packages (qemu-system-arm, qemu-system-sparc,
+#     binutils-arm-none-eabi, binutils-sparc64-linux-gnu, gcc, python3), the
+#     stable thumbv7em-none-eabihf target, nightly with rust-src; all
+#     idempotent (nothing is installed that is already there);
+#  2. host: the kernel's tests, then the host's dqrrt-hash lines (f32, f64);
+#  3. Cortex-M4F (stable): firmware with and without the library's `defmt`
+#     feature, size probes at opt-level 3 and "s"; runs on QEMU mps2-an386
+#     (M4, with the instruction counter) and mps2-an500 (M7);
+#  4. big-endian Cortex-R5F and LEON3 (nightly -Zbuild-std, built with
+#     -Z emit-stack-sizes, which only adds a non-loaded section): f32 and f64
+#     runs with the instruction counter; worst-case stack from the call graph;
+#  5. Cortex-M4F stack: a nightly -Z emit-stack-sizes build, bound and
+#     painted high-water mark;
+#  6. every target's hash line must equal the host's for the same precision;
+#     the size, instruction and stack figures must equal the committed ones
+#     (exactly when the toolchains are the recorded ones; within 5 % and with a
+#     loud WARN otherwise).
+# Exits non-zero on any real failure. About 10 minutes on 2 cores from clean
+# (most of it compiling), 1 to 2 minutes of emulation.
+
+set -uo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+EMB=$ROOT/embedded
+OUT=$EMB/target/ci
+EXPECTED=$ROOT/.ci/expected
+BLESS=0
+[ "${1:-}" = "--bless" ] && BLESS=1
+mkdir -p "$OUT"
+rm -f "$OUT"/*.txt "$OUT"/*.log
+FAILED=0
+T0=$(date +%s)
+
+step() { echo; echo "== embedded: $* ($(( $(date +%s) - T0 )) s)"; }
+skip() { echo "SKIP: $*"; echo "$*" >>"$OUT/skipped.txt"; }
+fail() { echo "FAIL: $*"; FAILED=1; }
+fig() { echo "$2 $3" >>"$OUT/$1.txt"; }   # fig FILE KEY VALUE
+
+# ---------------------------------------------------------------------------
+step "tools"
+APT_UPDATED=0
+apt_need() { # apt_need PACKAGE COMMAND
+    command -v "$2" >/dev/null 2>&1 && return 0
+    if command -v apt-get >/dev/null 2>&1; then
+        if [ $APT_UPDATED = 0 ]; then
+            apt-get update -qq >/dev/null 2>&1 || true
+            APT_UPDATED=1
+        fi
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$1" >/dev/null 2>&1 || true
+    fi
+    command -v "$2" >/dev/null 2>&1
+}
+HAVE_ARM_QEMU=0; HAVE_SPARC_QEMU=0; HAVE_ARM_BINUTILS=0; HAVE_SPARC_BINUTILS=0; HAVE_GCC=0; HAVE_PY=0
+apt_need qemu-system-arm qemu-system-arm && HAVE_ARM_QEMU=1 || skip "qemu-system-arm not available: no Cortex-M/R runs"
+apt_need qemu-system-sparc qemu-system-sparc && HAVE_SPARC_QEMU=1 || skip "qemu-system-sparc not available: no LEON3 run"
+apt_need binutils-arm-none-eabi arm-none-eabi-objcopy && HAVE_ARM_BINUTILS=1 || skip "binutils-arm-none-eabi not available"
+apt_need binutils-sparc64-linux-gnu sparc64-linux-gnu-ld && HAVE_SPARC_BINUTILS=1 || skip "binutils-sparc64-linux-gnu not available: no LEON3 build"
+apt_need gcc gcc && HAVE_GCC=1 || skip "gcc not available: no instruction counts"
+apt_need python3 python3 && HAVE_PY=1 || skip "python3 not available: no stack bounds"
+
+HAVE_THUMB=0
+if rustup target list --installed 2>/dev/null | grep -qx thumbv7em-none-eabihf || rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then
+    HAVE_THUMB=1
+else
+    skip "rustup target thumbv7em-none-eabihf could not be added: no Cortex-M builds"
+fi
+HAVE_NIGHTLY=0
+if rustup toolchain list 2>/dev/null | grep -q '^nightly' || rustup toolchain install nightly --profile minimal >/dev/null 2>&1; then
+    if rustup component list --toolchain nightly --installed 2>/dev/null | grep -q '^rust-src' \
+        || rustup component add rust-src --toolchain nightly >/dev/null 2>&1; then
+        HAVE_NIGHTLY=1
+    fi
+fi
+[ $HAVE_NIGHTLY = 1 ] || skip "nightly with rust-src not available: no LEON3, R5F or stack-size builds"
+
+PLUGIN=""
+if [ $HAVE_GCC = 1 ]; then
+    if gcc -shared -fPIC -O2 -Wall -Wextra -Werror -o "$OUT/libinsnwin.so" "$ROOT/tools/qemu-insn/insnwin.c"; then
+        PLUGIN=$OUT/libinsnwin.so
+    else
+        fail "building the insnwin plugin"
+    fi
+fi
+fig size toolchain.stable "$(rustc +stable -V 2>/dev/null)"
+[ $HAVE_NIGHTLY = 1 ] && fig size toolchain.nightly "$(rustc +nightly -V 2>/dev/null)"
+
+# symbol address (Thumb bit cleared) for the plugin: sym NM ELF NAME
+sym() { printf '0x%x' $(( 0x$("$1" "$2" | awk -v n="$3" '$3==n{print $1; exit}') & ~1 )); }
+
+# qemu_run NAME PLUGIN(0/1) NM ELF QEMU ARGS... -> $OUT/NAME.out (stdout), NAME.log (stderr)
+qemu_run() {
+    local name=$1 use_plugin=$2 nm=$3 elf=$4; shift 4
+    local extra=()
+    if [ "$use_plugin" = 1 ] && [ -n "$PLUGIN" ]; then
+        extra=(-plugin "$PLUGIN,start=$(sym "$nm" "$elf" bench_start),stop=$(sym "$nm" "$elf" bench_stop)" -d plugin)
+    fi
+    local t=$(date +%s)
+    timeout 900 "$@" "${extra[@]}" </dev/null >"$OUT/$name.out" 2>"$OUT/$name.log"
+    local rc=$?
+    echo "   $name: exit $rc, $(( $(date +%s) - t )) s"
+    sed 's/^/   | /' "$OUT/$name.out"
+    grep '^insnwin: window' "$OUT/$name.log" | sed 's/^/   | /'
+    [ $rc = 0 ] || { fail "$name exited with status $rc"; tail -5 "$OUT/$name.log"; }
+    return $rc
+}
+
+# window K of a run's plugin log
+window() { awk -v k="$2" '$1=="insnwin:" && $2=="window" && $3==k {print $5}' "$OUT/$1.log"; }
+# record the instruction figures of a run: insns NAME TARGET PREC WINDOW
+insns() {
+    [ -n "$PLUGIN" ] || return 0
+    local cal run
+    cal=$(window "$1" 0); run=$(window "$1" "$4")
+    if [ -z "$cal" ] || [ -z "$run" ]; then fail "$1: no instruction window $4"; return; fi
+    fig insns "insns.$2.$3.run" $(( run - cal ))
+}
+painted() { awk -v p="$2" '$1=="dqrrt-stack" && $2==p {sub("painted=","",$3); print $3}' "$OUT/$1.out"; }
+
+# ---------------------------------------------------------------------------
+step "host: kernel tests and the host's hash lines"
+cd "$EMB"
+if cargo test -q -p dqrrt-kernel >"$OUT/kernel-test.log" 2>&1; then
+    grep -E '^test result' "$OUT/kernel-test.log" | head -1
+else
+    fail "kernel tests"; tail -30 "$OUT/kernel-test.log"
+fi
+if cargo build -q --release -p dqrrt-host && ./target/release/dqrrt-host >"$OUT/host.out"; then
+    sed 's/^/   | /' "$OUT/host.out"
+else
+    fail "host program"
+fi
+
+# ---------------------------------------------------------------------------
+M4=$EMB/target/thumbv7em-none-eabihf
+QM4=(qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic -semihosting-config enable=on,target=native -kernel)
+QM7=(qemu-system-arm -machine mps2-an500 -cpu cortex-m7 -nographic -semihosting-config enable=on,target=native -kernel)
+sections() { # sections ELF -> ".text .rodata .data .bss" sizes
+    arm-none-eabi-size -A "$1" | awk '$1==".text"{t=$2} $1==".rodata"{r=$2} $1==".data"{d=$2} $1==".bss"{b=$2} END{print t+0, r+0, d+0, b+0}'
+}
+if [ $HAVE_THUMB = 1 ]; then
+    step "Cortex-M4F: builds (stable, thumbv7em-none-eabihf)"
+    cd "$EMB/m4"
+    cargo build -q --release || fail "m4 build (release)"
+    cp "$M4/release/dqrrt-m4" "$OUT/m4.elf" 2>/dev/null
+    cargo build -q --release --features defmt || fail "m4 build (release, defmt)"
+    cp "$M4/release/dqrrt-m4" "$OUT/m4-defmt.elf" 2>/dev/null
+    cargo build -q --profile release-s --bin size-plan --bin size-empty || fail "m4 size probes (opt-level s)"
+    if [ $HAVE_ARM_BINUTILS = 1 ]; then
+        for prof in release release-s; do
+            key=O3; [ $prof = release-s ] && key=Os
+            read -r pt pr pd pb <<<"$(sections "$M4/$prof/size-plan")"
+            read -r et er ed eb <<<"$(sections "$M4/$prof/size-empty")"
+            fig size "size.m4.$key.plan.text" "$pt"
+            fig size "size.m4.$key.plan.rodata" "$pr"
+            fig size "size.m4.$key.plan.data" "$pd"
+            fig size "size.m4.$key.plan.bss" "$pb"
+            fig size "size.m4.$key.planner.text" $(( pt - et ))
+            fig size "size.m4.$key.planner.rodata" $(( pr - er ))
+            fig size "size.m4.$key.planner.data" $(( pd - ed ))
+            fig size "size.m4.$key.planner.bss" $(( pb - eb ))
+        done
+        read -r t r d b <<<"$(sections "$OUT/m4.elf")"
+        fig size size.m4.O3.firmware.text "$t"
+        read -r t r d b <<<"$(sections "$OUT/m4-defmt.elf")"
+        fig size size.m4.O3.firmware-defmt.text "$t"
+        echo "   FPU instructions in the M4 firmware:" \
+            $(arm-none-eabi-objdump -d "$OUT/m4.elf" | grep -oE '\bv[a-z]+\.f(32|64)' | sort | uniq -c | sort -rn | head -8 | awk '{printf "%s %s, ", $2, $1}')
+    fi
+    if [ $HAVE_ARM_QEMU = 1 ]; then
+        step "Cortex-M4F / M7: runs under QEMU"
+        if qemu_run m4 1 arm-none-eabi-nm "$OUT/m4.elf" "${QM4[@]}" "$OUT/m4.elf"; then
+            insns m4 m4 f32 1
+            awk '$1=="dqrrt-size"{for(i=2;i<=NF;i++){split($i,kv,"="); print "size.m4.sizeof." kv[1], kv[2]}}' "$OUT/m4.out" >>"$OUT/size.txt"
+        fi
+        qemu_run m4-defmt 0 arm-none-eabi-nm "$OUT/m4-defmt.elf" "${QM4[@]}" "$OUT/m4-defmt.elf" \
+            && { grep -q '^dqrrt-defmt bytes=[1-9]' "$OUT/m4-defmt.out" || fail "defmt build logged nothing"; }
+        qemu_run m7 0 arm-none-eabi-nm "$OUT/m4.elf" "${QM7[@]}" "$OUT/m4.elf"
+        qemu_run m4-size-plan 0 arm-none-eabi-nm "$M4/release/size-plan" "${QM4[@]}" "$M4/release/size-plan"
+    else
+        skip "Cortex-M4F/M7 runs (no qemu-system-arm)"
+    fi
+else
+    skip "Cortex-M4F builds and runs (no thumbv7em-none-eabihf target)"
+fi
+
+# ---------------------------------------------------------------------------
+# stack bound: stack TARGET PREC PREFIX ELF ROOT_STEP ROOT_PLAN RUN_NAME
+STACK_EXCL=(--exclude core::panicking:: --exclude __rustc::rust_begin_unwind)
+stack() {
+    [ $HAVE_PY = 1 ] || return 0
+    local log="$OUT/stack-$1-$2.log"
+    if python3 "$ROOT/tools/stack/worst_stack.py" --prefix "$3" --chain "${STACK_EXCL[@]}" "$4" "$5" "$6" >"$log"; then
+        fig stack "stack.$1.$2.step" "$(awk -v r="$5" '$1=="stack" && $2==r {print $3}' "$log")"
+        fig stack "stack.$1.$2.plan-bound" "$(awk -v r="$6" '$1=="stack" && $2==r {print $3}' "$log")"
+        local p b
+        p=$(painted "$7" "$2"); b=$(awk -v r="$6" '$1=="stack" && $2==r {print $3}' "$log")
+        if [ -n "$p" ]; then
+            fig stack "stack.$1.$2.plan-painted" "$p"
+            [ "$p" -le "$b" ] || fail "$1 $2: painted stack $p above the static bound $b"
+        fi
+        grep -E '^stack ' "$log" | sed 's/^/   | /'
+    else
+        fail "stack bound $1 $2"; cat "$log"
+    fi
+}
+
+if [ $HAVE_NIGHTLY = 1 ]; then
+    step "big-endian Cortex-R5F (nightly -Zbuild-std, armebv7r-none-eabihf)"
+    R5=$EMB/target/armebv7r-none-eabihf/release/dqrrt-r5
+    cd "$EMB/r5"
+    if RUSTFLAGS="-Z emit-stack-sizes" cargo +nightly build -q --release; then
+        if [ $HAVE_ARM_QEMU = 1 ] && [ $HAVE_ARM_BINUTILS = 1 ]; then
+            arm-none-eabi-objcopy -O binary "$R5" "$OUT/r5.bin"
+            if qemu_run r5 1 arm-none-eabi-nm "$R5" qemu-system-arm -M none -cpu cortex-r5f -m 4M -display none \
+                -monitor none -serial none -chardev stdio,id=con -semihosting-config enable=on,target=native,chardev=con \
+                -device "loader,file=$OUT/r5.bin,addr=0x0,force-raw=on,cpu-num=0"; then
+                grep -q '^dqrrt-target r5 .* big-endian$' "$OUT/r5.out" || fail "r5 did not run big-endian"
+                insns r5 r5 f32 1; insns r5 r5 f64 2
+            fi
+        else
+            skip "R5F run (no qemu-system-arm or arm binutils)"
+        fi
+        if [ $HAVE_ARM_BINUTILS = 1 ]; then
+            stack r5 f32 arm-none-eabi- "$R5" dqrrt_kernel::run_f32 dqrrt_r5::plan32 r5
+            stack r5 f64 arm-none-eabi- "$R5" dqrrt_kernel::run_f64 dqrrt_r5::plan64 r5
+        fi
+    else
+        fail "r5 build"
+    fi
+
+    step "LEON3 (nightly -Zbuild-std, sparc-unknown-none-elf)"
+    if [ $HAVE_SPARC_BINUTILS = 1 ]; then
+        LEON3=$EMB/target/sparc-unknown-none-elf/release/dqrrt-leon3
+        cd "$EMB/leon3"
+        # RUSTFLAGS replaces the config's rustflags: repeat them
+        if RUSTFLAGS="-C target-cpu=leon3 -C linker-flavor=ld -Z emit-stack-sizes" cargo +nightly build -q --release; then
+            if [ $HAVE_SPARC_QEMU = 1 ]; then
+                if qemu_run leon3 1 sparc64-linux-gnu-nm "$LEON3" qemu-system-sparc -M leon3_generic -nographic -kernel "$LEON3"; then
+                    insns leon3 leon3 f32 1; insns leon3 leon3 f64 2
+                fi
+            else
+                skip "LEON3 run (no qemu-system-sparc)"
+            fi
+            stack leon3 f32 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_f32 dqrrt_leon3::plan32 leon3
+            stack leon3 f64 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_f64 dqrrt_leon3::plan64 leon3
+        else
+            fail "leon3 build"
+        fi
+    else
+        skip "LEON3 build and run (no sparc binutils)"
+    fi
+
+    if [ $HAVE_ARM_BINUTILS = 1 ]; then
+        step "Cortex-M4F stack (nightly -Z emit-stack-sizes -Zbuild-std)"
+        cd "$EMB/m4"
+        if RUSTFLAGS="-Z emit-stack-sizes" cargo +nightly build -q --release --bin dqrrt-m4 --target-dir ../target-stack \
+            -Zbuild-std=core,compiler_builtins -Zbuild-std-features=compiler-builtins-mem; then
+            M4S=$EMB/target-stack/thumbv7em-none-eabihf/release/dqrrt-m4
+            [ $HAVE_ARM_QEMU = 1 ] && qemu_run m4-stack 0 arm-none-eabi-nm "$M4S" "${QM4[@]}" "$M4S"
+            stack m4 f32 arm-none-eabi- "$M4S" dqrrt_kernel::run_f32 dqrrt_m4::plan32 m4-stack
+        else
+            fail "m4 stack-size build"
+        fi
+    fi
+else
+    skip "R5F, LEON3 and stack-size builds (no nightly with rust-src)"
+fi
+
+# ---------------------------------------------------------------------------
+step "hashes: every target against the host"
+line() { grep -E "^dqrrt-hash $2 " "$OUT/$1.out" 2>/dev/null; }
+for prec in f32 f64; do
+    want=$(line host $prec)
+    [ -n "$want" ] || { fail "no host line for $prec"; continue; }
+    echo "   host      $want"
+    for run in m4 m4-defmt m7 m4-stack r5 leon3; do
+        [ -f "$OUT/$run.out" ] || continue
+        case "$run-$prec" in m4*-f64 | m7-f64) continue ;; esac
+        got=$(line $run $prec)
+        if [ "$got" = "$want" ]; then
+            printf '   %-9s same\n' "$run"
+        else
+            fail "$run $prec differs from the host: ${got:-<no line>}"
+        fi
+    done
+done
+for t in m4:"Cortex-M4F" r5:"Cortex-R5F (BE)" leon3:"LEON3 (BE)"; do
+    [ -f "$OUT/${t%%:*}.out" ] || skip "no ${t#*:} hashes to compare (not run)"
+done
+
+# ---------------------------------------------------------------------------
+step "figures against .ci/expected"
+compare() { # compare NAME
+    local cur=$OUT/$1.txt exp=$EXPECTED/embedded-$1.txt
+    [ -f "$cur" ] || { skip "no $1 figures measured"; return; }
+    if [ $BLESS = 1 ]; then
+        { echo "# $1 figures of .ci/embedded.sh (key value); rewrite with --bless after a reviewed change"
+          cat "$cur"; } >"$exp"
+        echo "   blessed $exp"
+        return
+    fi
+    [ -f "$exp" ] || { fail "$exp missing (run with --bless)"; return; }
+    local same_tc=1
+    for tc in toolchain.stable toolchain.nightly; do
+        [ "$(grep "^$tc " "$EXPECTED/embedded-size.txt" 2>/dev/null)" = "$(grep "^$tc " "$OUT/size.txt")" ] || same_tc=0
+    done
+    [ $same_tc = 1 ] || echo "WARN: the toolchains differ from the recorded ones: comparing $1 within 5 %"
+    local skipped=0
+    [ -f "$OUT/skipped.txt" ] && skipped=1
+    python3 - "$exp" "$cur" "$same_tc" "$skipped" <<'EOF' || FAILED=1
+import sys
+def load(p):
+    d = {}
+    for line in open(p):
+        if line.startswith("#") or not line.strip():
+            continue
+        k, _, v = line.rstrip("\n").partition(" ")
+        d[k] = v
+    return d
+exp, cur = load(sys.argv[1]), load(sys.argv[2])
+exact, skipped = sys.argv[3] == "1", sys.argv[4] == "1"
+bad = 0
+for k, v in exp.items():
+    if k.startswith("toolchain."):
+        continue
+    if k not in cur:
+        print(("SKIP" if skipped else "FAIL") + f": {k} not measured (expected {v})")
+        bad += 0 if skipped else 1
+        continue
+    c = cur[k]
+    if c == v:
+        continue
+    try:
+        rel = abs(float(c) - float(v)) / max(abs(float(v)), 1.0)
+    except ValueError:
+        rel = 1.0
+    if not exact and rel <= 0.05:
+        print(f"WARN: {k} {c} (recorded {v}, {100 * rel:+.2f} %)")
+        continue
+    print(f"FAIL: {k} {c} (recorded {v})")
+    bad += 1
+for k in cur:
+    if k not in exp and not k.startswith("toolchain."):
+        print(f"FAIL: {k} {cur[k]} is not recorded (run with --bless)")
+        bad += 1
+print(f"   {len(exp)} recorded, {bad} differ")
+sys.exit(1 if bad else 0)
+EOF
+}
+compare size
+compare insns
+compare stack
+
+step "done"
+echo "embedded: $(( $(date +%s) - T0 )) s"
+if [ $FAILED != 0 ]; then
+    echo "embedded: FAILED"
+    exit 1
+fi
+echo "embedded: ok"
