@@ -18,7 +18,8 @@
 #     runs with the instruction counter; worst-case stack from the call graph;
 #  5. Cortex-M4F stack: a nightly -Z emit-stack-sizes build, bound and
 #     painted high-water mark;
-#  6. every target's hash line must equal the host's for the same precision;
+#  6. every target's hash line must equal the host's for the same precision,
+#     and its square root libm's on a million inputs per precision;
 #     the size, instruction and stack figures must equal the committed ones
 #     (exactly when the toolchains are the recorded ones; within 5 % and with a
 #     loud WARN otherwise).
@@ -290,6 +291,16 @@ for prec in f32 f64; do
             fail "$run $prec differs from the host: ${got:-<no line>}"
         fi
     done
+done
+# the library's square root (vsqrt on ARM hard-float) against libm, bit for bit
+for rp in m4:f32 r5:f32 r5:f64 leon3:f32 leon3:f64; do
+    run=${rp%%:*} prec=${rp#*:}
+    [ -f "$OUT/$run.out" ] || continue
+    if grep -qE "^dqrrt-sqrt $prec checked=[0-9]+ differ=0$" "$OUT/$run.out"; then
+        printf '   %-9s sqrt %s: %s\n' "$run" "$prec" "$(grep -E "^dqrrt-sqrt $prec " "$OUT/$run.out" | cut -d' ' -f3-)"
+    else
+        fail "$run: sqrt $prec differs from libm: $(grep -E "^dqrrt-sqrt $prec " "$OUT/$run.out")"
+    fi
 done
 for t in m4:"Cortex-M4F" r5:"Cortex-R5F (BE)" leon3:"LEON3 (BE)"; do
     [ -f "$OUT/${t%%:*}.out" ] || skip "no ${t#*:} hashes to compare (not run)"

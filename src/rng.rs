@@ -56,7 +56,17 @@ impl Rng {
         let b = R::TAU * self.unit::<R>();
         let r1 = (R::ONE - u1).sqrt();
         let r2 = u1.sqrt();
-        Quat::new(r2 * b.cos(), r1 * a.sin(), r1 * a.cos(), r2 * b.sin())
+        #[cfg(not(feature = "micromath"))]
+        let q = Quat::new(r2 * b.cos(), r1 * a.sin(), r1 * a.cos(), r2 * b.sin());
+        #[cfg(feature = "micromath")]
+        let q = {
+            // approximate sin/cos (see Real::sampling_sin_cos), then back
+            // onto the unit sphere
+            let (sa, ca) = a.sampling_sin_cos();
+            let (sb, cb) = b.sampling_sin_cos();
+            Quat::new(r2 * cb, r1 * sa, r1 * ca, r2 * sb).try_normalize().unwrap_or(Quat::IDENTITY)
+        };
+        q
     }
 
     /// A rotation by a uniform angle in `[-pi, pi)` about the unit vector

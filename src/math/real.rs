@@ -138,6 +138,24 @@ pub trait Real:
     fn sq(self) -> Self {
         self * self
     }
+
+    /// `(sin, cos)` for drawing random rotations only: micromath's
+    /// approximation (error up to 0.002) in `f32`, libm in `f64`. Sampling
+    /// is the one place where an approximation cannot make a path invalid
+    /// or a cost wrong: it only bends the sampling distribution slightly.
+    /// Measured not worth it (docs/embedded.md), so the feature is off by
+    /// default.
+    #[cfg(feature = "micromath")]
+    #[inline]
+    fn sampling_sin_cos(self) -> (Self, Self) {
+        if Self::BYTES == 4 {
+            // f32 -> f64 -> f32 round trips are exact
+            let (s, c) = micromath::F32Ext::sin_cos(self.to_f64() as f32);
+            (Self::from_f64(f64::from(s)), Self::from_f64(f64::from(c)))
+        } else {
+            (self.sin(), self.cos())
+        }
+    }
 }
 
 macro_rules! impl_real {

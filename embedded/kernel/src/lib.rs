@@ -336,5 +336,76 @@ pub fn plan<R: Precision, P: Probe>(
     Ok(outcome(&planner, seed))
 }
 
+// ---------------------------------------------------------------------------
+// Square-root agreement
+// ---------------------------------------------------------------------------
+
+/// xorshift32 (Marsaglia): the check's input bits.
+fn next(state: &mut u32) -> u32 {
+    let mut x = *state;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    *state = x;
+    x
+}
+
+fn agree<R: Real>(a: R, b: R) -> bool {
+    (a.is_nan() && b.is_nan()) || a.to_bits_u64() == b.to_bits_u64()
+}
+
+/// Compares the library's `f32` square root ([`Real::sqrt`]: `vsqrt.f32` on
+/// ARM hard-float targets) with `libm::sqrtf`, bit for bit (any two NaNs
+/// agree), on special values (zeros, subnormals, powers of two, the largest
+/// finite, infinities, NaN, negatives) and `n` pseudo-random non-negative
+/// bit patterns, which cover every exponent. Returns `(checked, differing)`.
+pub fn sqrt_agreement_f32(n: u32) -> (u32, u32) {
+    let special = [
+        0u32, 0x8000_0000, 1, 2, 0x007f_ffff, 0x0080_0000, 0x3f80_0000, 0x4000_0000, 0x4080_0000, 0x7f7f_ffff,
+        0x7f80_0000, 0xff80_0000, 0x7fc0_0000, 0xbf80_0000, 0x8000_0001,
+    ];
+    let (mut checked, mut differ) = (0u32, 0u32);
+    let mut state = 0x2545_f491;
+    let randoms = (0..n).map(|_| next(&mut state) & 0x7fff_ffff);
+    for bits in special.into_iter().chain(randoms) {
+        let x = f32::from_bits(bits);
+        checked += 1;
+        if !agree(<f32 as Real>::sqrt(x), libm::sqrtf(x)) {
+            differ += 1;
+        }
+    }
+    (checked, differ)
+}
+
+/// The same for `f64` ([`Real::sqrt`]: `vsqrt.f64` where the FPU has double
+/// precision) against `libm::sqrt`.
+pub fn sqrt_agreement_f64(n: u32) -> (u32, u32) {
+    let special = [
+        0u64,
+        0x8000_0000_0000_0000,
+        1,
+        0x000f_ffff_ffff_ffff,
+        0x0010_0000_0000_0000,
+        0x3ff0_0000_0000_0000,
+        0x4000_0000_0000_0000,
+        0x7fef_ffff_ffff_ffff,
+        0x7ff0_0000_0000_0000,
+        0xfff0_0000_0000_0000,
+        0x7ff8_0000_0000_0000,
+        0xbff0_0000_0000_0000,
+    ];
+    let (mut checked, mut differ) = (0u32, 0u32);
+    let mut state = 0x9e37_79b9;
+    let randoms = (0..n).map(|_| ((u64::from(next(&mut state)) << 32) | u64::from(next(&mut state))) & !(1 << 63));
+    for bits in special.into_iter().chain(randoms) {
+        let x = f64::from_bits(bits);
+        checked += 1;
+        if !agree(<f64 as Real>::sqrt(x), libm::sqrt(x)) {
+            differ += 1;
+        }
+    }
+    (checked, differ)
+}
+
 #[cfg(test)]
 mod tests;

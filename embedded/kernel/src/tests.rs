@@ -140,3 +140,14 @@ fn unsolved_cost_prints_as_inf_with_its_bits() {
     let s = o.to_string();
     assert!(s.contains(" cost=inf cost_bits=7f800000 "), "{s}");
 }
+
+#[test]
+fn sqrt_check_counts_every_input_and_notices_a_difference() {
+    let (n, d) = sqrt_agreement_f32(1000);
+    assert_eq!((n, d), (1015, 0));
+    let (n, d) = sqrt_agreement_f64(1000);
+    assert_eq!((n, d), (1012, 0));
+    // the comparison itself can fail
+    assert!(!agree(1.0f32, f32::from_bits(0x3f80_0001)));
+    assert!(agree(f32::NAN, -f32::NAN));
+}

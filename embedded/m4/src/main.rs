@@ -26,6 +26,8 @@ use dqrrt::{Arena, Node, Planner};
 use dqrrt_kernel::{Outcome, Probe, plan, scenario::planner};
 
 const N: usize = planner::MAX_NODES;
+/// Random inputs of the square-root check (vsqrt against libm).
+const SQRT_CHECKS: u32 = 1_000_000;
 
 /// Node storage. Only `main` touches these, once each, before any
 /// interrupt is enabled (none is).
@@ -148,6 +150,8 @@ fn main() -> ! {
     );
     #[cfg(feature = "defmt")]
     logger::exercise();
+    let (n, d) = dqrrt_kernel::sqrt_agreement_f32(SQRT_CHECKS);
+    hprintln!("dqrrt-sqrt f32 checked={} differ={}", n, d);
     // calibration: the empty window
     bench_start();
     bench_stop();

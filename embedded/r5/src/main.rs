@@ -19,6 +19,8 @@ use dqrrt_kernel::{Outcome, Probe, plan, scenario::planner};
 core::arch::global_asm!(include_str!("start.S"));
 
 const N: usize = planner::MAX_NODES;
+/// Random inputs of the square-root check (the library's sqrt against libm).
+const SQRT_CHECKS: u32 = 1_000_000;
 
 /// Node storage; only `main` touches these, once each (no interrupts).
 static mut ARENA_F32: Arena<f32, N> = Arena::new();
@@ -168,6 +170,10 @@ pub extern "C" fn rust_main() -> ! {
     let first = unsafe { core::ptr::read_volatile((&raw const probe).cast::<u8>()) };
     let order = if first == 1 { "big-endian" } else { "little-endian" };
     let _ = writeln!(Console, "dqrrt-target r5 armebv7r-none-eabihf {}", order);
+    let (n, d) = dqrrt_kernel::sqrt_agreement_f32(SQRT_CHECKS);
+    let _ = writeln!(Console, "dqrrt-sqrt f32 checked={} differ={}", n, d);
+    let (n, d) = dqrrt_kernel::sqrt_agreement_f64(SQRT_CHECKS);
+    let _ = writeln!(Console, "dqrrt-sqrt f64 checked={} differ={}", n, d);
     bench_start();
     bench_stop();
     report(stack_use(plan32));
