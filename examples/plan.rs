@@ -2,11 +2,15 @@
 //!
 //! ```text
 //! cargo run --release --example plan -- [--scenario FILE] [--steering screw|decoupled]
-//!     [--seed N] [--iterations N] [--out FILE]
+//!     [--seed N] [--iterations N] [--out FILE] [--svg FILE]
 //! ```
 //! Without `--scenario` it plans the built-in default (the seed paper's
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
+//! `--svg` draws the tree and best path (three orthogonal views and one
+//! oblique view, the same picture as `compare --svg` draws per mode).
 
+#[path = "common/plot.rs"]
+mod plot;
 #[path = "common/runner.rs"]
 mod runner;
 #[path = "common/scenario.rs"]
@@ -23,10 +27,18 @@ struct Args {
     seed: Option<u64>,
     iterations: Option<u32>,
     out: Option<String>,
+    svg: Option<String>,
 }
 
 fn parse_args() -> Result<Args, String> {
-    let mut a = Args { scenario: None, steering: dqrrt::Steering::Screw, seed: None, iterations: None, out: None };
+    let mut a = Args {
+        scenario: None,
+        steering: dqrrt::Steering::Screw,
+        seed: None,
+        iterations: None,
+        out: None,
+        svg: None,
+    };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
@@ -34,11 +46,14 @@ fn parse_args() -> Result<Args, String> {
             "--scenario" => a.scenario = Some(value()?),
             "--steering" => a.steering = parse_steering(&value()?)?,
             "--seed" => a.seed = Some(value()?.parse().map_err(|e| format!("--seed: {e}"))?),
-            "--iterations" => a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?),
+            "--iterations" => {
+                a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
+            }
             "--out" => a.out = Some(value()?),
+            "--svg" => a.svg = Some(value()?),
             "-h" | "--help" => {
                 println!(
-                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE]"
+                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE] [--svg FILE]"
                 );
                 std::process::exit(0);
             }
@@ -66,7 +81,13 @@ fn real_main() -> Result<ExitCode, String> {
     };
     let seed = args.seed.unwrap_or(sc.planner.seed);
     let iterations = args.iterations.unwrap_or(sc.planner.max_iterations);
-    let opts = RunOptions { steering: args.steering, seed, iterations, trace: false, keep_tree: false };
+    let opts = RunOptions {
+        steering: args.steering,
+        seed,
+        iterations,
+        trace: false,
+        keep_tree: args.svg.is_some(),
+    };
     let r = run_linear::<f64>(&sc, opts)?;
     println!("scenario   {}", sc.name);
     println!("steering   {}", steering_name(args.steering));
@@ -83,7 +104,11 @@ fn real_main() -> Result<ExitCode, String> {
         Some(i) => println!("first sol. iteration {i}"),
         None => println!("first sol. -"),
     }
-    println!("time       {:.1} ms ({:.2} us/iteration)", r.wall_ms, 1e3 * r.wall_ms / f64::from(r.iterations.max(1)));
+    println!(
+        "time       {:.1} ms ({:.2} us/iteration)",
+        r.wall_ms,
+        1e3 * r.wall_ms / f64::from(r.iterations.max(1))
+    );
     println!("bytes used {}", r.bytes);
     if let Some(out) = &args.out {
         let path: Vec<_> = r
@@ -111,5 +136,20 @@ fn real_main() -> Result<ExitCode, String> {
         let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
         std::fs::write(out, text + "\n").map_err(|e| format!("{out}: {e}"))?;
     }
-    Ok(if r.solved { ExitCode::SUCCESS } else { ExitCode::from(1) })
+    if let Some(file) = &args.svg {
+        let scene = plot::Scene {
+            scenario: &sc,
+            steering: args.steering,
+            seed,
+            tree: &r.tree,
+            path: &r.path,
+            cost: r.cost,
+        };
+        plot::write_scenes_svg(file, &[scene])?;
+    }
+    Ok(if r.solved {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }

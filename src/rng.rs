@@ -21,7 +21,9 @@ pub struct Rng {
 impl Rng {
     /// A generator seeded from `seed` (rand_core's `seed_from_u64`).
     pub fn new(seed: u64) -> Self {
-        Self { inner: XorShiftRng::seed_from_u64(seed) }
+        Self {
+            inner: XorShiftRng::seed_from_u64(seed),
+        }
     }
 
     /// A uniform number in `[0, 1)`.
@@ -64,7 +66,9 @@ impl Rng {
             // onto the unit sphere
             let (sa, ca) = a.sampling_sin_cos();
             let (sb, cb) = b.sampling_sin_cos();
-            Quat::new(r2 * cb, r1 * sa, r1 * ca, r2 * sb).try_normalize().unwrap_or(Quat::IDENTITY)
+            Quat::new(r2 * cb, r1 * sa, r1 * ca, r2 * sb)
+                .try_normalize()
+                .unwrap_or(Quat::IDENTITY)
         };
         q
     }
