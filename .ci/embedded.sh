@@ -125,8 +125,10 @@ insns() {
 painted() { awk -v p="$2" '$1=="dqrrt-stack" && $2==p {sub("painted=","",$3); print $3}' "$OUT/$1.out"; }
 
 # ---------------------------------------------------------------------------
-step "host: kernel tests and the host's hash lines"
+step "host: format, lints, kernel tests and the host's hash lines"
 cd "$EMB"
+cargo fmt --all --check || fail "cargo fmt (embedded crates)"
+cargo clippy -q -p dqrrt-kernel -p dqrrt-host --all-targets -- -D warnings || fail "clippy (kernel, host)"
 if cargo test -q -p dqrrt-kernel >"$OUT/kernel-test.log" 2>&1; then
     grep -E '^test result' "$OUT/kernel-test.log" | head -1
 else
@@ -148,6 +150,7 @@ sections() { # sections ELF -> ".text .rodata .data .bss" sizes
 if [ $HAVE_THUMB = 1 ]; then
     step "Cortex-M4F: builds (stable, thumbv7em-none-eabihf)"
     cd "$EMB/m4"
+    cargo clippy -q --release -- -D warnings || fail "clippy (m4)"
     cargo build -q --release || fail "m4 build (release)"
     cp "$M4/release/dqrrt-m4" "$OUT/m4.elf" 2>/dev/null
     cargo build -q --release --features defmt || fail "m4 build (release, defmt)"

@@ -12,7 +12,8 @@ use std::process::ExitCode;
 
 fn line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
     let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
-    let o = plan::<R, _>(&mut nodes, seed, iterations, &mut NoProbe).map_err(|e| format!("invalid problem: {e}"))?;
+    let o = plan::<R, _>(&mut nodes, seed, iterations, &mut NoProbe)
+        .map_err(|e| format!("invalid problem: {e}"))?;
     Ok(o.to_string())
 }
 
@@ -24,7 +25,9 @@ fn main() -> ExitCode {
     while let Some(flag) = args.next() {
         let value = args.next();
         let parsed = match (flag.as_str(), value) {
-            ("--iterations", Some(v)) => v.parse().map(|n| iterations = n).map_err(|e| e.to_string()),
+            ("--iterations", Some(v)) => {
+                v.parse().map(|n| iterations = n).map_err(|e| e.to_string())
+            }
             ("--seed", Some(v)) => v.parse().map(|n| seed = n).map_err(|e| e.to_string()),
             ("--precision", Some(v)) if ["f32", "f64", "both"].contains(&v.as_str()) => {
                 precision = v;
@@ -33,7 +36,9 @@ fn main() -> ExitCode {
             (f, _) => Err(format!("bad or incomplete flag `{f}`")),
         };
         if let Err(e) = parsed {
-            eprintln!("dqrrt-host: {e}\nusage: dqrrt-host [--iterations N] [--seed S] [--precision f32|f64|both]");
+            eprintln!(
+                "dqrrt-host: {e}\nusage: dqrrt-host [--iterations N] [--seed S] [--precision f32|f64|both]"
+            );
             return ExitCode::from(2);
         }
     }

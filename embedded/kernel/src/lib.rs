@@ -33,8 +33,8 @@ pub mod scenario;
 
 use core::fmt;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Linear, Node, NodeId, Planner, Pose, Problem, Progress, Quat,
-    Real, Rewire, Sphere, Steering, Vec3,
+    Bounds, Config, ConfigError, GoalTolerance, Linear, Node, NodeId, Planner, Pose, Problem,
+    Progress, Quat, Real, Rewire, Sphere, Steering, Vec3,
 };
 
 // ---------------------------------------------------------------------------
@@ -102,7 +102,11 @@ impl Fnv1a {
 /// (sign clear, only the top mantissa bit set).
 pub fn canonical_bits<R: Real>(x: R) -> u64 {
     if x.is_nan() {
-        if R::BYTES == 4 { 0x7fc0_0000 } else { 0x7ff8_0000_0000_0000 }
+        if R::BYTES == 4 {
+            0x7fc0_0000
+        } else {
+            0x7ff8_0000_0000_0000
+        }
     } else {
         x.to_bits_u64()
     }
@@ -126,12 +130,20 @@ fn v3<R: Real>(a: [f64; 3]) -> Vec3<R> {
 }
 
 fn quat<R: Real>(q: [f64; 4]) -> Quat<R> {
-    Quat::new(R::from_f64(q[0]), R::from_f64(q[1]), R::from_f64(q[2]), R::from_f64(q[3]))
+    Quat::new(
+        R::from_f64(q[0]),
+        R::from_f64(q[1]),
+        R::from_f64(q[2]),
+        R::from_f64(q[3]),
+    )
 }
 
 /// The keep-out zones in precision `R`.
 pub fn keep_out<R: Real>() -> [Sphere<R>; 30] {
-    scenario::KEEP_OUT.map(|(c, r)| Sphere { center: v3(c), radius: R::from_f64(r) })
+    scenario::KEEP_OUT.map(|(c, r)| Sphere {
+        center: v3(c),
+        radius: R::from_f64(r),
+    })
 }
 
 /// The problem over `keep_out` (from [`keep_out`]).
@@ -139,8 +151,14 @@ pub fn problem<R: Real>(keep_out: &[Sphere<R>]) -> Problem<'_, R> {
     use scenario::*;
     Problem {
         bounds: Bounds::new(v3(BOUNDS_MIN), v3(BOUNDS_MAX)),
-        start: Pose { translation: v3(START_POSITION), rotation: quat(START_ORIENTATION) },
-        goal: Pose { translation: v3(GOAL_POSITION), rotation: quat(GOAL_ORIENTATION) },
+        start: Pose {
+            translation: v3(START_POSITION),
+            rotation: quat(START_ORIENTATION),
+        },
+        goal: Pose {
+            translation: v3(GOAL_POSITION),
+            rotation: quat(GOAL_ORIENTATION),
+        },
         goal_tolerance: GoalTolerance {
             translation: R::from_f64(GOAL_TOL_TRANSLATION),
             rotation: R::from_f64(GOAL_TOL_ROTATION),
@@ -361,8 +379,21 @@ fn agree<R: Real>(a: R, b: R) -> bool {
 /// bit patterns, which cover every exponent. Returns `(checked, differing)`.
 pub fn sqrt_agreement_f32(n: u32) -> (u32, u32) {
     let special = [
-        0u32, 0x8000_0000, 1, 2, 0x007f_ffff, 0x0080_0000, 0x3f80_0000, 0x4000_0000, 0x4080_0000, 0x7f7f_ffff,
-        0x7f80_0000, 0xff80_0000, 0x7fc0_0000, 0xbf80_0000, 0x8000_0001,
+        0u32,
+        0x8000_0000,
+        1,
+        2,
+        0x007f_ffff,
+        0x0080_0000,
+        0x3f80_0000,
+        0x4000_0000,
+        0x4080_0000,
+        0x7f7f_ffff,
+        0x7f80_0000,
+        0xff80_0000,
+        0x7fc0_0000,
+        0xbf80_0000,
+        0x8000_0001,
     ];
     let (mut checked, mut differ) = (0u32, 0u32);
     let mut state = 0x2545_f491;
@@ -396,7 +427,8 @@ pub fn sqrt_agreement_f64(n: u32) -> (u32, u32) {
     ];
     let (mut checked, mut differ) = (0u32, 0u32);
     let mut state = 0x9e37_79b9;
-    let randoms = (0..n).map(|_| ((u64::from(next(&mut state)) << 32) | u64::from(next(&mut state))) & !(1 << 63));
+    let randoms = (0..n)
+        .map(|_| ((u64::from(next(&mut state)) << 32) | u64::from(next(&mut state))) & !(1 << 63));
     for bits in special.into_iter().chain(randoms) {
         let x = f64::from_bits(bits);
         checked += 1;

@@ -14,6 +14,8 @@ pub const START_ORIENTATION: [f64; 4] = [1.0, 0.0, 0.0, 0.0];
 /// Goal position (m).
 pub const GOAL_POSITION: [f64; 3] = [95.0, 95.0, 95.0];
 /// Goal attitude `[w, x, y, z]` (as written: the planner normalises it).
+// the file's 7-digit literal, not FRAC_1_SQRT_2: the same input as the host's
+#[allow(clippy::approx_constant)]
 pub const GOAL_ORIENTATION: [f64; 4] = [0.7071068, 0.0, 0.0, 0.7071068];
 /// Goal region: translation (m).
 pub const GOAL_TOL_TRANSLATION: f64 = 1.0;

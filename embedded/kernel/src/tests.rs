@@ -66,11 +66,23 @@ fn constants_equal_the_scenario_file() {
     assert_eq!(nums::<3>(&v["bounds"]["min"]), scenario::BOUNDS_MIN);
     assert_eq!(nums::<3>(&v["bounds"]["max"]), scenario::BOUNDS_MAX);
     assert_eq!(nums::<3>(&v["start"]["position"]), scenario::START_POSITION);
-    assert_eq!(nums::<4>(&v["start"]["orientation"]), scenario::START_ORIENTATION);
+    assert_eq!(
+        nums::<4>(&v["start"]["orientation"]),
+        scenario::START_ORIENTATION
+    );
     assert_eq!(nums::<3>(&v["goal"]["position"]), scenario::GOAL_POSITION);
-    assert_eq!(nums::<4>(&v["goal"]["orientation"]), scenario::GOAL_ORIENTATION);
-    assert_eq!(v["goal_tolerance"]["translation"].as_f64(), Some(scenario::GOAL_TOL_TRANSLATION));
-    assert_eq!(v["goal_tolerance"]["rotation"].as_f64(), Some(scenario::GOAL_TOL_ROTATION));
+    assert_eq!(
+        nums::<4>(&v["goal"]["orientation"]),
+        scenario::GOAL_ORIENTATION
+    );
+    assert_eq!(
+        v["goal_tolerance"]["translation"].as_f64(),
+        Some(scenario::GOAL_TOL_TRANSLATION)
+    );
+    assert_eq!(
+        v["goal_tolerance"]["rotation"].as_f64(),
+        Some(scenario::GOAL_TOL_ROTATION)
+    );
     let zones = v["keep_out"].as_array().map(Vec::as_slice).unwrap_or(&[]);
     assert_eq!(zones.len(), scenario::KEEP_OUT.len());
     for (z, (c, r)) in zones.iter().zip(scenario::KEEP_OUT) {
@@ -80,7 +92,10 @@ fn constants_equal_the_scenario_file() {
     let p = &v["planner"];
     use scenario::planner::*;
     assert_eq!(p["max_nodes"].as_u64(), Some(MAX_NODES as u64));
-    assert_eq!(p["max_iterations"].as_u64(), Some(u64::from(MAX_ITERATIONS)));
+    assert_eq!(
+        p["max_iterations"].as_u64(),
+        Some(u64::from(MAX_ITERATIONS))
+    );
     assert_eq!(p["seed"].as_u64(), Some(SEED));
     for (k, want) in [
         ("max_step", MAX_STEP),
@@ -128,7 +143,10 @@ fn the_same_seed_gives_the_same_line_and_another_seed_another() {
     let (a, b, c) = (run(1), run(1), run(2));
     assert_eq!(a.to_string(), b.to_string());
     assert_ne!(a.tree_hash, c.tree_hash);
-    assert!(a.to_string().starts_with("dqrrt-hash f32 seed=1 iterations=300 "));
+    assert!(
+        a.to_string()
+            .starts_with("dqrrt-hash f32 seed=1 iterations=300 ")
+    );
 }
 
 #[test]

@@ -102,7 +102,9 @@ const PAINT_DEPTH: usize = 64 * 1024;
 fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
     let sp: usize;
     // SAFETY: copies the stack pointer into a register.
-    unsafe { core::arch::asm!("mov %sp, {}", out(reg) sp, options(nomem, nostack, preserves_flags)) };
+    unsafe {
+        core::arch::asm!("mov %sp, {}", out(reg) sp, options(nomem, nostack, preserves_flags))
+    };
     let end = &raw const __bss_end as usize;
     let lo = (sp.saturating_sub(PAINT_DEPTH).max(end) + 3) & !3;
     let mut p = lo;
@@ -123,20 +125,24 @@ fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
 
 #[inline(never)]
 fn plan32() -> Option<Outcome<f32>> {
+    let arena = &raw mut ARENA_F32;
     // SAFETY: the only reference ever made to ARENA_F32.
-    let nodes = unsafe { (*(&raw mut ARENA_F32)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     plan::<f32, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
 }
 
 #[inline(never)]
 fn plan64() -> Option<Outcome<f64>> {
+    let arena = &raw mut ARENA_F64;
     // SAFETY: the only reference ever made to ARENA_F64.
-    let nodes = unsafe { (*(&raw mut ARENA_F64)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     plan::<f64, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
 }
 
 fn report<R: dqrrt_kernel::Precision>(r: (Option<Outcome<R>>, Option<usize>)) {
-    let (Some(o), depth) = r else { fail("problem rejected") };
+    let (Some(o), depth) = r else {
+        fail("problem rejected")
+    };
     let _ = writeln!(Uart, "{}", o);
     match depth {
         Some(d) => {

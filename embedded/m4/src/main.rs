@@ -39,7 +39,9 @@ static mut ARENA_F64: Arena<f64, N> = Arena::new();
 fn panic(info: &core::panic::PanicInfo) -> ! {
     hprintln!("PANIC: {}", info);
     debug::exit(debug::EXIT_FAILURE);
-    loop {}
+    loop {
+        core::hint::spin_loop();
+    }
 }
 
 /// Start of the instruction-count window (the plugin watches its address).
@@ -87,7 +89,9 @@ const PAINT_DEPTH: usize = 64 * 1024;
 fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
     let sp: usize;
     // SAFETY: reads the stack pointer into a register; no memory access.
-    unsafe { core::arch::asm!("mov {}, sp", out(reg) sp, options(nomem, nostack, preserves_flags)) };
+    unsafe {
+        core::arch::asm!("mov {}, sp", out(reg) sp, options(nomem, nostack, preserves_flags))
+    };
     let heap = &raw const __sheap as usize;
     let lo = sp.saturating_sub(PAINT_DEPTH).max(heap);
     let mut p = lo;
@@ -112,24 +116,28 @@ fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
 /// the painted figure.
 #[inline(never)]
 fn plan32() -> Option<Outcome<f32>> {
+    let arena = &raw mut ARENA_F32;
     // SAFETY: the only reference ever made to ARENA_F32 (main calls this
     // once; no interrupt handler touches it).
-    let nodes = unsafe { (*(&raw mut ARENA_F32)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     plan::<f32, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
 }
 
 #[cfg(feature = "f64")]
 #[inline(never)]
 fn plan64() -> Option<Outcome<f64>> {
+    let arena = &raw mut ARENA_F64;
     // SAFETY: as in plan32, for ARENA_F64.
-    let nodes = unsafe { (*(&raw mut ARENA_F64)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     plan::<f64, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
 }
 
 fn fail(what: &str) -> ! {
     hprintln!("dqrrt-error {}", what);
     debug::exit(debug::EXIT_FAILURE);
-    loop {}
+    loop {
+        core::hint::spin_loop();
+    }
 }
 
 #[entry]
@@ -156,7 +164,9 @@ fn main() -> ! {
     bench_start();
     bench_stop();
     let (o, depth) = stack_use(plan32);
-    let Some(o) = o else { fail("f32 problem rejected") };
+    let Some(o) = o else {
+        fail("f32 problem rejected")
+    };
     hprintln!("{}", o);
     match depth {
         Some(d) => hprintln!("dqrrt-stack f32 painted={}", d),
@@ -165,7 +175,9 @@ fn main() -> ! {
     #[cfg(feature = "f64")]
     {
         let (o, depth) = stack_use(plan64);
-        let Some(o) = o else { fail("f64 problem rejected") };
+        let Some(o) = o else {
+            fail("f64 problem rejected")
+        };
         hprintln!("{}", o);
         match depth {
             Some(d) => hprintln!("dqrrt-stack f64 painted={}", d),
@@ -173,7 +185,9 @@ fn main() -> ! {
         }
     }
     debug::exit(debug::EXIT_SUCCESS);
-    loop {}
+    loop {
+        core::hint::spin_loop();
+    }
 }
 
 /// A defmt global logger that only counts the encoded bytes: proof that the

@@ -41,13 +41,24 @@ fn semihost(op: u32, arg: usize) -> u32 {
     let r: u32;
     // SAFETY: QEMU's semihosting trap; `arg` points to what the call
     // documents (or is a plain value), which outlives the call.
-    unsafe { core::arch::asm!("svc 0x123456", inout("r0") op => r, in("r1") arg, options(nostack)) };
+    unsafe {
+        core::arch::asm!("svc 0x123456", inout("r0") op => r, in("r1") arg, options(nostack))
+    };
     r
 }
 
 fn exit(ok: bool) -> ! {
-    semihost(SYS_EXIT, if ok { ADP_STOPPED_APPLICATION_EXIT } else { ADP_STOPPED_INTERNAL_ERROR });
-    loop {}
+    semihost(
+        SYS_EXIT,
+        if ok {
+            ADP_STOPPED_APPLICATION_EXIT
+        } else {
+            ADP_STOPPED_INTERNAL_ERROR
+        },
+    );
+    loop {
+        core::hint::spin_loop();
+    }
 }
 
 /// Semihosting console output, in NUL-terminated chunks (SYS_WRITE0): run
@@ -119,7 +130,9 @@ const PAINT_DEPTH: usize = 64 * 1024;
 fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
     let sp: usize;
     // SAFETY: copies the stack pointer into a register.
-    unsafe { core::arch::asm!("mov {}, sp", out(reg) sp, options(nomem, nostack, preserves_flags)) };
+    unsafe {
+        core::arch::asm!("mov {}, sp", out(reg) sp, options(nomem, nostack, preserves_flags))
+    };
     let end = &raw const __bss_end as usize;
     let lo = (sp.saturating_sub(PAINT_DEPTH).max(end) + 3) & !3;
     let mut p = lo;
@@ -140,20 +153,24 @@ fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
 
 #[inline(never)]
 fn plan32() -> Option<Outcome<f32>> {
+    let arena = &raw mut ARENA_F32;
     // SAFETY: the only reference ever made to ARENA_F32.
-    let nodes = unsafe { (*(&raw mut ARENA_F32)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     plan::<f32, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
 }
 
 #[inline(never)]
 fn plan64() -> Option<Outcome<f64>> {
+    let arena = &raw mut ARENA_F64;
     // SAFETY: the only reference ever made to ARENA_F64.
-    let nodes = unsafe { (*(&raw mut ARENA_F64)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     plan::<f64, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
 }
 
 fn report<R: dqrrt_kernel::Precision>(r: (Option<Outcome<R>>, Option<usize>)) {
-    let (Some(o), depth) = r else { fail("problem rejected") };
+    let (Some(o), depth) = r else {
+        fail("problem rejected")
+    };
     let _ = writeln!(Console, "{}", o);
     match depth {
         Some(d) => {
@@ -168,7 +185,11 @@ pub extern "C" fn rust_main() -> ! {
     let probe: u32 = 0x0102_0304;
     // SAFETY: reads the first byte of a live local.
     let first = unsafe { core::ptr::read_volatile((&raw const probe).cast::<u8>()) };
-    let order = if first == 1 { "big-endian" } else { "little-endian" };
+    let order = if first == 1 {
+        "big-endian"
+    } else {
+        "little-endian"
+    };
     let _ = writeln!(Console, "dqrrt-target r5 armebv7r-none-eabihf {}", order);
     let (n, d) = dqrrt_kernel::sqrt_agreement_f32(SQRT_CHECKS);
     let _ = writeln!(Console, "dqrrt-sqrt f32 checked={} differ={}", n, d);

@@ -13,7 +13,9 @@ static mut SINK: u64 = 0;
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
     debug::exit(debug::EXIT_FAILURE);
-    loop {}
+    loop {
+        core::hint::spin_loop();
+    }
 }
 
 #[entry]
@@ -21,5 +23,7 @@ fn main() -> ! {
     // SAFETY: a plain store to our own static.
     unsafe { core::ptr::write_volatile(&raw mut SINK, 1) };
     debug::exit(debug::EXIT_SUCCESS);
-    loop {}
+    loop {
+        core::hint::spin_loop();
+    }
 }

@@ -18,13 +18,16 @@ static mut SINK: u64 = 0;
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
     debug::exit(debug::EXIT_FAILURE);
-    loop {}
+    loop {
+        core::hint::spin_loop();
+    }
 }
 
 #[entry]
 fn main() -> ! {
+    let arena = &raw mut ARENA;
     // SAFETY: the only reference ever made to ARENA; no interrupts.
-    let nodes = unsafe { (*(&raw mut ARENA)).as_mut_slice() };
+    let nodes = unsafe { (*arena).as_mut_slice() };
     let solved = match plan::<f32, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut NoProbe) {
         Ok(o) => {
             // SAFETY: a plain store to our own static (keeps the result alive).
@@ -33,6 +36,12 @@ fn main() -> ! {
         }
         Err(_) => false,
     };
-    debug::exit(if solved { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
-    loop {}
+    debug::exit(if solved {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
+    loop {
+        core::hint::spin_loop();
+    }
 }
