@@ -55,6 +55,18 @@ apt_need() { # apt_need PACKAGE COMMAND
             APT_UPDATED=1
         fi
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$1" >/dev/null 2>&1 || true
+        # This machine image ships a newer qemu-utils (a backport) that the
+        # distribution's qemu-system-* packages conflict with; if that is what
+        # stopped the install, take qemu-utils at the distribution's version.
+        if ! command -v "$2" >/dev/null 2>&1 && [ "${1#qemu-system-}" != "$1" ]; then
+            local v
+            v=$(apt-cache policy qemu-system-arm 2>/dev/null | awk '/Candidate:/{print $2}')
+            if [ -n "$v" ] && [ "$v" != "(none)" ]; then
+                echo "note: installing $1 with qemu-utils=$v (the image's newer qemu-utils blocks it)"
+                DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends --allow-downgrades \
+                    "$1" "qemu-utils=$v" >/dev/null 2>&1 || true
+            fi
+        fi
     fi
     command -v "$2" >/dev/null 2>&1
 }
