@@ -1,0 +1,180 @@
+//! Writes the seed corpora from the crate's scenario files:
+//! `corpus/scenario_json/` (the files), `corpus/planner/` (each scenario in
+//! both precisions and steerings, clipped to the planner target's limits) and
+//! `corpus/pose_math/` (start/goal pairs). Run it before fuzzing:
+//! `cargo run --manifest-path fuzz/Cargo.toml --bin gen_seeds [OUT_DIR]`
+//! (default `fuzz/corpus`). Deterministic; the corpora are not committed.
+
+#[path = "../../../examples/common/scenario.rs"]
+mod scenario;
+
+use dqrrt_fuzz::bytes::Writer;
+use dqrrt_fuzz::problem::{FuzzProblem, K, MAX_CAPACITY};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// A problem the C API seed solves within its few iterations, so that the
+/// path calls succeed from the start.
+const EASY: &str = r#"{"name": "easy",
+  "bounds": {"min": [0, 0, 0], "max": [20, 20, 20]},
+  "start": {"position": [5, 10, 10], "orientation": [1, 0, 0, 0]},
+  "goal": {"position": [15, 10, 10], "orientation": [0.9238795, 0, 0, 0.3826834]},
+  "goal_tolerance": {"translation": 1.0, "rotation": 0.2},
+  "keep_out": [{"center": [10, 10, 10], "radius": 2}],
+  "planner": {"max_nodes": 48, "max_iterations": 200, "seed": 3, "max_step": 4,
+    "goal_bias": 0.2, "w_t": 1, "w_r": 1, "edge_resolution": 0.25, "rewire_radius": 6}}"#;
+
+fn write(dir: &Path, name: &str, bytes: &[u8]) -> std::io::Result<()> {
+    fs::create_dir_all(dir)?;
+    fs::write(dir.join(name), bytes)
+}
+
+fn main() -> std::io::Result<()> {
+    let out: PathBuf = std::env::args()
+        .nth(1)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus"));
+    let mut count = 0;
+    for (name, text) in scenario::ALL {
+        write(
+            &out.join("scenario_json"),
+            &format!("{name}.json"),
+            text.as_bytes(),
+        )?;
+        count += 1;
+        let s = scenario::Scenario::parse(text).map_err(std::io::Error::other)?;
+        for (f32, decoupled) in [(false, false), (true, false), (false, true), (true, true)] {
+            let p = FuzzProblem {
+                f32,
+                shrinking: false,
+                decoupled,
+                capacity: MAX_CAPACITY,
+                iterations: 200,
+                max_neighbours: K as u32,
+                seed: s.planner.seed,
+                bounds: [s.bounds_min, s.bounds_max]
+                    .concat()
+                    .try_into()
+                    .unwrap_or([0.0; 6]),
+                start: [&s.start.0[..], &s.start.1[..]]
+                    .concat()
+                    .try_into()
+                    .unwrap_or([0.0; 7]),
+                goal: [&s.goal.0[..], &s.goal.1[..]]
+                    .concat()
+                    .try_into()
+                    .unwrap_or([0.0; 7]),
+                tolerance: [s.tol_translation, s.tol_rotation],
+                max_step: s.planner.max_step,
+                goal_bias: s.planner.goal_bias,
+                w_t: s.planner.w_t,
+                w_r: s.planner.w_r,
+                edge_resolution: s.planner.edge_resolution,
+                rewire: s.planner.rewire_radius,
+                zones: s
+                    .keep_out
+                    .iter()
+                    .map(|(c, r)| [c[0], c[1], c[2], *r])
+                    .collect(),
+            };
+            let tag = format!(
+                "{name}-{}-{}",
+                if f32 { "f32" } else { "f64" },
+                if decoupled { "decoupled" } else { "screw" }
+            );
+            write(&out.join("planner"), &tag, &p.encode())?;
+            count += 1;
+        }
+        for (k, s_param) in [0.5f64, 0.0, 1.0].into_iter().enumerate() {
+            let mut w = Writer::default();
+            w.u8(k as u8 & 1);
+            w.floats(&s.start.0);
+            w.floats(&s.start.1);
+            w.floats(&s.goal.0);
+            w.floats(&s.goal.1);
+            w.f64(s_param);
+            w.floats(
+                &[
+                    s.start.1,
+                    [
+                        0.5 * s.start.0[0],
+                        0.5 * s.start.0[1],
+                        0.5 * s.start.0[2],
+                        0.0,
+                    ],
+                ]
+                .concat(),
+            );
+            write(&out.join("pose_math"), &format!("{name}-{k}"), &w.out)?;
+            count += 1;
+        }
+    }
+    // C API: the whole lifecycle per scenario and precision (config from the
+    // file, init, zones, start/goal, runs, paths, reset, deinit, a call after)
+    for (name, text) in scenario::ALL.into_iter().chain([("easy", EASY)]) {
+        let s = scenario::Scenario::parse(text).map_err(std::io::Error::other)?;
+        for f32 in [false, true] {
+            let mut w = Writer::default();
+            w.u8(u8::from(f32));
+            w.u8(0); // never-initialised block: zeroed
+            let call = |w: &mut Writer, op: u8| {
+                w.u8(op);
+                w.u8(2); // the live handle, no NULL arguments
+            };
+            let p = &s.planner;
+            let fields: [(u8, &[f64]); 9] = [
+                (0, &s.bounds_min),
+                (1, &s.bounds_max),
+                (2, &[p.max_step]),
+                (3, &[p.goal_bias]),
+                (4, &[p.w_t]),
+                (5, &[p.w_r]),
+                (6, &[p.edge_resolution]),
+                (7, &[p.rewire_radius]),
+                (8, &[p.rewire_radius]),
+            ];
+            for (field, values) in fields {
+                call(&mut w, 0);
+                w.u8(field);
+                w.floats(values);
+            }
+            call(&mut w, 2);
+            w.u8(3); // the full block
+            for z in s.keep_out.iter().take(4) {
+                call(&mut w, 3);
+                w.u8(1);
+                w.floats(&[z.0[0], z.0[1], z.0[2], z.1]);
+            }
+            call(&mut w, 4);
+            w.floats(&s.start.0);
+            w.floats(&s.start.1);
+            w.floats(&s.goal.0);
+            w.floats(&s.goal.1);
+            w.floats(&[s.tol_translation, s.tol_rotation]);
+            for _ in 0..3 {
+                call(&mut w, 5);
+                w.u8(63);
+            }
+            call(&mut w, 7);
+            w.u8(79);
+            call(&mut w, 8);
+            w.u8(79);
+            w.f64(p.edge_resolution);
+            call(&mut w, 9);
+            call(&mut w, 5);
+            w.u8(10);
+            call(&mut w, 6);
+            call(&mut w, 10);
+            call(&mut w, 15);
+            call(&mut w, 14);
+            call(&mut w, 11);
+            call(&mut w, 5);
+            w.u8(1);
+            let tag = format!("{name}-{}", if f32 { "f32" } else { "f64" });
+            write(&out.join("capi"), &tag, &w.out)?;
+            count += 1;
+        }
+    }
+    println!("gen_seeds: wrote {count} seeds under {}", out.display());
+    Ok(())
+}
