@@ -1,7 +1,7 @@
 //! The C API of `dqrrt`: a planner in caller-provided memory, plain
 //! `#[repr(C)]` values, and numbered status codes. The header
 //! `include/dqrrt.h` is generated from this crate by cbindgen; the contract
-//! (memory, NULL, threads, errors, panics) is in `docs/c-api.md`.
+//! (memory, NULL, threads, errors, panics) is in the README's C API section.
 //!
 //! # Guarantees
 //! - **No allocation**: the caller gives one memory block per planner
@@ -11,7 +11,7 @@
 //!   `unwrap`, `expect`, `panic!` and indexing (denied below), the profiles
 //!   use `panic = "abort"`, and the `no-panic-proof` feature turns the
 //!   absence of reachable panic paths into a link-time check (see
-//!   `docs/c-api.md`).
+//!   the README's C API section).
 //! - **Errors change nothing**: a call that returns an error leaves the
 //!   planner as it was (only the last-error field is updated).
 //! - **Deterministic**: the same configuration, zones, start, goal and seed
