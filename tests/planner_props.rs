@@ -369,3 +369,43 @@ proptest! {
         if f32 { deterministic::<f32>(&c)? } else { deterministic::<f64>(&c)? }
     }
 }
+
+/// The properties above are only as good as the cases: this draws 200 cases
+/// from the same strategy (deterministic runner) and checks that enough of
+/// them exercise what the properties talk about: solved with a path of at
+/// least 3 poses (an edge was re-checked through an intermediate node), a
+/// full arena (rewire-only iterations), keep-out zones present, a best cost
+/// that improved after the first solution.
+#[test]
+fn the_random_cases_exercise_the_properties() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let (mut solved, mut long_path, mut full, mut zoned, mut improved) = (0, 0, 0, 0, 0);
+    for _ in 0..200 {
+        let c = case()
+            .new_tree(&mut runner)
+            .map(|t| t.current())
+            .unwrap_or_else(|e| panic!("{e}"));
+        let b = build::<f64>(&c);
+        let mut nodes = vec![Node::<f64>::EMPTY; c.capacity];
+        let mut p = b.planner(&mut nodes);
+        let mut first = None;
+        for _ in 0..c.iterations {
+            let pr = p.step();
+            if pr.solved && first.is_none() {
+                first = Some(pr.best_cost);
+            }
+        }
+        let pr = p.progress();
+        solved += usize::from(pr.solved);
+        long_path += usize::from(p.path_len().is_some_and(|n| n >= 3));
+        full += usize::from(pr.full);
+        zoned += usize::from(!b.zones.is_empty());
+        improved += usize::from(first.is_some_and(|f| pr.best_cost < f));
+    }
+    eprintln!(
+        "of 200: solved {solved}, path >= 3 poses {long_path}, full {full}, with zones {zoned}, improved {improved}"
+    );
+    assert!(solved >= 40 && long_path >= 20 && full >= 20 && zoned >= 100 && improved >= 10);
+}
