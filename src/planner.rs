@@ -840,8 +840,10 @@ fn validate<R: Real>(
         return Err(E::BoundsInverted);
     }
     // the longest possible edge (a helix is at most pi/2 its chord) must be
-    // countable in u32 checks, and the diagonal itself finite
-    let diag = b.diagonal();
+    // countable in u32 checks, and the diagonal itself finite; a fixed axis
+    // admits poses `planar_tolerance` off the plane on either side, so the
+    // box the poses can span is that much wider on each of the three axes
+    let diag = b.diagonal() + planar_tolerance(b) * R::from_f64(6.0);
     if !diag.is_finite() || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(4.0e9)) {
         return Err(E::ResolutionTooFine);
     }
