@@ -3,8 +3,11 @@
 //! Heads up: read [`Planner::step`] first; it is one RRT* iteration
 //! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
 //! 1. sample a pose (the goal with probability `goal_bias`);
-//! 2. find the nearest node in the metric; steer toward the sample by at most
-//!    `max_step`;
+//! 2. find the nearest node in the metric and steer toward the sample: the
+//!    pose at `alpha = min(1, max_step / d)` along the edge (exactly
+//!    `max_step` away for decoupled edges; a screw edge's chord is not
+//!    proportional to `alpha`, so its new pose can lie somewhat further, at
+//!    most `pi/2 max_step`);
 //! 3. gather the neighbours within the rewire radius (the closest
 //!    `max_neighbours`), sort them by the cost they would give the new node,
 //!    and take the first whose edge is collision-free as the parent;
