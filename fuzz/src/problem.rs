@@ -179,17 +179,6 @@ pub fn edge_samples_bound<R: Real>(c: &Config<R>, b: &Bounds<R>) -> f64 {
     core::f64::consts::FRAC_PI_2 * reach / c.edge_resolution.to_f64()
 }
 
-/// Known open library bugs a long campaign may skip, to look for others:
-/// `DQRRT_FUZZ_TOLERATE=resolution-tolerance` (comma-separated ids) returns
-/// instead of failing on finding 2 of docs/robustness.md (the resolution check
-/// ignores the fixed-axis tolerance). CI never sets it.
-pub fn tolerated(id: &str) -> bool {
-    static T: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    T.get_or_init(|| std::env::var("DQRRT_FUZZ_TOLERATE").unwrap_or_default())
-        .split(',')
-        .any(|x| x == id)
-}
-
 fn exercise<R: Real>(p: &FuzzProblem) {
     let zones: Vec<Sphere<R>> = p
         .zones
@@ -256,9 +245,6 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     // billions of checks)
     let worst = core::f64::consts::FRAC_PI_2 * longest_edge(&problem.bounds)
         / config.edge_resolution.to_f64();
-    if !(worst < f64::from(u32::MAX)) && tolerated("resolution-tolerance") {
-        return;
-    }
     assert!(
         worst < f64::from(u32::MAX),
         "accepted edge_resolution {:e} for bounds whose edges can be {:e} m long: up to {worst:e} checks per edge",
