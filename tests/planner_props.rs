@@ -6,7 +6,9 @@
 //! - the tree stays consistent: each node's cost is bit for bit its parent's
 //!   cost plus the metric of the edge, no cycles, every node reaches the root;
 //! - determinism: two planners on the same inputs give the same bits, and a
-//!   reset repeats the run.
+//!   reset repeats the run;
+//! - the grid index and the linear scan give the same tree and path, bit
+//!   for bit (both are exact, with the same tie rule).
 //!
 //! Problems are built from uniform fractions, so nothing is filtered away:
 //! zones that would contain the start or goal are dropped.
@@ -15,6 +17,7 @@
 mod check;
 
 use check::{PathSpec, check_path, check_tree};
+use dqrrt::nn::Grid;
 use dqrrt::{
     Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
     Sphere, Steering, Vec3,
@@ -337,6 +340,35 @@ fn deterministic<R: Real>(c: &Case) -> Result<(), TestCaseError> {
 }
 
 /// 64 cases per property unless `PROPTEST_CASES` says otherwise.
+fn grid_agrees<R: Real>(c: &Case) -> Result<(), TestCaseError> {
+    let b = build::<R>(c);
+    let mut n1 = vec![Node::<R>::EMPTY; c.capacity];
+    let mut p1 = b.planner(&mut n1);
+    let mut n2 = vec![Node::<R>::EMPTY; c.capacity];
+    let mut words = vec![0u32; Grid::required_words(&b.bounds, &b.config, c.capacity)];
+    let grid = Grid::from_block(&b.config, c.capacity, &mut words)
+        .map_err(|e| TestCaseError::fail(format!("grid storage: {e:?}")))?;
+    let mut p2 = Planner::<R, Grid<'_, R>, K>::new(b.problem(), b.config, &mut n2, grid)
+        .map_err(|e| TestCaseError::fail(format!("rejected with the grid: {e:?}")))?;
+    for i in 0..c.iterations {
+        let (r1, r2) = (p1.step(), p2.step());
+        prop_assert_eq!(
+            r1.best_cost.to_bits_u64(),
+            r2.best_cost.to_bits_u64(),
+            "step {}",
+            i
+        );
+        prop_assert_eq!((r1.nodes, r1.solved), (r2.nodes, r2.solved), "step {}", i);
+    }
+    prop_assert_eq!(
+        tree_bits(p1.nodes()),
+        tree_bits(p2.nodes()),
+        "grid and linear trees differ"
+    );
+    prop_assert_eq!(p1.best_node(), p2.best_node());
+    Ok(())
+}
+
 fn config() -> ProptestConfig {
     let d = ProptestConfig::default();
     if std::env::var_os("PROPTEST_CASES").is_some() {
@@ -362,6 +394,11 @@ proptest! {
     #[test]
     fn tree_stays_consistent(c in case(), f32 in any::<bool>()) {
         if f32 { tree_consistent::<f32>(&c)? } else { tree_consistent::<f64>(&c)? }
+    }
+
+    #[test]
+    fn grid_and_linear_give_the_same_bits(c in case(), f32 in any::<bool>()) {
+        if f32 { grid_agrees::<f32>(&c)? } else { grid_agrees::<f64>(&c)? }
     }
 
     #[test]
