@@ -12,6 +12,7 @@
 
 use crate::bytes::{Bytes, Writer};
 use crate::check::{PathSpec, check_path, check_tree};
+use dqrrt::nn::Grid;
 use dqrrt::{
     Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
     Sphere, Steering, Vec3,
@@ -367,4 +368,23 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         planner.nodes() == &snapshot[..],
         "after reset the tree differs"
     );
+    // the grid index gives the same tree, bit for bit
+    let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, p.capacity)];
+    let grid = match Grid::from_block(&config, p.capacity, &mut words) {
+        Ok(g) => g,
+        Err(e) => panic!("grid storage of required_words refused: {e:?}"),
+    };
+    let mut gp = match Planner::<R, Grid<'_, R>, K>::new(problem, config, &mut grid_nodes, grid) {
+        Ok(g) => g,
+        Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
+    };
+    for (i, &c) in costs.iter().enumerate() {
+        let pr = gp.step();
+        assert!(
+            pr.best_cost.to_bits_u64() == c,
+            "grid and linear differ at step {i}"
+        );
+    }
+    assert!(gp.nodes() == &snapshot[..], "grid and linear trees differ");
 }
