@@ -750,3 +750,30 @@ fn resolution_too_fine_for_the_bounds_is_rejected() {
     }
     both(case::<f32>, case::<f64>);
 }
+
+/// More node slots than the packed links can address (`MAX_NODES`,
+/// 2^21 - 1): refused, storage untouched; exactly `MAX_NODES` is accepted
+/// and plans; a fresh planner on the first slots of the same storage works.
+/// (`f32` only: the arena is 84 MB.)
+#[test]
+fn capacity_above_max_nodes_is_rejected() {
+    use dqrrt::tree::MAX_NODES;
+    let z = zones::<f32>();
+    let mut nodes = vec![Node::<f32>::EMPTY; MAX_NODES + 1];
+    let got = P::new(problem(&z), config(), &mut nodes, Linear).err();
+    assert_eq!(got, Some(ConfigError::CapacityTooLarge));
+    assert!(
+        nodes.iter().all(|n| *n == Node::EMPTY),
+        "a failed Planner::new wrote"
+    );
+    {
+        let exact = nodes.get_mut(..MAX_NODES).expect("MAX_NODES slots");
+        let mut p = P::new(problem(&z), config(), exact, Linear).expect("MAX_NODES accepted");
+        let pr = p.run(20);
+        assert!(pr.iterations == 20 && pr.nodes > 1 && !pr.full);
+    }
+    let small = nodes.get_mut(..CAP).expect("CAP slots");
+    // the slots were used by the run above: a fresh planner takes them over
+    let mut p = P::new(problem(&z), config(), small, Linear).expect("accepted");
+    solve_and_verify(&mut p, &z);
+}
