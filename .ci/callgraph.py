@@ -30,7 +30,8 @@ from collections import defaultdict
 HEAD = re.compile(r"^([0-9a-f]+) <(.+)>:$")
 INSN = re.compile(r"^\s+([0-9a-f]+):\s+(\S+)\s*(.*)$")
 TARGET = re.compile(r"^([0-9a-f]+) <(.+)>")
-ROOT = re.compile(r"^recursion::(new|step|run|reset|path|dense|math)_f(32|64)$")
+ROOT = re.compile(r"^recursion::(new|step|run|reset|path|dense|math)(_grid)?_f(32|64)$")
+ROOTS_EXPECTED = 18
 # libc primitives the compiler calls for large copies (through the GOT or the
 # PLT): leaves, not recursive; their stack use is taken as LIBC_FRAME bytes.
 LIBC = {"memcpy", "memmove", "memset", "memcmp", "bcmp"}
@@ -255,8 +256,8 @@ def main(argv):
     if root_re is not None and not roots:
         print(f"callgraph: no function matches {root_re.pattern}")
         return 1
-    if root_re is None and len(roots) < 14:
-        print(f"callgraph: expected 14 wrapper roots, found {len(roots)}: is this the recursion test binary?")
+    if root_re is None and len(roots) < ROOTS_EXPECTED:
+        print(f"callgraph: expected {ROOTS_EXPECTED} wrapper roots, found {len(roots)}: is this the recursion test binary?")
         return 1
     sinks = {a for a, fn in funcs.items() if PANIC.match(fn["name"])}
     for a in sinks:

@@ -24,13 +24,16 @@ need_pkg() { # command package
 if ! need_pkg objdump binutils; then echo "SKIP: no objdump (binutils): no-recursion check and stack bound NOT RUN"; exit 0; fi
 if ! need_pkg python3 python3; then echo "SKIP: no python3: no-recursion check and stack bound NOT RUN"; exit 0; fi
 
+# non-PIE code for the target only: an explicit --target keeps RUSTFLAGS off
+# build scripts and proc macros (which must stay position-independent)
 export RUSTFLAGS="-C relocation-model=static"
 export CARGO_TARGET_DIR=target/callgraph
+HOST=$(rustc -vV | sed -n 's/^host: //p')
 out=$CARGO_TARGET_DIR
 mkdir -p "$out"
 
 exe_of() { # cargo args... -> path of the test executable
-    cargo test "$@" --test recursion --no-run --message-format=json 2>/dev/null |
+    cargo test "$@" --target "$HOST" --test recursion --no-run --message-format=json 2>/dev/null |
         python3 -c 'import sys, json
 for l in sys.stdin:
     try: m = json.loads(l)
@@ -44,14 +47,14 @@ for l in sys.stdin:
 export CARGO_PROFILE_TEST_OPT_LEVEL=0 CARGO_PROFILE_DEV_OPT_LEVEL=0
 for mode in debug release; do
     flag=(); [ "$mode" = release ] && flag=(--release)
-    cargo test "${flag[@]}" --test recursion --no-run -q
+    cargo test "${flag[@]}" --target "$HOST" --test recursion --no-run -q
     exe=$(exe_of "${flag[@]}")
     [ -x "$exe" ] || { echo "no-recursion: could not find the $mode test binary"; exit 1; }
     "$exe" -q >/dev/null # the wrappers run: a solved plan through each
     objdump -d -C --no-show-raw-insn "$exe" > "$out/$mode.dis"
     echo "--- call graph, $mode build ($exe)"
     if [ "$mode" = release ]; then
-        python3 .ci/callgraph.py "$out/$mode.dis" --stack recursion::step_f32 recursion::step_f64 | tee "$out/stack.txt" | grep -v '^panic path' 
+        python3 .ci/callgraph.py "$out/$mode.dis" --stack recursion::step_f32 recursion::step_f64 recursion::step_grid_f32 recursion::step_grid_f64 | tee "$out/stack.txt" | grep -v '^panic path' 
         echo "($(grep -c '^panic path' "$out/stack.txt" || true) panic-path call sites, listed in $out/stack.txt)"
     else
         python3 .ci/callgraph.py "$out/$mode.dis" | grep -v '^panic path'
@@ -60,8 +63,8 @@ done
 # the C API: every export, as linked into the C program that calls them all
 if [ -f ffi/Cargo.toml ] && [ -f examples/c/every_export.c ]; then
     if command -v gcc >/dev/null 2>&1; then
-        cargo build -q -p dqrrt-ffi --release
-        gcc -std=c99 -O2 -no-pie -Iinclude examples/c/every_export.c "$out/release/libdqrrt_ffi.a" -lm -o "$out/every_export"
+        cargo build -q -p dqrrt-ffi --release --target "$HOST"
+        gcc -std=c99 -O2 -no-pie -Iinclude examples/c/every_export.c "$out/$HOST/release/libdqrrt_ffi.a" -lm -o "$out/every_export"
         "$out/every_export" >/dev/null
         objdump -d -C --no-show-raw-insn "$out/every_export" > "$out/ffi.dis"
         echo "--- call graph, C API exports (examples/c/every_export.c, release static library)"

@@ -9,6 +9,7 @@
 //! The test here only runs the wrappers (so the binary is what it claims:
 //! a solved plan through each of them).
 
+use dqrrt::nn::Grid;
 use dqrrt::{
     Bounds, Config, ConfigError, DecoupledPath, GoalTolerance, Linear, Metric, Node, PathError,
     Planner, Pose, Problem, Progress, Quat, Real, Rewire, ScrewPath, Sphere, Steering,
@@ -17,6 +18,31 @@ use dqrrt::{
 use std::hint::black_box;
 
 type P<'a, R> = Planner<'a, R, Linear>;
+type G<'a, R> = Planner<'a, R, Grid<'a, R>>;
+
+macro_rules! grid_wrappers {
+    ($r:ty, $new:ident, $step:ident) => {
+        #[inline(never)]
+        fn $new<'a>(
+            problem: Problem<'a, $r>,
+            config: Config<$r>,
+            nodes: &'a mut [Node<$r>],
+            words: &'a mut [u32],
+        ) -> Result<G<'a, $r>, ConfigError> {
+            let grid = Grid::from_block(&config, nodes.len(), words)?;
+            Planner::new(problem, config, nodes, grid)
+        }
+
+        /// One planning step with the grid index: a root of the stack measurement.
+        #[inline(never)]
+        fn $step(p: &mut G<'_, $r>) -> Progress<$r> {
+            p.step()
+        }
+    };
+}
+
+grid_wrappers!(f32, new_grid_f32, step_grid_f32);
+grid_wrappers!(f64, new_grid_f64, step_grid_f64);
 
 macro_rules! wrappers {
     ($r:ty, $new:ident, $step:ident, $run:ident, $reset:ident, $path:ident, $dense:ident, $math:ident) => {
@@ -167,8 +193,32 @@ macro_rules! drive {
     }};
 }
 
+macro_rules! drive_grid {
+    ($r:ty, $new:ident, $step:ident) => {{
+        let zones = [Sphere {
+            center: v::<$r>(0.0, 0.0, 0.0),
+            radius: 2.0,
+        }];
+        let cfg = black_box(config::<$r>(Steering::Screw));
+        let pr = problem(&zones);
+        let mut nodes = vec![Node::<$r>::EMPTY; 300];
+        let mut words = vec![0u32; Grid::required_words(&pr.bounds, &cfg, 300)];
+        let mut p = $new(pr, cfg, &mut nodes, &mut words).expect("accepted");
+        let mut solved = false;
+        for _ in 0..600 {
+            solved = $step(black_box(&mut p)).solved;
+            if solved {
+                break;
+            }
+        }
+        assert!(solved, "grid: not solved");
+    }};
+}
+
 #[test]
 fn every_wrapped_entry_point_runs() {
+    drive_grid!(f32, new_grid_f32, step_grid_f32);
+    drive_grid!(f64, new_grid_f64, step_grid_f64);
     drive!(
         f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32
     );
