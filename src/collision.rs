@@ -22,28 +22,36 @@
 //!
 //! # The sphere fast path ([`MotionCheck::check_edge`])
 //! Spheres and bounds only constrain the translation, so the planner checks
-//! edges on their [`Track`] (the translation alone) and proves most tests
-//! unnecessary before computing any point:
-//! - **broad phase**: every point of a path of arc length `L` between `a`
-//!   and `b` lies within `L / 2` of the chord's midpoint `m`
-//!   (`p - m = ((p - a) + (p - b)) / 2`). A helix is at most `pi/2` times
-//!   its chord (its angle is at most `pi`), so before any logarithm the ball
-//!   `(m, pi/4 |b - a|)` (`|b - a| / 2` for a line) holds the path. Only the
-//!   zones whose inflated sphere meets that ball (radii grown by a rounding
-//!   slack) are tested at all; when none does, no interior point can fail a
-//!   sphere test;
-//! - **bounds**: when the ball lies inside the box on every free axis, and on
-//!   each fixed axis the path provably stays within the planar tolerance
-//!   (from the end poses alone when it can, see `stays_planar`, else from
-//!   [`Track::reach_along`]), interior points are not tested against the
-//!   bounds (the end pose always is);
-//! - otherwise the exact arc length gives the sample count `n` as above and
-//!   the points are tested in the order above, against the remaining zones.
+//! edges on their [`Track`] (the translation alone: no pose, no
+//! renormalisation per point) and proves most tests unnecessary before
+//! computing any point. The decisions are those of testing every point; only
+//! the work differs:
+//! - **zones per iteration**: every edge of one iteration has an end at the
+//!   new pose `x` and the other within translation `D` of it, so it lies
+//!   within `D (1/2 + pi/4)` of `x`; the zones meeting that ball are gathered
+//!   once ([`NearZones`]) and each edge looks only at those;
+//! - **broad phase per edge**: a path of arc length `L` from `a` to `b` lies in
+//!   the prolate spheroid `|p - a| + |p - b| <= L`, so a zone can matter only
+//!   if `|c - a| + |c - b| <= L + 2 (r + margin)`. A helix is at most `pi/2`
+//!   times its chord (its angle is at most `pi`), so before any logarithm
+//!   `L <= pi/2 |b - a|` (`|b - a|` for a line); the exact `L` then narrows
+//!   the set. With no zone left, no interior point can fail a sphere test;
+//! - **bounds**: when the ball `(midpoint, L/2)`, which holds the spheroid,
+//!   lies inside the box on every free axis, and on each fixed axis the path
+//!   provably stays within the planar tolerance (from the end poses alone
+//!   when it can, see `stays_planar`, else from [`Track::reach_along`]),
+//!   interior points are not tested against the bounds (the end pose always
+//!   is);
+//! - **chunks**: otherwise the `n` points are split into at most 32 chunks;
+//!   the chunk ends are tested in bisection order, then each chunk whose own
+//!   spheroid (ends and arc length of the chunk) a remaining zone or the box
+//!   may meet has its inside points tested, in bisection order.
 //!
-//! Skipped tests are ones the exact path passes, so the continuous-path
-//! guarantee above is unchanged. For the root's first piece the clearances
-//! are the minima over the remaining zones: a zone left out is farther than
-//! the margin from every point, so its own sum is above `2 margin >= delta`.
+//! Every test that is skipped is one the exact path passes (all the bounds
+//! carry a rounding slack), so the continuous-path guarantee above is
+//! unchanged. For the root's first piece the clearances are the minima over
+//! the remaining zones: a zone left out is farther than the margin from every
+//! point, so its own sum is above `2 margin >= delta`.
 
 use crate::math::dual_quat::Pose;
 use crate::math::real::Real;

@@ -24,10 +24,11 @@
 //! [`Linear`](super::Linear) returns (same nearest, same tie rule, same
 //! radius set): a cell is skipped only when a lower bound of the translation
 //! term of every point in it, `w_t * distance-to-cell`, is above the limit.
-//! - `nearest`: rings of cells at Chebyshev distance `k = 0, 1, ...` around
-//!   the query's cell, stopping when the ring's lower bound exceeds the best
-//!   distance found;
-//! - `within`: the box of cells covering the radius, each pruned by its bound.
+//! - both visit rings of cells at Chebyshev distance `k = 0, 1, ...` around
+//!   the query's cell, near cells first, stopping when the ring's lower bound
+//!   exceeds the limit: for `nearest` the best distance found, for `within`
+//!   the radius or, once `cap` neighbours are kept, the largest kept
+//!   distance (in a dense tree that prunes most of the radius ball).
 //!
 //! The bounds are computed in cell units, where a node's cell is
 //! `floor((x - min) / edge)`: a per-axis slack of `4 eps (|u| + dims + 1)`
@@ -50,6 +51,7 @@ use crate::math::vec3::Vec3;
 use crate::planner::{Config, Rewire};
 use crate::space::Bounds;
 use crate::tree::{Node, NodeId};
+use core::sync::atomic::{AtomicBool, Ordering};
 
 /// The "no node" link of the lists.
 const NIL: u32 = u32::MAX;
@@ -177,6 +179,8 @@ struct Probe<R> {
     /// `(edge * w_t)^2 * (1 - 16 eps)`: a squared gap in cell units times this
     /// is at most the squared translation term of any point across the gap.
     scale2: R,
+    /// `1 / scale2`, rounded up.
+    inv_scale2: R,
 }
 
 impl<R: Real> Probe<R> {
@@ -195,6 +199,9 @@ impl<R: Real> Probe<R> {
             ],
             slack: [slack(0), slack(1), slack(2)],
             scale2: ew * ew * (R::ONE - R::EPSILON * R::from_f64(16.0)),
+            // rounded up, so a budget is never short of `limit^2 / scale2`
+            inv_scale2: R::ONE / (ew * ew * (R::ONE - R::EPSILON * R::from_f64(16.0)))
+                * (R::ONE + R::EPSILON * R::from_f64(4.0)),
         }
     }
 
@@ -236,7 +243,7 @@ impl<R: Real> Probe<R> {
     /// `limit` as a squared gap in cell units (infinite for an infinite limit).
     #[inline]
     fn budget(&self, limit: R) -> R {
-        limit * limit / self.scale2
+        limit * limit * self.inv_scale2
     }
 
     /// Lower bound (cell units) of the gap to every cell of ring `k >= 1`
@@ -279,6 +286,9 @@ pub struct Grid<'a, R> {
     /// An insert broke the contract (id out of order or storage too small):
     /// queries scan linearly until the next reset.
     broken: bool,
+    /// The last radius query filled its cap (a hint for the visiting order
+    /// only; it never changes an answer).
+    full_hint: AtomicBool,
 }
 
 impl<'a, R: Real> Grid<'a, R> {
@@ -317,6 +327,7 @@ impl<'a, R: Real> Grid<'a, R> {
             layout: None,
             len: 0,
             broken: false,
+            full_hint: AtomicBool::new(false),
         }
     }
 
@@ -368,13 +379,13 @@ impl<'a, R: Real> Grid<'a, R> {
         Some(l)
     }
 
-    /// Walks the list of `cell`, calling `f(id, pose)` on every live node.
+    /// Offers every live node of `cell` to `v`.
     #[inline(always)]
-    fn walk(&self, nodes: &[Node<R>], cell: usize, mut f: impl FnMut(NodeId, &Pose<R>)) {
+    fn scan_cell<V: Visitor<R>>(&self, live: &[Node<R>], cell: usize, v: &mut V) {
         let mut id = self.heads.get(cell).copied().unwrap_or(NIL);
         while id != NIL {
-            if let Some(n) = nodes.get(id as usize) {
-                f(id, n.pose());
+            if let Some(n) = live.get(id as usize) {
+                v.node(id, n.pose());
             }
             let nx = self.next.get(id as usize).copied().unwrap_or(NIL);
             // lists are strictly decreasing (ids are inserted in order); the
@@ -383,6 +394,179 @@ impl<'a, R: Real> Grid<'a, R> {
                 break;
             }
             id = nx;
+        }
+    }
+
+    /// Visits the cells in rings of Chebyshev distance `k = 0, 1, ...`
+    /// around the query's cell, each cell only when its gap is within
+    /// `v.limit()` (re-read as it shrinks), stopping when a whole ring is
+    /// beyond it. Near cells come first, so a shrinking limit (the best
+    /// distance, or the `cap`-th one) prunes the far ones. Returns `false`
+    /// when `sparse_ok` is set and the rings would visit more cells than
+    /// there are nodes (the caller then scans the nodes instead).
+    #[inline(always)]
+    fn rings<V: Visitor<R>>(
+        &self,
+        layout: &Layout<R>,
+        probe: &Probe<R>,
+        live: &[Node<R>],
+        v: &mut V,
+        sparse_ok: bool,
+    ) -> bool {
+        let dims = layout.dims;
+        let [cx, cy, cz] = probe.cell;
+        self.scan_cell(live, layout.flat(cx, cy, cz), v);
+        let max_k = dims[0].max(dims[1]).max(dims[2]);
+        for k in 1..=max_k {
+            let Some(rg) = probe.ring_gap(k, dims) else {
+                break;
+            };
+            if probe.beyond(rg * rg, v.limit()) {
+                break;
+            }
+            let around = |c: u32, n: u32| (c.saturating_sub(k), (c + k).min(n - 1));
+            let (z0, z1) = around(cz, dims[2]);
+            let (y0, y1) = around(cy, dims[1]);
+            let (x0, x1) = around(cx, dims[0]);
+            if sparse_ok {
+                // a sparse tree: when the cells left to look at outnumber the
+                // nodes (an empty cell costs about a third of a scanned node),
+                // a scan of every node is cheaper, and gives the same answer
+                let span = |a: u32, b: u32| u64::from(b - a + 1);
+                if span(x0, x1) * span(y0, y1) * span(z0, z1) > 3 * live.len() as u64 {
+                    return false;
+                }
+            }
+            for z in z0..=z1 {
+                let gz = probe.gap(2, z, dims[2]);
+                let ez = z.abs_diff(cz) == k;
+                let left_z = probe.budget(v.limit()) - gz * gz;
+                if left_z < R::ZERO {
+                    continue;
+                }
+                let (ya, yb) = probe.span(1, dims[1], left_z);
+                for y in y0.max(ya)..=y1.min(yb) {
+                    let gy = probe.gap(1, y, dims[1]);
+                    let left = probe.budget(v.limit()) - (gz * gz + gy * gy);
+                    if left < R::ZERO {
+                        continue;
+                    }
+                    let row = layout.flat(0, y, z);
+                    let (a, b) = probe.span(0, dims[0], left);
+                    if ez || y.abs_diff(cy) == k {
+                        // a face of the ring: the part of the row within reach
+                        for x in a.max(x0)..=b.min(x1) {
+                            self.scan_cell(live, row + x as usize, v);
+                        }
+                    } else {
+                        // inside the ring's faces: only the row's two ends
+                        if k <= cx && cx - k >= a {
+                            self.scan_cell(live, row + (cx - k) as usize, v);
+                        }
+                        if cx + k < dims[0] && cx + k <= b {
+                            self.scan_cell(live, row + (cx + k) as usize, v);
+                        }
+                    }
+                }
+            }
+        }
+        true
+    }
+}
+
+impl<R: Real> Grid<'_, R> {
+    /// Visits the cells of the box around the radius in memory order, each
+    /// row and cell only when its gap is within `v.limit()`: cheaper per cell
+    /// than [`rings`](Self::rings) when the limit stays at the radius.
+    #[inline(always)]
+    fn raster<V: Visitor<R>>(
+        &self,
+        layout: &Layout<R>,
+        probe: &Probe<R>,
+        live: &[Node<R>],
+        v: &mut V,
+    ) {
+        let dims = layout.dims;
+        let (z0, z1) = probe.span(2, dims[2], probe.budget(v.limit()));
+        for z in z0..=z1 {
+            let gz = probe.gap(2, z, dims[2]);
+            let left_z = probe.budget(v.limit()) - gz * gz;
+            if left_z < R::ZERO {
+                continue;
+            }
+            let (y0, y1) = probe.span(1, dims[1], left_z);
+            for y in y0..=y1 {
+                let gy = probe.gap(1, y, dims[1]);
+                let left = probe.budget(v.limit()) - (gz * gz + gy * gy);
+                if left < R::ZERO {
+                    continue;
+                }
+                let (x0, x1) = probe.span(0, dims[0], left);
+                let row = layout.flat(0, y, z);
+                for x in x0..=x1 {
+                    self.scan_cell(live, row + x as usize, v);
+                }
+            }
+        }
+    }
+}
+
+/// What a query does with the nodes the rings offer it.
+trait Visitor<R> {
+    /// Nodes farther than this (in the metric) are of no use.
+    fn limit(&self) -> R;
+    /// One node.
+    fn node(&mut self, id: NodeId, pose: &Pose<R>);
+}
+
+/// The nearest query: the `(distance, id)` minimum.
+struct NearestVisitor<'s, 'm, R> {
+    scorer: &'s Scorer<'m, R>,
+    best: Option<Neighbour<R>>,
+}
+
+impl<R: Real> Visitor<R> for NearestVisitor<'_, '_, R> {
+    #[inline(always)]
+    fn limit(&self) -> R {
+        self.best.map_or(R::INFINITY, |b| b.distance)
+    }
+
+    #[inline(always)]
+    fn node(&mut self, id: NodeId, pose: &Pose<R>) {
+        if let Some(d) = self.scorer.score(pose, self.limit()) {
+            let better = match self.best {
+                None => d < R::INFINITY,
+                Some(b) => d < b.distance || (d == b.distance && id < b.id),
+            };
+            if better {
+                self.best = Some(Neighbour { id, distance: d });
+            }
+        }
+    }
+}
+
+/// The radius query: the `cap` smallest within the radius.
+struct WithinVisitor<'s, 'm, 'o, R, const K: usize> {
+    scorer: &'s Scorer<'m, R>,
+    out: &'o mut Neighbours<R, K>,
+    radius: R,
+    /// `min(radius, out.worst())`, kept up to date.
+    limit: R,
+}
+
+impl<R: Real, const K: usize> Visitor<R> for WithinVisitor<'_, '_, '_, R, K> {
+    #[inline(always)]
+    fn limit(&self) -> R {
+        self.limit
+    }
+
+    #[inline(always)]
+    fn node(&mut self, id: NodeId, pose: &Pose<R>) {
+        if let Some(d) = self.scorer.score(pose, self.limit)
+            && d <= self.radius
+        {
+            self.out.offer(id, d);
+            self.limit = self.radius.min(self.out.worst());
         }
     }
 }
@@ -441,76 +625,15 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         };
         let scorer = Scorer::new(metric, query);
         let probe = Probe::new(layout, metric, query.translation);
-        let dims = layout.dims;
-        let mut best: Option<Neighbour<R>> = None;
-        let visit = |cell: usize, best: &mut Option<Neighbour<R>>| {
-            self.walk(live, cell, |id, pose| {
-                let bound = best.map_or(R::INFINITY, |b| b.distance);
-                if let Some(d) = scorer.score(pose, bound) {
-                    let better = match best {
-                        None => d < R::INFINITY,
-                        Some(b) => d < b.distance || (d == b.distance && id < b.id),
-                    };
-                    if better {
-                        *best = Some(Neighbour { id, distance: d });
-                    }
-                }
-            });
+        let mut v = NearestVisitor {
+            scorer: &scorer,
+            best: None,
         };
-        let [cx, cy, cz] = probe.cell;
-        visit(layout.flat(cx, cy, cz), &mut best);
-        let max_k = dims[0].max(dims[1]).max(dims[2]);
-        for k in 1..=max_k {
-            let Some(rg) = probe.ring_gap(k, dims) else {
-                break;
-            };
-            let limit = best.map_or(R::INFINITY, |b| b.distance);
-            if probe.beyond(rg * rg, limit) {
-                break;
-            }
-            let around = |c: u32, n: u32| (c.saturating_sub(k), (c + k).min(n - 1));
-            let (z0, z1) = around(cz, dims[2]);
-            let (y0, y1) = around(cy, dims[1]);
-            let (x0, x1) = around(cx, dims[0]);
-            // a sparse tree: when the cells left to look at outnumber the
-            // nodes (an empty cell costs about a third of a scanned node), a
-            // scan of every node is cheaper, and gives the same answer
-            let span = |a: u32, b: u32| u64::from(b - a + 1);
-            let cube = span(x0, x1) * span(y0, y1) * span(z0, z1);
-            if cube > 3 * live.len() as u64 {
-                return scan_nearest(live, metric, query);
-            }
-            for z in z0..=z1 {
-                let gz = probe.gap(2, z, dims[2]);
-                let ez = z.abs_diff(cz) == k;
-                for y in y0..=y1 {
-                    let gy = probe.gap(1, y, dims[1]);
-                    let g2 = gz * gz + gy * gy;
-                    let left = probe.budget(best.map_or(R::INFINITY, |b| b.distance)) - g2;
-                    if left < R::ZERO {
-                        continue;
-                    }
-                    let row = layout.flat(0, y, z);
-                    if ez || y.abs_diff(cy) == k {
-                        // a face of the ring: the part of the row within reach
-                        let (a, b) = probe.span(0, dims[0], left);
-                        for x in a.max(x0)..=b.min(x1) {
-                            visit(row + x as usize, &mut best);
-                        }
-                    } else {
-                        // inside the ring's faces: only the row's two ends
-                        let (a, b) = probe.span(0, dims[0], left);
-                        if k <= cx && cx - k >= a {
-                            visit(row + (cx - k) as usize, &mut best);
-                        }
-                        if cx + k < dims[0] && cx + k <= b {
-                            visit(row + (cx + k) as usize, &mut best);
-                        }
-                    }
-                }
-            }
+        if self.rings(layout, &probe, live, &mut v, true) {
+            v.best
+        } else {
+            scan_nearest(live, metric, query)
         }
-        best
     }
 
     fn within<const K: usize>(
@@ -530,37 +653,23 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         }
         let scorer = Scorer::new(metric, query);
         let probe = Probe::new(layout, metric, query.translation);
-        let dims = layout.dims;
-        let budget = probe.budget(radius);
-        let mut limit = radius.min(out.worst());
-        let (z0, z1) = probe.span(2, dims[2], budget);
-        for z in z0..=z1 {
-            let gz = probe.gap(2, z, dims[2]);
-            let left_z = budget - gz * gz;
-            if left_z < R::ZERO {
-                continue;
-            }
-            let (y0, y1) = probe.span(1, dims[1], left_z);
-            for y in y0..=y1 {
-                let gy = probe.gap(1, y, dims[1]);
-                let left = left_z - gy * gy;
-                if left < R::ZERO {
-                    continue;
-                }
-                let (x0, x1) = probe.span(0, dims[0], left);
-                let row = layout.flat(0, y, z);
-                for x in x0..=x1 {
-                    self.walk(live, row + x as usize, |id, pose| {
-                        if let Some(d) = scorer.score(pose, limit)
-                            && d <= radius
-                        {
-                            out.offer(id, d);
-                            limit = radius.min(out.worst());
-                        }
-                    });
-                }
-            }
+        let limit = radius.min(out.worst());
+        let cap = out.cap;
+        let mut v = WithinVisitor {
+            scorer: &scorer,
+            out,
+            radius,
+            limit,
+        };
+        // when the last query filled its cap, this one likely will too: then
+        // near cells first, so the shrinking `cap`-th distance prunes the rest;
+        // otherwise memory order (the same answer either way)
+        if self.full_hint.load(Ordering::Relaxed) {
+            self.rings(layout, &probe, live, &mut v, false);
+        } else {
+            self.raster(layout, &probe, live, &mut v);
         }
+        self.full_hint.store(v.out.len() >= cap, Ordering::Relaxed);
     }
 }
 
