@@ -257,6 +257,14 @@ fn meets_spheroid<R: Real>(s: &Sphere<R>, a: Vec3<R>, b: Vec3<R>, sum: R, margin
         + a.y.abs()
         + a.z.abs();
     let lim = lim + R::EPSILON * R::from_f64(64.0) * (R::ONE + scale);
+    // the spheroid lies in the ball (midpoint, sum / 2): a far zone is ruled
+    // out without a square root (`|c - a| + |c - b| >= 2 |c - m|`)
+    let half = lim * R::HALF;
+    if (s.center - (a + b).scale(R::HALF)).norm_squared()
+        > half * half * (R::ONE + R::EPSILON * R::from_f64(16.0))
+    {
+        return false;
+    }
     s.center.distance(a) + s.center.distance(b) <= lim
 }
 
