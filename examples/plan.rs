@@ -2,17 +2,19 @@
 //!
 //! ```text
 //! cargo run --release --example plan -- [--scenario FILE] [--steering screw|decoupled]
-//!     [--seed N] [--iterations N] [--out FILE]
+//!     [--seed N] [--iterations N] [--out FILE] [--index linear|grid]
 //! ```
 //! Without `--scenario` it plans the built-in default (the seed paper's
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
+//! `--index` picks the nearest-neighbour index (default `linear`); both give
+//! the same path bits, only the time and `bytes used` differ.
 
 #[path = "common/runner.rs"]
 mod runner;
 #[path = "common/scenario.rs"]
 mod scenario;
 
-use runner::{RunOptions, run_linear};
+use runner::{Extras, IndexKind, RunOptions, run_with};
 use scenario::{Scenario, parse_steering, steering_name};
 use serde_json::json;
 use std::process::ExitCode;
@@ -23,6 +25,7 @@ struct Args {
     seed: Option<u64>,
     iterations: Option<u32>,
     out: Option<String>,
+    index: IndexKind,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -32,6 +35,7 @@ fn parse_args() -> Result<Args, String> {
         seed: None,
         iterations: None,
         out: None,
+        index: IndexKind::Linear,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -44,9 +48,10 @@ fn parse_args() -> Result<Args, String> {
                 a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
             }
             "--out" => a.out = Some(value()?),
+            "--index" => a.index = IndexKind::parse(&value()?)?,
             "-h" | "--help" => {
                 println!(
-                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE]"
+                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE] [--index linear|grid]"
                 );
                 std::process::exit(0);
             }
@@ -81,7 +86,7 @@ fn real_main() -> Result<ExitCode, String> {
         trace: false,
         keep_tree: false,
     };
-    let r = run_linear::<f64>(&sc, opts)?;
+    let r = run_with::<f64>(&sc, opts, args.index, Extras::default())?;
     println!("scenario   {}", sc.name);
     println!("steering   {}", steering_name(args.steering));
     println!("seed       {seed}");
