@@ -4,7 +4,6 @@
 //! `cargo bench --bench micro` (add `-- --quick` for a short run).
 
 #[path = "../examples/common/scenario.rs"]
-#[allow(dead_code)]
 mod scenario;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};

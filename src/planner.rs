@@ -3,8 +3,11 @@
 //! Heads up: read [`Planner::step`] first; it is one RRT* iteration
 //! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
 //! 1. sample a pose (the goal with probability `goal_bias`);
-//! 2. find the nearest node in the metric; steer toward the sample by at most
-//!    `max_step`;
+//! 2. find the nearest node in the metric and steer toward the sample: the
+//!    pose at `alpha = min(1, max_step / d)` along the edge (exactly
+//!    `max_step` away for decoupled edges; a screw edge's chord is not
+//!    proportional to `alpha`, so its new pose can lie somewhat further, at
+//!    most `pi/2 max_step`);
 //! 3. gather the neighbours within the rewire radius (the closest
 //!    `max_neighbours`), sort them by the cost they would give the new node,
 //!    and take the first whose edge is collision-free as the parent;
@@ -840,8 +843,10 @@ fn validate<R: Real>(
         return Err(E::BoundsInverted);
     }
     // the longest possible edge (a helix is at most pi/2 its chord) must be
-    // countable in u32 checks, and the diagonal itself finite
-    let diag = b.diagonal();
+    // countable in u32 checks, and the diagonal itself finite; a fixed axis
+    // admits poses `planar_tolerance` off the plane on either side, so the
+    // box the poses can span is that much wider on each of the three axes
+    let diag = b.diagonal() + planar_tolerance(b) * R::from_f64(6.0);
     if !diag.is_finite() || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(4.0e9)) {
         return Err(E::ResolutionTooFine);
     }

@@ -328,8 +328,11 @@ mod tests {
                 0 => b.rotation = a.rotation, // pure translation
                 1 => b.rotation = a.rotation * Quat::exp_pure(Vec3::new(1e-9, 0.0, 0.0)), // tiny turn
                 2 => {
-                    b.rotation =
-                        a.rotation * Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 3.1415)
+                    b.rotation = a.rotation
+                        * Quat::from_axis_angle(
+                            Vec3::new(0.0, 0.0, 1.0),
+                            core::f64::consts::PI - 1e-4,
+                        )
                 } // near pi
                 _ => {}
             }

@@ -4,7 +4,6 @@
 //! path, bit for bit, with either index.
 
 #[path = "../examples/common/scenario.rs"]
-#[allow(dead_code)]
 mod scenario;
 
 use dqrrt::nn::{Grid, distance_within};
@@ -70,8 +69,10 @@ fn assert_agree<R: Real>(
 
 /// Node clouds: translations mostly in a 100 m box (planar or not), some
 /// beyond it, some exact duplicates (ties); rotations uniform-ish or about z.
-fn cloud_strategy()
--> impl Strategy<Value = (bool, Vec<([f64; 3], [f64; 4])>, Vec<([f64; 3], [f64; 4])>)> {
+/// Translation and `[w, x, y, z]` rotation of one node or query.
+type RawPose = ([f64; 3], [f64; 4]);
+
+fn cloud_strategy() -> impl Strategy<Value = (bool, Vec<RawPose>, Vec<RawPose>)> {
     let point = (
         0.0..100.0f64,
         0.0..100.0f64,

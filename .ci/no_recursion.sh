@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# No-recursion check and x86_64 stack bound of one planning step (method in
+# docs/robustness.md). Builds tests/recursion.rs (every public entry point,
+# f32 and f64, behind #[inline(never)] wrappers) twice, non-PIE so that calls
+# are direct: at opt-level 0 (no inlining, no tail-call elimination: the call
+# graph is the source's) and in release (what ships). On both it disassembles
+# the binary and .ci/callgraph.py fails on any cycle or indirect call reachable
+# from the wrappers; on the release binary it prints the worst stack use of
+# `step`; then the same for the C API's exports (every_export.c linked with
+# the release static library, when gcc is there). Needs stable Rust, binutils
+# (objdump) and python3. About 3-5 min on
+# 2 cores (two builds of the test with its dev-dependencies).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+have() { command -v "$1" >/dev/null 2>&1; }
+
+need_pkg() { # command package
+    have "$1" && return 0
+    if [ -z "${APT_UPDATED:-}" ]; then apt-get update -qq >/dev/null 2>&1 || true; export APT_UPDATED=1; fi
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$2" >/dev/null 2>&1 || true
+    have "$1"
+}
+if ! need_pkg objdump binutils; then echo "SKIP: no objdump (binutils): no-recursion check and stack bound NOT RUN"; exit 0; fi
+if ! need_pkg python3 python3; then echo "SKIP: no python3: no-recursion check and stack bound NOT RUN"; exit 0; fi
+
+export RUSTFLAGS="-C relocation-model=static"
+export CARGO_TARGET_DIR=target/callgraph
+out=$CARGO_TARGET_DIR
+mkdir -p "$out"
+
+exe_of() { # cargo args... -> path of the test executable
+    cargo test "$@" --test recursion --no-run --message-format=json 2>/dev/null |
+        python3 -c 'import sys, json
+for l in sys.stdin:
+    try: m = json.loads(l)
+    except ValueError: continue
+    if m.get("reason") == "compiler-artifact" and m.get("executable") and m["target"]["name"] == "recursion":
+        print(m["executable"])'
+}
+
+# opt-level 0 for the debug pass whatever [profile.test] says (the crate
+# optimises its tests): no inlining, no tail calls turned into loops
+export CARGO_PROFILE_TEST_OPT_LEVEL=0 CARGO_PROFILE_DEV_OPT_LEVEL=0
+for mode in debug release; do
+    flag=(); [ "$mode" = release ] && flag=(--release)
+    cargo test "${flag[@]}" --test recursion --no-run -q
+    exe=$(exe_of "${flag[@]}")
+    [ -x "$exe" ] || { echo "no-recursion: could not find the $mode test binary"; exit 1; }
+    "$exe" -q >/dev/null # the wrappers run: a solved plan through each
+    objdump -d -C --no-show-raw-insn "$exe" > "$out/$mode.dis"
+    echo "--- call graph, $mode build ($exe)"
+    if [ "$mode" = release ]; then
+        python3 .ci/callgraph.py "$out/$mode.dis" --stack recursion::step_f32 recursion::step_f64 | tee "$out/stack.txt" | grep -v '^panic path' 
+        echo "($(grep -c '^panic path' "$out/stack.txt" || true) panic-path call sites, listed in $out/stack.txt)"
+    else
+        python3 .ci/callgraph.py "$out/$mode.dis" | grep -v '^panic path'
+    fi
+done
+# the C API: every export, as linked into the C program that calls them all
+if [ -f ffi/Cargo.toml ] && [ -f examples/c/every_export.c ]; then
+    if command -v gcc >/dev/null 2>&1; then
+        cargo build -q -p dqrrt-ffi --release
+        gcc -std=c99 -O2 -no-pie -Iinclude examples/c/every_export.c "$out/release/libdqrrt_ffi.a" -lm -o "$out/every_export"
+        "$out/every_export" >/dev/null
+        objdump -d -C --no-show-raw-insn "$out/every_export" > "$out/ffi.dis"
+        echo "--- call graph, C API exports (examples/c/every_export.c, release static library)"
+        python3 .ci/callgraph.py "$out/ffi.dis" --roots '^dqrrt_[a-z0-9_]+$' --stack \
+            dqrrt_planner_init dqrrt_planner_init_f32 dqrrt_planner_set_start_goal dqrrt_planner_set_start_goal_f32 \
+            dqrrt_planner_run dqrrt_planner_run_f32 dqrrt_planner_path dqrrt_planner_dense_path | tee "$out/ffi-stack.txt" |
+            grep -E '^(callgraph|stack|RECURSION|INDIRECT)'
+        echo "($(grep -c '^panic path' "$out/ffi-stack.txt" || true) panic-path call sites)"
+    else
+        echo "SKIP: no gcc: the C API's call graph NOT checked"
+    fi
+fi
+echo "no-recursion: OK"
