@@ -6,7 +6,9 @@
 //! - the tree stays consistent: each node's cost is bit for bit its parent's
 //!   cost plus the metric of the edge, no cycles, every node reaches the root;
 //! - determinism: two planners on the same inputs give the same bits, and a
-//!   reset repeats the run.
+//!   reset repeats the run;
+//! - the grid index and the linear scan give the same tree and path, bit
+//!   for bit (both are exact, with the same tie rule).
 //!
 //! Problems are built from uniform fractions, so nothing is filtered away:
 //! zones that would contain the start or goal are dropped.
@@ -15,6 +17,7 @@
 mod check;
 
 use check::{PathSpec, check_path, check_tree};
+use dqrrt::nn::Grid;
 use dqrrt::{
     Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
     Sphere, Steering, Vec3,
@@ -337,6 +340,35 @@ fn deterministic<R: Real>(c: &Case) -> Result<(), TestCaseError> {
 }
 
 /// 64 cases per property unless `PROPTEST_CASES` says otherwise.
+fn grid_agrees<R: Real>(c: &Case) -> Result<(), TestCaseError> {
+    let b = build::<R>(c);
+    let mut n1 = vec![Node::<R>::EMPTY; c.capacity];
+    let mut p1 = b.planner(&mut n1);
+    let mut n2 = vec![Node::<R>::EMPTY; c.capacity];
+    let mut words = vec![0u32; Grid::required_words(&b.bounds, &b.config, c.capacity)];
+    let grid = Grid::from_block(&b.config, c.capacity, &mut words)
+        .map_err(|e| TestCaseError::fail(format!("grid storage: {e:?}")))?;
+    let mut p2 = Planner::<R, Grid<'_, R>, K>::new(b.problem(), b.config, &mut n2, grid)
+        .map_err(|e| TestCaseError::fail(format!("rejected with the grid: {e:?}")))?;
+    for i in 0..c.iterations {
+        let (r1, r2) = (p1.step(), p2.step());
+        prop_assert_eq!(
+            r1.best_cost.to_bits_u64(),
+            r2.best_cost.to_bits_u64(),
+            "step {}",
+            i
+        );
+        prop_assert_eq!((r1.nodes, r1.solved), (r2.nodes, r2.solved), "step {}", i);
+    }
+    prop_assert_eq!(
+        tree_bits(p1.nodes()),
+        tree_bits(p2.nodes()),
+        "grid and linear trees differ"
+    );
+    prop_assert_eq!(p1.best_node(), p2.best_node());
+    Ok(())
+}
+
 fn config() -> ProptestConfig {
     let d = ProptestConfig::default();
     if std::env::var_os("PROPTEST_CASES").is_some() {
@@ -365,7 +397,52 @@ proptest! {
     }
 
     #[test]
+    fn grid_and_linear_give_the_same_bits(c in case(), f32 in any::<bool>()) {
+        if f32 { grid_agrees::<f32>(&c)? } else { grid_agrees::<f64>(&c)? }
+    }
+
+    #[test]
     fn same_inputs_give_the_same_bits(c in case(), f32 in any::<bool>()) {
         if f32 { deterministic::<f32>(&c)? } else { deterministic::<f64>(&c)? }
     }
+}
+
+/// The properties above are only as good as the cases: this draws 200 cases
+/// from the same strategy (deterministic runner) and checks that enough of
+/// them exercise what the properties talk about: solved with a path of at
+/// least 3 poses (an edge was re-checked through an intermediate node), a
+/// full arena (rewire-only iterations), keep-out zones present, a best cost
+/// that improved after the first solution.
+#[test]
+fn the_random_cases_exercise_the_properties() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let (mut solved, mut long_path, mut full, mut zoned, mut improved) = (0, 0, 0, 0, 0);
+    for _ in 0..200 {
+        let c = case()
+            .new_tree(&mut runner)
+            .map(|t| t.current())
+            .unwrap_or_else(|e| panic!("{e}"));
+        let b = build::<f64>(&c);
+        let mut nodes = vec![Node::<f64>::EMPTY; c.capacity];
+        let mut p = b.planner(&mut nodes);
+        let mut first = None;
+        for _ in 0..c.iterations {
+            let pr = p.step();
+            if pr.solved && first.is_none() {
+                first = Some(pr.best_cost);
+            }
+        }
+        let pr = p.progress();
+        solved += usize::from(pr.solved);
+        long_path += usize::from(p.path_len().is_some_and(|n| n >= 3));
+        full += usize::from(pr.full);
+        zoned += usize::from(!b.zones.is_empty());
+        improved += usize::from(first.is_some_and(|f| pr.best_cost < f));
+    }
+    eprintln!(
+        "of 200: solved {solved}, path >= 3 poses {long_path}, full {full}, with zones {zoned}, improved {improved}"
+    );
+    assert!(solved >= 40 && long_path >= 20 && full >= 20 && zoned >= 100 && improved >= 10);
 }

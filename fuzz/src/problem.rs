@@ -12,6 +12,7 @@
 
 use crate::bytes::{Bytes, Writer};
 use crate::check::{PathSpec, check_path, check_tree};
+use dqrrt::nn::Grid;
 use dqrrt::{
     Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
     Sphere, Steering, Vec3,
@@ -179,17 +180,6 @@ pub fn edge_samples_bound<R: Real>(c: &Config<R>, b: &Bounds<R>) -> f64 {
     core::f64::consts::FRAC_PI_2 * reach / c.edge_resolution.to_f64()
 }
 
-/// Known open library bugs a long campaign may skip, to look for others:
-/// `DQRRT_FUZZ_TOLERATE=resolution-tolerance` (comma-separated ids) returns
-/// instead of failing on finding 2 of docs/robustness.md (the resolution check
-/// ignores the fixed-axis tolerance). CI never sets it.
-pub fn tolerated(id: &str) -> bool {
-    static T: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    T.get_or_init(|| std::env::var("DQRRT_FUZZ_TOLERATE").unwrap_or_default())
-        .split(',')
-        .any(|x| x == id)
-}
-
 fn exercise<R: Real>(p: &FuzzProblem) {
     let zones: Vec<Sphere<R>> = p
         .zones
@@ -256,9 +246,6 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     // billions of checks)
     let worst = core::f64::consts::FRAC_PI_2 * longest_edge(&problem.bounds)
         / config.edge_resolution.to_f64();
-    if !(worst < f64::from(u32::MAX)) && tolerated("resolution-tolerance") {
-        return;
-    }
     assert!(
         worst < f64::from(u32::MAX),
         "accepted edge_resolution {:e} for bounds whose edges can be {:e} m long: up to {worst:e} checks per edge",
@@ -381,4 +368,23 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         planner.nodes() == &snapshot[..],
         "after reset the tree differs"
     );
+    // the grid index gives the same tree, bit for bit
+    let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, p.capacity)];
+    let grid = match Grid::from_block(&config, p.capacity, &mut words) {
+        Ok(g) => g,
+        Err(e) => panic!("grid storage of required_words refused: {e:?}"),
+    };
+    let mut gp = match Planner::<R, Grid<'_, R>, K>::new(problem, config, &mut grid_nodes, grid) {
+        Ok(g) => g,
+        Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
+    };
+    for (i, &c) in costs.iter().enumerate() {
+        let pr = gp.step();
+        assert!(
+            pr.best_cost.to_bits_u64() == c,
+            "grid and linear differ at step {i}"
+        );
+    }
+    assert!(gp.nodes() == &snapshot[..], "grid and linear trees differ");
 }
