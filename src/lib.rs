@@ -20,7 +20,7 @@ pub use math::metric::Metric;
 pub use math::quat::Quat;
 pub use math::real::Real;
 pub use math::vec3::Vec3;
-pub use nn::{Linear, NearestIndex, Neighbour, Neighbours};
+pub use nn::{Grid, Linear, NearestIndex, Neighbour, Neighbours};
 pub use planner::{Config, Planner, Problem, Progress, Rewire};
 pub use rng::Rng;
 pub use space::{Bounds, Edge, GoalTolerance, Steering};
