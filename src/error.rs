@@ -13,7 +13,7 @@ use core::fmt;
 pub enum ConfigError {
     /// The node storage has no room for even the start node.
     ZeroCapacity,
-    /// The node storage is larger than the `u32` node ids can address.
+    /// The node storage is larger than [`MAX_NODES`](crate::tree::MAX_NODES): node links are packed 21-bit ids.
     CapacityTooLarge,
     /// A bound is NaN or infinite.
     BoundsNotFinite,
@@ -66,7 +66,7 @@ impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let s = match self {
             Self::ZeroCapacity => "node capacity is zero",
-            Self::CapacityTooLarge => "node capacity exceeds u32 ids",
+            Self::CapacityTooLarge => "node capacity exceeds MAX_NODES (2^21 - 1)",
             Self::BoundsNotFinite => "bounds are not finite",
             Self::BoundsInverted => "bounds min > max",
             Self::StartInvalid => "start pose is not finite or has a zero quaternion",
