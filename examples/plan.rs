@@ -2,12 +2,14 @@
 //!
 //! ```text
 //! cargo run --release --example plan -- [--scenario FILE] [--steering screw|decoupled]
-//!     [--seed N] [--iterations N] [--out FILE] [--svg FILE]
+//!     [--seed N] [--iterations N] [--out FILE] [--svg FILE] [--index linear|grid]
 //! ```
 //! Without `--scenario` it plans the built-in default (the seed paper's
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
 //! `--svg` draws the tree and best path (three orthogonal views and one
 //! oblique view, the same picture as `compare --svg` draws per mode).
+//! `--index` picks the nearest-neighbour index (default `linear`); both give
+//! the same path bits, only the time and `bytes used` differ.
 
 #[path = "common/plot.rs"]
 mod plot;
@@ -16,7 +18,7 @@ mod runner;
 #[path = "common/scenario.rs"]
 mod scenario;
 
-use runner::{RunOptions, run_linear};
+use runner::{Extras, IndexKind, RunOptions, run_with};
 use scenario::{Scenario, parse_steering, steering_name};
 use serde_json::json;
 use std::process::ExitCode;
@@ -28,6 +30,7 @@ struct Args {
     iterations: Option<u32>,
     out: Option<String>,
     svg: Option<String>,
+    index: IndexKind,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -38,6 +41,7 @@ fn parse_args() -> Result<Args, String> {
         iterations: None,
         out: None,
         svg: None,
+        index: IndexKind::Linear,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -51,9 +55,10 @@ fn parse_args() -> Result<Args, String> {
             }
             "--out" => a.out = Some(value()?),
             "--svg" => a.svg = Some(value()?),
+            "--index" => a.index = IndexKind::parse(&value()?)?,
             "-h" | "--help" => {
                 println!(
-                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE] [--svg FILE]"
+                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE] [--svg FILE] [--index linear|grid]"
                 );
                 std::process::exit(0);
             }
@@ -88,7 +93,7 @@ fn real_main() -> Result<ExitCode, String> {
         trace: false,
         keep_tree: args.svg.is_some(),
     };
-    let r = run_linear::<f64>(&sc, opts)?;
+    let r = run_with::<f64>(&sc, opts, args.index, Extras::default())?;
     println!("scenario   {}", sc.name);
     println!("steering   {}", steering_name(args.steering));
     println!("seed       {seed}");
