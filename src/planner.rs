@@ -42,9 +42,11 @@
 //! per edge (at most `ceil(pi/2 * r / (w_t * edge_resolution))` for an edge of
 //! metric length `r`; a helix is at most `pi/2` times its chord): one sample,
 //! two index queries (O(n) for [`Linear`]), at most `2K + 1` edge checks of
-//! `E * Z` sphere tests each, and cost propagation over at most `n` nodes;
-//! the shortcut adds one edge check (its chord is at most the bounds'
-//! diagonal) and one more propagation. Most of that bound is never spent:
+//! `E * Z` sphere tests each, and cost propagation: each of up to `K`
+//! rewired neighbours updates its subtree, so at most `K * n` node updates
+//! (in practice the subtrees are small and disjoint); the shortcut adds one
+//! edge check (its chord is at most the bounds' diagonal) and one more
+//! propagation of at most `n` nodes. Most of that bound is never spent:
 //! see the broad phase of [`MotionCheck::check_edge`].
 //! Nothing else loops; nothing allocates; nothing recurses.
 //!

@@ -90,13 +90,18 @@ impl<R: Real> Layout<R> {
         } else {
             longest
         };
-        if !(e > R::ZERO) {
-            // a single point: one cell
-            e = R::ONE;
+        if longest > R::ZERO {
+            // no axis may need MAX_AXIS cells or more, whatever edge was asked
+            e = e.max(longest / R::from_u32(MAX_AXIS - 1));
+        }
+        if !(e > R::ZERO) || !(R::ONE / e).is_finite() {
+            // a single point, or an edge whose inverse overflows: one cell
+            // per axis (extents below 1) or cells of the longest extent
+            e = longest.max(R::ONE);
         }
         let step = R::from_f64(1.25);
-        // each round shrinks every axis count by 1/1.25; 1000 rounds cover
-        // any finite ratio of extent to edge in f64
+        // every axis count starts below MAX_AXIS = 2^20, and each round
+        // shrinks them by 1/1.25: at most 63 rounds reach one cell per axis
         for _ in 0..1000 {
             let axis = |x: R| -> Option<u32> {
                 if x > R::ZERO {
