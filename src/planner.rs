@@ -693,7 +693,10 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
                     m = j;
                 }
             }
-            self.via.swap(i, m);
+            // swap without an index that could panic: `m >= i` by construction
+            if let Some([first, .., last]) = self.via.get_mut(i..=m) {
+                core::mem::swap(first, last);
+            }
             let Some(&c) = self.via.get(i) else {
                 break;
             };

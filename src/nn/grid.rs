@@ -349,7 +349,9 @@ impl<'a, R: Real> Grid<'a, R> {
             .checked_sub(capacity)
             .filter(|&c| c >= 1)
             .ok_or(ConfigError::IndexSetup)?;
-        let (heads, next) = block.split_at_mut(cut);
+        let (heads, next) = block
+            .split_at_mut_checked(cut)
+            .ok_or(ConfigError::IndexSetup)?;
         Ok(Self::new(config, heads, next))
     }
 

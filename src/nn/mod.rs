@@ -107,8 +107,8 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
         let v = self.items.as_mut_slice();
         let mut j = v.len().saturating_sub(1);
         while j > 0 {
-            match (v.get(j - 1), v.get(j)) {
-                (Some(a), Some(b)) if before(b, a) => v.swap(j - 1, j),
+            match v.get_mut(j - 1..=j) {
+                Some([a, b]) if before(b, a) => core::mem::swap(a, b),
                 _ => break,
             }
             j -= 1;
