@@ -21,8 +21,8 @@
 #  6. every target's hash line must equal the host's for the same precision,
 #     and its square root libm's on a million inputs per precision;
 #     the size, instruction and stack figures must equal the committed ones
-#     (within 1 % when the toolchains are the recorded ones, any difference
-#     printed as a loud WARN; within 5 % otherwise).
+#     (on the recorded toolchains growth over 1 % fails and any other
+#     difference is a loud WARN; on other toolchains within 5 %).
 # Exits non-zero on any real failure. About 10 minutes on 2 cores from clean
 # (most of it compiling), 1 to 2 minutes of emulation.
 
@@ -367,9 +367,14 @@ for k, v in exp.items():
         rel = abs(float(c) - float(v)) / max(abs(float(v)), 1.0)
     except ValueError:
         rel = 1.0
-    # same toolchain: a change over 1 % fails (growth is a reviewed change:
-    # re-bless), a smaller one is a loud warning; other toolchains: 5 %
-    if rel <= (0.05 if not exact else 0.01):
+    # growth is a reviewed change: on the recorded toolchains growth over
+    # 1 % fails (re-bless with --bless in the change that causes it); any
+    # other difference is a loud warning; other toolchains: 5 % either way
+    try:
+        grew = float(c) > float(v)
+    except ValueError:
+        grew = True
+    if (not exact and rel <= 0.05) or (exact and (not grew or rel <= 0.01)):
         print(f"WARN: {k} {c} (recorded {v}, {100 * rel:+.3f} %): re-bless with --bless in a reviewed change")
         continue
     print(f"FAIL: {k} {c} (recorded {v})")
