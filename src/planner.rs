@@ -187,8 +187,8 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
     best: Option<NodeId>,
     first_solution_iteration: Option<u32>,
     nbrs: Neighbours<R, K>,
-    /// Choose-parent scratch: `(candidate, cost through it)`.
-    via: heapless::Vec<Neighbour<R>, K>,
+    /// Choose-parent scratch.
+    via: heapless::Vec<Via<R>, K>,
     /// The zones that can matter for this iteration's edges.
     zones: NearZones<ZONES>,
     /// The shortcut step's state.
@@ -198,6 +198,15 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
+
+/// A choose-parent candidate: the node, its entry in the neighbour list and
+/// the cost through it (a lower bound while its distance is deferred).
+#[derive(Clone, Copy, Debug)]
+struct Via<R> {
+    id: NodeId,
+    slot: u32,
+    cost: R,
+}
 
 /// Where the best-path shortcut is: one pass walks the path from the goal
 /// end to the root; a pass that changes nothing makes it idle until the best
@@ -653,42 +662,48 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         self.rewire_through(id);
     }
 
-    /// Sorts the candidates (the neighbours, plus `near` when missing) by the
-    /// cost they give `pose`, and returns the first with a free edge.
+    /// The candidates (the neighbours, plus `near` when missing) in order
+    /// of the cost they give `pose` (ties: lower id): the first with a free
+    /// edge. Exact distances are computed only for the candidates that come
+    /// up (see [`Neighbours`]): a deferred one is ordered by its lower
+    /// bound, and when it comes up first its exact cost is computed and the
+    /// choice made again, so the result is the one exact costs give.
     fn choose_parent(&mut self, pose: &Pose<R>, near: Option<Neighbour<R>>) -> Option<(NodeId, R)> {
         if let Some(n) = near
             && !self.nbrs.as_slice().iter().any(|x| x.id == n.id)
         {
             // the nearest is always a candidate, even past the cap or radius;
             // `n.distance` is to the sample, so measure the edge to `pose`
-            let n = Neighbour {
-                id: n.id,
-                distance: self.metric.distance(self.tree.get(n.id).pose(), pose),
-            };
-            if !self.nbrs.push_unsorted(n.id, n.distance) {
-                let last = self.nbrs.len().saturating_sub(1);
-                if let Some(slot) = self.nbrs.as_mut_slice().get_mut(last) {
-                    *slot = n;
-                }
+            let d = self.metric.distance(self.tree.get(n.id).pose(), pose);
+            if !self.nbrs.push_unsorted(n.id, d) {
+                // full to capacity: it takes the farthest one's place
+                self.resolve_neighbours(pose);
+                self.nbrs.replace_farthest(n.id, d);
             }
         }
-        // total cost via each candidate, sorted by (cost, id); `nbrs` keeps
-        // the edge lengths for the rewiring
+        // total cost via each candidate (a lower bound for a deferred one)
         self.via.clear();
-        for c in self.nbrs.as_slice() {
-            let _ = self.via.push(Neighbour {
+        for (slot, c) in self.nbrs.as_slice().iter().enumerate() {
+            let _ = self.via.push(Via {
                 id: c.id,
-                distance: self.tree.get(c.id).cost() + c.distance,
+                slot: slot as u32,
+                cost: self.tree.get(c.id).cost() + c.distance,
             });
         }
         // in (cost, id) order, picking the next smallest each time: the first
         // free edge usually comes first, so this is O(K), not a full sort
         let n = self.via.len();
-        for i in 0..n {
+        let mut i = 0;
+        // each round either resolves a deferred distance or moves on: at most
+        // 2n rounds
+        for _ in 0..2 * n + 1 {
+            if i >= n {
+                break;
+            }
             let mut m = i;
             for j in i + 1..n {
                 if let (Some(a), Some(b)) = (self.via.get(j), self.via.get(m))
-                    && (a.distance < b.distance || (a.distance == b.distance && a.id < b.id))
+                    && (a.cost < b.cost || (a.cost == b.cost && a.id < b.id))
                 {
                     m = j;
                 }
@@ -701,25 +716,61 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
                 break;
             };
             let from = *self.tree.get(c.id).pose();
-            if self.edge_free(c.id, &from, pose) {
-                return Some((c.id, c.distance));
+            if !self.nbrs.is_exact(c.slot as usize) {
+                let d = self.metric.distance(&from, pose);
+                self.nbrs.set_exact(c.slot as usize, d);
+                if let Some(v) = self.via.get_mut(i) {
+                    v.cost = self.tree.get(c.id).cost() + d;
+                }
+                continue;
             }
+            if self.edge_free(c.id, &from, pose) {
+                return Some((c.id, c.cost));
+            }
+            i += 1;
         }
         None
     }
 
+    /// Makes every neighbour's distance (to `pose`, the query) exact.
+    fn resolve_neighbours(&mut self, pose: &Pose<R>) {
+        let (tree, metric) = (&self.tree, &self.metric);
+        self.nbrs
+            .resolve(|id| (id < tree.len()).then(|| metric.distance(tree.get(id).pose(), pose)));
+    }
+
     /// Moves every neighbour that `id` makes cheaper under `id`.
-    /// `self.nbrs` holds `(neighbour, metric distance to id)`.
+    /// `self.nbrs` holds `(neighbour, metric distance to id)`, exact or a
+    /// lower bound.
+    ///
+    /// In (distance, id) order, each neighbour that is cheaper through `id`
+    /// than its cost at that moment moves when its edge is free. Costs only
+    /// fall while rewiring, so a neighbour not cheaper through `id` before
+    /// the first move never is: the pass first keeps those that are (exact
+    /// distances only for those a lower bound cannot rule out), then moves
+    /// them in that order.
     fn rewire_through(&mut self, id: NodeId) {
         let pose = *self.tree.get(id).pose();
         let base = self.tree.get(id).cost();
+        let (tree, metric) = (&self.tree, &self.metric);
+        for i in 0..self.nbrs.len() {
+            let (Some(&c), exact) = (self.nbrs.as_slice().get(i), self.nbrs.is_exact(i)) else {
+                break;
+            };
+            if c.id == id || exact || !(base + c.distance < tree.get(c.id).cost()) {
+                continue;
+            }
+            // the distance is from the neighbour to `id` (node first)
+            self.nbrs
+                .set_exact(i, metric.distance(tree.get(c.id).pose(), &pose));
+        }
+        self.nbrs
+            .retain(|c, exact| exact && c.id != id && base + c.distance < tree.get(c.id).cost());
+        self.nbrs.sort_by_distance();
         for i in 0..self.nbrs.len() {
             let Some(&c) = self.nbrs.as_slice().get(i) else {
                 break;
             };
-            if c.id == id {
-                continue;
-            }
             let old = self.tree.get(c.id).cost();
             // `c.distance` is the metric from `c` to `id` (symmetric to the bit)
             let new_cost = base + c.distance;
@@ -777,13 +828,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             &mut self.nbrs,
         );
         // drop x itself from the candidates
-        let mut keep: Neighbours<R, K> = Neighbours::new(self.config.max_neighbours as usize);
-        for c in self.nbrs.as_slice() {
-            if c.id != x {
-                keep.push_unsorted(c.id, c.distance);
-            }
-        }
-        self.nbrs = keep.clone();
+        self.nbrs.remove(x);
+        let keep = self.nbrs.clone();
         let old = self.tree.get(x).cost();
         if let Some((p, cost)) = self.choose_parent(&pose, None)
             && cost < old

@@ -54,6 +54,26 @@ fn assert_agree<R: Real>(
             let mut b: Neighbours<R, 64> = Neighbours::new(cap);
             grid.within(nodes, metric, q, radius, &mut a);
             Linear.within(nodes, metric, q, radius, &mut b);
+            // before `finish`: every entry is in the radius, with its exact
+            // distance or a lower bound of it (as the flag says)
+            for list in [&a, &b] {
+                for (i, n) in list.as_slice().iter().enumerate() {
+                    let exact = metric.distance(nodes[n.id as usize].pose(), q);
+                    prop_assert!(exact <= radius, "query {} entry {} outside", k, n.id);
+                    if list.is_exact(i) {
+                        prop_assert_eq!(n.distance.to_f64().to_bits(), exact.to_f64().to_bits());
+                    } else {
+                        prop_assert!(
+                            n.distance <= exact,
+                            "query {} bound of {} too high",
+                            k,
+                            n.id
+                        );
+                    }
+                }
+            }
+            a.finish(nodes, metric, q);
+            b.finish(nodes, metric, q);
             prop_assert_eq!(
                 a.as_slice(),
                 b.as_slice(),
@@ -61,6 +81,24 @@ fn assert_agree<R: Real>(
                 k,
                 radius,
                 cap
+            );
+            // and the canonical form is the brute-force answer: the `cap`
+            // nearest in the radius by (distance, id), all exact
+            let mut all: Vec<(R, u32)> = nodes
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (metric.distance(n.pose(), q), i as u32))
+                .filter(|&(d, _)| d <= radius)
+                .collect();
+            all.sort_by(|x, y| x.0.to_f64().total_cmp(&y.0.to_f64()).then(x.1.cmp(&y.1)));
+            all.truncate(cap.min(64));
+            let got: Vec<(R, u32)> = a.as_slice().iter().map(|n| (n.distance, n.id)).collect();
+            prop_assert_eq!(
+                got,
+                all,
+                "within vs brute force, query {} radius {:?}",
+                k,
+                radius
             );
         }
     }

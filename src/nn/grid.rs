@@ -42,7 +42,7 @@
 //! linearly instead (same answer, fewer empty cells).
 
 use super::linear::{scan_nearest, scan_within};
-use super::{NearestIndex, Neighbour, Neighbours, Scorer};
+use super::{Collector, NearestIndex, Neighbour, Neighbours, Scorer};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -552,16 +552,7 @@ impl<R: Real> Visitor<R> for NearestVisitor<'_, '_, R> {
     }
 }
 
-/// The radius query: the `cap` smallest within the radius.
-struct WithinVisitor<'s, 'm, 'o, R, const K: usize> {
-    scorer: &'s Scorer<'m, R>,
-    out: &'o mut Neighbours<R, K>,
-    radius: R,
-    /// `min(radius, out.worst())`, kept up to date.
-    limit: R,
-}
-
-impl<R: Real, const K: usize> Visitor<R> for WithinVisitor<'_, '_, '_, R, K> {
+impl<R: Real, const K: usize> Visitor<R> for Collector<'_, '_, '_, '_, R, K> {
     #[inline(always)]
     fn limit(&self) -> R {
         self.limit
@@ -569,12 +560,7 @@ impl<R: Real, const K: usize> Visitor<R> for WithinVisitor<'_, '_, '_, R, K> {
 
     #[inline(always)]
     fn node(&mut self, id: NodeId, pose: &Pose<R>) {
-        if let Some(d) = self.scorer.score(pose, self.limit)
-            && d <= self.radius
-        {
-            self.out.offer(id, d);
-            self.limit = self.radius.min(self.out.worst());
-        }
+        Collector::node(self, id, pose);
     }
 }
 
@@ -662,9 +648,10 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         let probe = Probe::new(layout, metric, query.translation);
         let limit = radius.min(out.worst());
         let cap = out.cap;
-        let mut v = WithinVisitor {
+        let mut v = Collector {
             scorer: &scorer,
             out,
+            nodes: live,
             radius,
             limit,
         };
@@ -786,6 +773,8 @@ mod tests {
                 let mut l: Neighbours<f64, 64> = Neighbours::new(cap);
                 g.within(&nodes, &metric, &q, radius, &mut a);
                 Linear.within(&nodes, &metric, &q, radius, &mut l);
+                a.finish(&nodes, &metric, &q);
+                l.finish(&nodes, &metric, &q);
                 assert_eq!(a.as_slice(), l.as_slice(), "query {t} radius {radius}");
             }
         }

@@ -4,7 +4,7 @@
 //! Cost: O(n) per query, but the full metric (its `atan2`) is computed only
 //! for the nodes that [`distance_within`](super::distance_within) cannot rule out.
 
-use super::{NearestIndex, Neighbour, Neighbours, Scorer};
+use super::{Collector, NearestIndex, Neighbour, Neighbours, Scorer};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -75,13 +75,21 @@ pub(crate) fn scan_within<R: Real, const K: usize>(
     radius: R,
     out: &mut Neighbours<R, K>,
 ) {
+    if !(radius >= R::ZERO) {
+        return;
+    }
     let scorer = Scorer::new(metric, query);
+    let limit = radius.min(out.worst());
+    let mut c = Collector {
+        scorer: &scorer,
+        out,
+        nodes,
+        radius,
+        limit,
+    };
     for (i, n) in nodes.iter().enumerate() {
-        let limit = radius.min(out.worst());
-        if let Some(d) = scorer.score_far_first(n.pose(), limit)
-            && d <= radius
-        {
-            out.offer(i as NodeId, d);
+        if !scorer.far(n.pose(), c.limit) {
+            c.node(i as NodeId, n.pose());
         }
     }
 }

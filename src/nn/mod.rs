@@ -42,11 +42,69 @@ pub struct Neighbour<R> {
     pub distance: R,
 }
 
-/// A bounded, sorted neighbour list (capacity `K`, at most `cap` used).
+/// A bounded neighbour list (capacity `K`, at most `cap` used) that the
+/// radius queries fill.
+///
+/// # Deferred distances
+/// While a query collects (fewer than `cap` nodes in the radius so far), a
+/// node that is certainly in the radius is kept with only a lower bound of
+/// its distance: the exact distance costs an `atan2`, and most neighbours
+/// never need it (choose-parent tries one or two, rewiring looks at the few
+/// that would get cheaper). [`is_exact`](Self::is_exact) tells which entries
+/// are exact; [`finish`](Self::finish) makes them all exact. Membership is
+/// always exact: the set is the same as with exact distances everywhere.
+///
+/// # Order
+/// Entries are in the order the index found them until more than `cap`
+/// nodes were in the radius: then every distance is made exact and the
+/// entries are kept as a max-heap by (distance, id), so the farthest can be
+/// dropped in `O(log cap)`. [`finish`](Self::finish) ranks them nearest
+/// first (ties: lower id) in every case; that canonical form is the same
+/// whichever exact index filled the list.
 #[derive(Clone, Debug)]
 pub struct Neighbours<R, const K: usize> {
     items: heapless::Vec<Neighbour<R>, K>,
+    /// `exact[i]`: `items[i].distance` is the exact distance (else a lower
+    /// bound of it).
+    exact: heapless::Vec<bool, K>,
     cap: usize,
+    /// `cap` entries, every distance exact, in max-heap order.
+    heap: bool,
+}
+
+/// `a` goes before `b` in (distance, id) order.
+#[inline(always)]
+fn before<R: Real>(a: &Neighbour<R>, b: &Neighbour<R>) -> bool {
+    a.distance < b.distance || (a.distance == b.distance && a.id < b.id)
+}
+
+/// Swaps `v[i]` and `v[j]` for `i < j` (nothing when out of range; no panic path).
+#[inline(always)]
+fn swap_pair<T>(v: &mut [T], i: usize, j: usize) {
+    if let Some((a, b)) = v.split_at_mut_checked(j)
+        && let (Some(x), Some(y)) = (a.get_mut(i), b.first_mut())
+    {
+        core::mem::swap(x, y);
+    }
+}
+
+/// Restores the max-heap below `i` (by (distance, id)).
+fn sift_down<R: Real>(v: &mut [Neighbour<R>], mut i: usize) {
+    let n = v.len();
+    // each round moves one level down: at most log2(K) rounds
+    while 2 * i + 1 < n {
+        let mut c = 2 * i + 1;
+        if let (Some(l), Some(r)) = (v.get(c), v.get(c + 1))
+            && before(l, r)
+        {
+            c += 1;
+        }
+        match (v.get(i), v.get(c)) {
+            (Some(p), Some(ch)) if before(p, ch) => swap_pair(v, i, c),
+            _ => break,
+        }
+        i = c;
+    }
 }
 
 impl<R: Real, const K: usize> Neighbours<R, K> {
@@ -54,71 +112,224 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
     pub fn new(cap: usize) -> Self {
         Self {
             items: heapless::Vec::new(),
+            exact: heapless::Vec::new(),
             cap: if cap < K { cap } else { K },
+            heap: false,
         }
     }
 
     /// Empties the list and sets its limit.
     pub fn reset(&mut self, cap: usize) {
         self.items.clear();
+        self.exact.clear();
         self.cap = if cap < K { cap } else { K };
+        self.heap = false;
     }
 
-    /// The entries, nearest first (ties: lower id first).
+    /// The entries (see the type's docs for their order and distances).
     pub fn as_slice(&self) -> &[Neighbour<R>] {
         &self.items
     }
 
-    /// The entries, mutable (the planner re-sorts them by cost).
-    pub fn as_mut_slice(&mut self) -> &mut [Neighbour<R>] {
-        &mut self.items
+    /// `true` when entry `i` holds its exact distance (`false` also past the end).
+    #[inline]
+    pub fn is_exact(&self, i: usize) -> bool {
+        self.exact.get(i).copied().unwrap_or(false)
     }
 
-    /// The distance a candidate must beat to enter: infinite while not full.
+    /// Records the exact distance of entry `i` (nothing past the end). The
+    /// caller vouches that it is `metric.distance(node, query)`.
     #[inline]
-    pub fn worst(&self) -> R {
-        if self.items.len() < self.cap {
-            R::INFINITY
-        } else {
-            self.items.last().map_or(R::INFINITY, |n| n.distance)
+    pub fn set_exact(&mut self, i: usize, distance: R) {
+        if let (Some(n), Some(e)) = (self.items.get_mut(i), self.exact.get_mut(i)) {
+            n.distance = distance;
+            *e = true;
         }
     }
 
-    /// Offers a candidate; kept when among the `cap` best by (distance, id).
+    /// Makes every distance exact (`metric.distance(node, query)` for the
+    /// query the list was filled for; nodes missing from `nodes` keep their
+    /// bound) and ranks the entries nearest first: the canonical form.
+    pub fn finish(&mut self, nodes: &[Node<R>], metric: &Metric<R>, query: &Pose<R>) {
+        self.resolve(|id| {
+            nodes
+                .get(id as usize)
+                .map(|n| metric.distance(n.pose(), query))
+        });
+        self.sort_by_distance();
+    }
+
+    /// Exact distances for the deferred entries, from `exact(id)`.
+    #[inline]
+    pub(crate) fn resolve(&mut self, mut exact: impl FnMut(NodeId) -> Option<R>) {
+        for (n, e) in self.items.iter_mut().zip(self.exact.iter_mut()) {
+            if !*e && let Some(d) = exact(n.id) {
+                n.distance = d;
+                *e = true;
+            }
+        }
+    }
+
+    /// Sorts the entries by (distance, id) whatever their exactness
+    /// (insertion sort: `K` is small).
+    pub(crate) fn sort_by_distance(&mut self) {
+        let (v, e) = (self.items.as_mut_slice(), self.exact.as_mut_slice());
+        for i in 1..v.len() {
+            let mut j = i;
+            while j > 0 {
+                match (v.get_mut(j - 1..=j), e.get_mut(j - 1..=j)) {
+                    (Some([a, b]), Some([x, y])) if before(b, a) => {
+                        core::mem::swap(a, b);
+                        core::mem::swap(x, y);
+                    }
+                    _ => break,
+                }
+                j -= 1;
+            }
+        }
+        self.heap = false;
+    }
+
+    /// The distance a candidate must beat to enter: infinite until more than
+    /// `cap` nodes were offered (the list is then a full heap).
+    #[inline]
+    pub fn worst(&self) -> R {
+        if self.heap {
+            self.items.first().map_or(R::INFINITY, |n| n.distance)
+        } else {
+            R::INFINITY
+        }
+    }
+
+    /// `true` when a node in the radius may still be kept with a deferred
+    /// distance (room left, nothing dropped yet).
+    #[inline]
+    pub(crate) fn can_defer(&self) -> bool {
+        self.items.len() < self.cap
+    }
+
+    /// `true` once the list is a full max-heap of exact distances.
+    #[inline]
+    pub(crate) fn is_heap(&self) -> bool {
+        self.heap
+    }
+
+    /// Keeps a node certainly in the radius with a lower bound of its
+    /// distance; only while [`can_defer`](Self::can_defer).
+    #[inline]
+    pub(crate) fn push_deferred(&mut self, id: NodeId, lower: R) {
+        if self.items.len() < self.cap
+            && self
+                .items
+                .push(Neighbour {
+                    id,
+                    distance: lower,
+                })
+                .is_ok()
+        {
+            let _ = self.exact.push(false);
+        }
+    }
+
+    /// Offers a candidate with its exact distance; kept when among the `cap`
+    /// best by (distance, id). When more than `cap` were offered, the
+    /// entries must all be exact (the crate's queries see to that; a
+    /// deferred bound would otherwise count as it is).
     #[inline]
     pub fn offer(&mut self, id: NodeId, distance: R) {
         if self.cap == 0 {
             return;
         }
-        // `a` goes before `b` in (distance, id) order
-        let before = |a: &Neighbour<R>, b: &Neighbour<R>| {
-            a.distance < b.distance || (a.distance == b.distance && a.id < b.id)
-        };
         let new = Neighbour { id, distance };
-        if self.items.len() >= self.cap {
-            match self.items.last_mut() {
-                Some(last) if before(&new, last) => *last = new,
-                _ => return,
+        if !self.heap {
+            if self.items.len() < self.cap {
+                if self.items.push(new).is_ok() {
+                    let _ = self.exact.push(true);
+                }
+                return;
             }
-        } else if self.items.push(new).is_err() {
-            return;
+            // full: from now on a max-heap (bottom-up build, O(cap))
+            for i in (0..self.items.len() / 2).rev() {
+                sift_down(&mut self.items, i);
+            }
+            self.exact.iter_mut().for_each(|e| *e = true);
+            self.heap = true;
         }
-        // insertion from the back: predictable, and no memmove call
-        let v = self.items.as_mut_slice();
-        let mut j = v.len().saturating_sub(1);
-        while j > 0 {
-            match v.get_mut(j - 1..=j) {
-                Some([a, b]) if before(b, a) => core::mem::swap(a, b),
-                _ => break,
+        match self.items.first_mut() {
+            Some(top) if before(&new, top) => *top = new,
+            _ => return,
+        }
+        sift_down(&mut self.items, 0);
+    }
+
+    /// Adds an exact entry at the end, ignoring order and the limit
+    /// (capacity `K` still holds; `false` when full).
+    pub fn push_unsorted(&mut self, id: NodeId, distance: R) -> bool {
+        let ok = self.items.push(Neighbour { id, distance }).is_ok();
+        if ok {
+            let _ = self.exact.push(true);
+            self.heap = false;
+        }
+        ok
+    }
+
+    /// Replaces the farthest entry (by (distance, id); every entry must be
+    /// exact) with an exact one: for a list full to its capacity `K`.
+    pub fn replace_farthest(&mut self, id: NodeId, distance: R) {
+        let mut far: Option<usize> = None;
+        for (i, n) in self.items.iter().enumerate() {
+            if far
+                .and_then(|f| self.items.get(f))
+                .is_none_or(|f| before(f, n))
+            {
+                far = Some(i);
             }
-            j -= 1;
+        }
+        if let Some(i) = far {
+            self.set_exact(i, distance);
+            if let Some(n) = self.items.get_mut(i) {
+                n.id = id;
+            }
+            self.heap = false;
         }
     }
 
-    /// Adds an entry at the end, ignoring order and the limit (capacity `K`
-    /// still holds; `false` when full).
-    pub fn push_unsorted(&mut self, id: NodeId, distance: R) -> bool {
-        self.items.push(Neighbour { id, distance }).is_ok()
+    /// Drops the entry of node `id`, keeping the others in order.
+    pub fn remove(&mut self, id: NodeId) {
+        let Some(mut i) = self.items.iter().position(|n| n.id == id) else {
+            return;
+        };
+        // bubble it to the end, then cut it off
+        while let (Some([a, b]), Some([x, y])) =
+            (self.items.get_mut(i..=i + 1), self.exact.get_mut(i..=i + 1))
+        {
+            core::mem::swap(a, b);
+            core::mem::swap(x, y);
+            i += 1;
+        }
+        self.items.truncate(i);
+        self.exact.truncate(i);
+        self.heap = false;
+    }
+
+    /// Keeps the entries for which `keep(entry, exact)` holds, in order.
+    pub(crate) fn retain(&mut self, mut keep: impl FnMut(&Neighbour<R>, bool) -> bool) {
+        let mut w = 0;
+        for r in 0..self.items.len() {
+            let (Some(&n), Some(&e)) = (self.items.get(r), self.exact.get(r)) else {
+                break;
+            };
+            if keep(&n, e) {
+                if let (Some(a), Some(b)) = (self.items.get_mut(w), self.exact.get_mut(w)) {
+                    *a = n;
+                    *b = e;
+                }
+                w += 1;
+            }
+        }
+        self.items.truncate(w);
+        self.exact.truncate(w);
+        self.heap = false;
     }
 
     /// Number of entries.
@@ -130,6 +341,54 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
     pub fn is_empty(&self) -> bool {
         self.items.is_empty()
     }
+}
+
+/// The radius query's visitor, shared by both indexes so that they keep the
+/// same nodes with the same (exact or deferred) distances.
+pub(crate) struct Collector<'s, 'm, 'o, 'n, R, const K: usize> {
+    pub(crate) scorer: &'s Scorer<'m, R>,
+    pub(crate) out: &'o mut Neighbours<R, K>,
+    pub(crate) nodes: &'n [Node<R>],
+    pub(crate) radius: R,
+    /// `min(radius, out.worst())`, kept up to date.
+    pub(crate) limit: R,
+}
+
+impl<R: Real, const K: usize> Collector<'_, '_, '_, '_, R, K> {
+    /// Offers node `id` (whose pose is `pose`).
+    #[inline(always)]
+    pub(crate) fn node(&mut self, id: NodeId, pose: &Pose<R>) {
+        let defer = self.out.can_defer();
+        match self.scorer.score_in(pose, self.limit, self.radius, defer) {
+            Scored::Far => {}
+            Scored::Deferred(lower) => self.out.push_deferred(id, lower),
+            Scored::Exact(d) => {
+                if !(d <= self.radius) {
+                    return;
+                }
+                if !defer && !self.out.is_heap() {
+                    // the first node past the cap: the list needs exact
+                    // distances now to drop the farthest
+                    let (scorer, nodes) = (self.scorer, self.nodes);
+                    self.out
+                        .resolve(|i| nodes.get(i as usize).map(|n| scorer.exact(n.pose())));
+                }
+                self.out.offer(id, d);
+                self.limit = self.radius.min(self.out.worst());
+            }
+        }
+    }
+}
+
+/// What [`Scorer::score_in`] found.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Scored<R> {
+    /// Certainly farther than the limit.
+    Far,
+    /// Certainly within the radius; a lower bound of the distance.
+    Deferred(R),
+    /// The exact distance.
+    Exact(R),
 }
 
 /// `metric.distance(node, query)`, or `None` when it is certain that this
@@ -170,8 +429,24 @@ pub(crate) struct Scorer<'m, R> {
     /// `|q2|^2 (1 - 12 eps)`: with the node's squared norm, a lower bound of
     /// the product of the squared norms.
     qn2: R,
+    /// `w_t^2` and `2 w_r^2` (rounded), for the square-root-free pre-test.
+    wt2_plain: R,
+    wr2x2: R,
     /// Both weights are non-negative: the shortcuts are sound.
     sound: bool,
+}
+
+/// The bounds [`Scorer::lower`] computed on the way.
+#[derive(Clone, Copy)]
+pub(crate) struct Lower<R> {
+    /// The exact translation term.
+    tt: R,
+    /// `|q1.q2|`.
+    c: R,
+    /// `|q1|^2`.
+    n1: R,
+    /// `tt + w_r lb`: a lower bound of the computed distance.
+    lower: R,
 }
 
 impl<'m, R: Real> Scorer<'m, R> {
@@ -182,6 +457,8 @@ impl<'m, R: Real> Scorer<'m, R> {
             query: *query,
             wt2: metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0)),
             qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
+            wt2_plain: metric.w_t * metric.w_t,
+            wr2x2: R::TWO * metric.w_r * metric.w_r,
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
         }
     }
@@ -191,11 +468,68 @@ impl<'m, R: Real> Scorer<'m, R> {
     /// predictable). `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`.
     #[inline(always)]
     pub(crate) fn score_far_first(&self, node: &Pose<R>, limit: R) -> Option<R> {
-        let dt = node.translation - self.query.translation;
-        if self.sound && dt.norm_squared() * self.wt2 > limit * limit {
+        if self.far(node, limit) {
             return None;
         }
         self.score(node, limit)
+    }
+
+    /// The translation term alone is certainly above `limit`:
+    /// `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`.
+    #[inline(always)]
+    pub(crate) fn far(&self, node: &Pose<R>, limit: R) -> bool {
+        let dt = node.translation - self.query.translation;
+        self.sound && dt.norm_squared() * self.wt2 > limit * limit
+    }
+
+    /// The exact distance, `metric.distance(node, query)` (the same bits
+    /// as [`score`](Self::score)'s).
+    #[inline(always)]
+    pub(crate) fn exact(&self, node: &Pose<R>) -> R {
+        self.metric.distance(node, &self.query)
+    }
+
+    /// [`score`](Self::score) for a radius query: `Far` when the distance
+    /// is certainly above `limit`; with `defer`, `Deferred(lower bound)` when
+    /// it is certainly at most `radius` (no `atan2`); else the exact distance.
+    ///
+    /// The upper bound of the computed half angle `h`: with `c = |q1.q2|`
+    /// and `N = |q1|^2 |q2|^2` in `[1/2, 2]`, the angle `phi` between the
+    /// quaternions has `cos phi = c / sqrt(N) >= c min(1, 2 - N)` (`1/x >=
+    /// 2 - x`), so `cos phi >= C`, with `c` and `N` moved by `64 eps` and
+    /// `16 eps` against the rounding of the dot product and the norms; then
+    /// `phi <= (pi / (2 sqrt 2)) sqrt(2 (1 - C))` (`sin x / x >= (2 sqrt 2)
+    /// / pi` on `[0, pi/4]`), and the computed `h = atan2(|v|, c)` is within
+    /// `256 eps` of `phi` (the rounding of `v`, `c` and `atan2` is below
+    /// `50 eps` for such norms). Rounding is monotonic, so `tt + w_r * ub <=
+    /// radius` implies that the computed distance is too.
+    #[inline(always)]
+    pub(crate) fn score_in(&self, node: &Pose<R>, limit: R, radius: R, defer: bool) -> Scored<R> {
+        let (metric, query) = (self.metric, &self.query);
+        if !self.sound {
+            return Scored::Exact(metric.distance(node, query));
+        }
+        let Some(Lower { tt, c, n1, lower }) = self.lower(node, limit) else {
+            return Scored::Far;
+        };
+        if defer {
+            let eps = R::EPSILON;
+            // `n` is an upper bound of N: qn2 carries a (1 - 12 eps) factor
+            let n = n1 * self.qn2 * (R::ONE + eps * R::from_f64(32.0));
+            if n >= R::HALF && n <= R::TWO {
+                let cos_lo = (c - eps * R::from_f64(64.0))
+                    * (R::TWO - n).min(R::ONE)
+                    * (R::ONE - eps * R::from_f64(4.0));
+                let chord = (R::TWO * (R::ONE - cos_lo)).max(R::ZERO).sqrt()
+                    * (R::ONE + eps * R::from_f64(4.0));
+                let ub = chord * R::from_f64(1.110_720_8) * (R::ONE + eps * R::from_f64(4.0))
+                    + eps * R::from_f64(256.0);
+                if tt + metric.w_r * ub <= radius {
+                    return Scored::Deferred(lower);
+                }
+            }
+        }
+        Scored::Exact(tt + metric.rotation_term(node, query))
     }
 
     #[inline(always)]
@@ -204,15 +538,33 @@ impl<'m, R: Real> Scorer<'m, R> {
         if !self.sound {
             return Some(metric.distance(node, query));
         }
+        let l = self.lower(node, limit)?;
+        Some(l.tt + metric.rotation_term(node, query))
+    }
+
+    /// The lower bound of the distance (the module docs' steps 1 and 2), or
+    /// `None` when it is above `limit`. Only for sound weights.
+    ///
+    /// A test without square roots comes first (their latency dominates a
+    /// rejection): with `T = w_t^2 |dt|^2`, `B = 2 w_r^2 (1 - C)` (so that
+    /// `tt ~ sqrt T` and `w_r lb ~ sqrt B`), `(sqrt T + sqrt B)^2 = T + B +
+    /// 2 sqrt(TB) >= T + B + 4TB / (T + B)` (AM-GM); so `(T + B)^2 + 4TB >
+    /// limit^2 (1 + 64 eps) (T + B)` implies `sqrt T + sqrt B > limit (1 +
+    /// 24 eps)`, which the rounding of the products and roots (below `10
+    /// eps`) cannot bring under `limit`: the square-root test would reject
+    /// too, so the answer is the same.
+    #[inline(always)]
+    fn lower(&self, node: &Pose<R>, limit: R) -> Option<Lower<R>> {
+        let metric = self.metric;
         // every bound is computed and one branch decides: the individual tests
         // are data-dependent coin flips, so branching on each costs more in
         // mispredictions than computing all of them
-        let dt = node.translation - query.translation;
-        // the same operations as `Metric::translation_term`, so the same bits
-        let tt = metric.w_t * dt.norm_squared().sqrt();
+        let dt = node.translation - self.query.translation;
+        let n2 = dt.norm_squared();
         let q1 = node.rotation;
         let c = q1.dot(self.query.rotation).abs();
-        let n12 = q1.norm_squared() * self.qn2;
+        let n1 = q1.norm_squared();
+        let n12 = n1 * self.qn2;
         // an upper bound of 1 / min(n12, 1): 3 - 2x >= 1/x on [1/2, 1]
         let inv = if n12 >= R::HALF {
             (R::from_f64(3.0) - R::TWO * n12).max(R::ONE)
@@ -220,14 +572,24 @@ impl<'m, R: Real> Scorer<'m, R> {
             R::ONE / n12
         };
         let cos_up = c * (R::ONE + R::EPSILON * R::from_f64(20.0)) * inv;
-        let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
-            * (R::ONE - R::EPSILON * R::from_f64(4.0));
-        // `tt + w_r lb >= tt`, so this also rejects `tt > limit`, a negative
-        // limit and NaN
-        if !(tt + metric.w_r * lb <= limit) {
+        let om = (R::ONE - cos_up).max(R::ZERO);
+        let (t, b) = (n2 * self.wt2_plain, self.wr2x2 * om);
+        let s = t + b;
+        let l2 = limit * limit * (R::ONE + R::EPSILON * R::from_f64(64.0));
+        if s * s + R::from_f64(4.0) * t * b > l2 * s {
             return None;
         }
-        Some(tt + metric.rotation_term(node, query))
+        // the same operations as `Metric::translation_term`, so the same bits
+        let tt = metric.w_t * n2.sqrt();
+        let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
+            * (R::ONE - R::EPSILON * R::from_f64(4.0));
+        let lower = tt + metric.w_r * lb;
+        // `tt + w_r lb >= tt`, so this also rejects `tt > limit`, a negative
+        // limit and NaN
+        if !(lower <= limit) {
+            return None;
+        }
+        Some(Lower { tt, c, n1, lower })
     }
 }
 
@@ -265,4 +627,80 @@ pub trait NearestIndex<R: Real> {
         radius: R,
         out: &mut Neighbours<R, K>,
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::quat::Quat;
+    use crate::math::vec3::Vec3;
+    use crate::rng::Rng;
+
+    /// A cloud of random poses as (unlinked) nodes.
+    fn cloud(n: usize, seed: u64) -> Vec<Node<f64>> {
+        let (lo, hi) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(40.0, 40.0, 40.0));
+        let mut rng = Rng::new(seed);
+        (0..n)
+            .map(|_| {
+                let translation = rng.point_in_box(lo, hi);
+                let rotation = rng.rotation();
+                Node::new(
+                    Pose {
+                        translation,
+                        rotation,
+                    },
+                    0.0,
+                )
+            })
+            .collect()
+    }
+
+    #[test]
+    fn radius_query_defers_inside_and_is_exact_past_the_cap() {
+        let nodes = cloud(600, 7);
+        let metric = Metric::new(1.0, 10.0);
+        let q = Pose {
+            translation: Vec3::new(20.0, 20.0, 20.0),
+            rotation: Quat::IDENTITY,
+        };
+        // room for everything in the radius: some entries stay deferred
+        let mut roomy: Neighbours<f64, 256> = Neighbours::new(256);
+        Linear.within(&nodes, &metric, &q, 20.0, &mut roomy);
+        let n = roomy.len();
+        let deferred = (0..n).filter(|&i| !roomy.is_exact(i)).count();
+        assert!(n > 8 && n < 256, "{n} in the radius");
+        assert!(deferred > 0 && deferred < n, "{deferred} of {n} deferred");
+        // a cap below that: every kept distance is exact, and they are the nearest
+        let mut capped: Neighbours<f64, 256> = Neighbours::new(5);
+        Linear.within(&nodes, &metric, &q, 20.0, &mut capped);
+        assert_eq!(capped.len(), 5);
+        assert!((0..5).all(|i| capped.is_exact(i)));
+        roomy.finish(&nodes, &metric, &q);
+        let mut kept: Vec<_> = capped.as_slice().to_vec();
+        kept.sort_by(|a, b| a.distance.total_cmp(&b.distance).then(a.id.cmp(&b.id)));
+        assert_eq!(kept.as_slice(), &roomy.as_slice()[..5]);
+    }
+
+    #[test]
+    fn finish_ranks_and_remove_keeps_order() {
+        let mut l: Neighbours<f64, 8> = Neighbours::new(8);
+        for (id, d) in [(4, 3.0), (1, 1.0), (7, 3.0), (2, 0.5)] {
+            l.offer(id, d);
+        }
+        l.finish(&[], &Metric::new(1.0, 1.0), &Pose::IDENTITY);
+        let ids: heapless::Vec<NodeId, 8> = l.as_slice().iter().map(|n| n.id).collect();
+        assert_eq!(ids.as_slice(), &[2, 1, 4, 7]);
+        l.remove(1);
+        let ids: heapless::Vec<NodeId, 8> = l.as_slice().iter().map(|n| n.id).collect();
+        assert_eq!(ids.as_slice(), &[2, 4, 7]);
+        // full: the farthest (by distance, then id) gives way
+        let mut f: Neighbours<f64, 3> = Neighbours::new(3);
+        for (id, d) in [(4, 3.0), (1, 1.0), (7, 3.0), (2, 0.5), (9, 3.0)] {
+            f.offer(id, d);
+        }
+        assert_eq!(f.worst(), 3.0);
+        f.finish(&[], &Metric::new(1.0, 1.0), &Pose::IDENTITY);
+        let ids: heapless::Vec<NodeId, 3> = f.as_slice().iter().map(|n| n.id).collect();
+        assert_eq!(ids.as_slice(), &[2, 1, 4]);
+    }
 }
