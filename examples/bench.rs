@@ -240,23 +240,31 @@ fn merge(a: &mut serde_json::Value, b: serde_json::Value) {
 }
 
 fn scaling_lines(base: &serde_json::Value, r: &RunResult<f64>, capacity: usize) {
-    let mut prev = (0u32, 1u32, 0.0f64);
+    // (iterations, nodes, wall ms, CPU ms) at the previous checkpoint
+    let mut prev = (0u32, 1u32, 0.0f64, Some(0.0f64));
     let mut blocks = Vec::new();
-    for &(it, nodes, ms) in &r.checkpoints {
+    for &(it, nodes, ms, cpu) in &r.checkpoints {
         let mut line = base.clone();
-        let per = 1000.0 * (ms - prev.2) / f64::from((it - prev.0).max(1));
+        let span = f64::from((it - prev.0).max(1));
+        let per = 1000.0 * (ms - prev.2) / span;
+        let cpu_per = cpu.zip(prev.3).map(|(c, p)| 1000.0 * (c - p) / span);
         merge(
             &mut line,
-            json!({ "iterations": it, "nodes": nodes, "ms_per_1000": per }),
+            json!({
+                "iterations": it,
+                "nodes": nodes,
+                "ms_per_1000": per,
+                "cpu_ms_per_1000": cpu_per,
+            }),
         );
         println!("{line}");
-        blocks.push((prev.1, nodes, per));
-        prev = (it, nodes, ms);
+        blocks.push((prev.1, nodes, per, cpu_per));
+        prev = (it, nodes, ms, cpu);
     }
     for target in [1000u32, 10_000, 49_000] {
         let hit = blocks
             .iter()
-            .find(|(from, to, _)| *from < target && *to >= target && (*from as usize) < capacity);
+            .find(|(from, to, ..)| *from < target && *to >= target && (*from as usize) < capacity);
         let mut line = base.clone();
         merge(
             &mut line,
@@ -264,6 +272,7 @@ fn scaling_lines(base: &serde_json::Value, r: &RunResult<f64>, capacity: usize) 
                 "scaling_at_nodes": target,
                 "block_nodes": hit.map(|h| [h.0, h.1]),
                 "ms_per_1000": hit.map(|h| h.2),
+                "cpu_ms_per_1000": hit.and_then(|h| h.3),
             }),
         );
         println!("{line}");

@@ -26,19 +26,22 @@ pub struct RunResult<R> {
     pub cost_trace: Vec<R>,
     /// A copy of the final tree (only when asked for).
     pub tree: Vec<Node<R>>,
-    /// `(iterations, nodes, ms since the start)` every `checkpoint_every`
-    /// iterations (only with [`run_with`] and a non-zero period).
-    pub checkpoints: Vec<(u32, u32, f64)>,
+    /// `(iterations, nodes, wall ms since the start, CPU ms since the start
+    /// where the OS reports it)` every `checkpoint_every` iterations (only
+    /// with [`run_with`] and a non-zero period).
+    pub checkpoints: Vec<(u32, u32, f64, Option<f64>)>,
     /// CPU time of the planning thread (ms), where the OS reports it
     /// (Linux: `/proc/thread-self/schedstat`); on a loaded machine it is
     /// steadier than `wall_ms`.
     pub cpu_ms: Option<f64>,
 }
 
-/// Nanoseconds this thread has run on a CPU (Linux), `None` elsewhere.
+/// Nanoseconds this thread has run on a CPU (the thread CPU clock, read
+/// when asked: fine enough for blocks of a few ms), `None` where the OS has
+/// no such clock.
 pub fn thread_cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
+    let t = cpu_time::ThreadTime::try_now().ok()?;
+    u64::try_from(t.as_duration().as_nanos()).ok()
 }
 
 /// The nearest-neighbour index of a run.
@@ -157,7 +160,10 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
             trace.push(p.best_cost);
         }
         if x.checkpoint_every > 0 && (i + 1) % x.checkpoint_every == 0 {
-            checkpoints.push((p.iterations, p.nodes, t0.elapsed().as_secs_f64() * 1e3));
+            let cpu = cpu0
+                .zip(thread_cpu_ns())
+                .map(|(a, b)| b.saturating_sub(a) as f64 * 1e-6);
+            checkpoints.push((p.iterations, p.nodes, t0.elapsed().as_secs_f64() * 1e3, cpu));
         }
     }
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
