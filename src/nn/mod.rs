@@ -429,9 +429,6 @@ pub(crate) struct Scorer<'m, R> {
     /// `|q2|^2 (1 - 12 eps)`: with the node's squared norm, a lower bound of
     /// the product of the squared norms.
     qn2: R,
-    /// `w_t^2` and `2 w_r^2` (rounded), for the square-root-free pre-test.
-    wt2_plain: R,
-    wr2x2: R,
     /// Both weights are non-negative: the shortcuts are sound.
     sound: bool,
 }
@@ -457,8 +454,6 @@ impl<'m, R: Real> Scorer<'m, R> {
             query: *query,
             wt2: metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0)),
             qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
-            wt2_plain: metric.w_t * metric.w_t,
-            wr2x2: R::TWO * metric.w_r * metric.w_r,
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
         }
     }
@@ -544,15 +539,6 @@ impl<'m, R: Real> Scorer<'m, R> {
 
     /// The lower bound of the distance (the module docs' steps 1 and 2), or
     /// `None` when it is above `limit`. Only for sound weights.
-    ///
-    /// A test without square roots comes first (their latency dominates a
-    /// rejection): with `T = w_t^2 |dt|^2`, `B = 2 w_r^2 (1 - C)` (so that
-    /// `tt ~ sqrt T` and `w_r lb ~ sqrt B`), `(sqrt T + sqrt B)^2 = T + B +
-    /// 2 sqrt(TB) >= T + B + 4TB / (T + B)` (AM-GM); so `(T + B)^2 + 4TB >
-    /// limit^2 (1 + 64 eps) (T + B)` implies `sqrt T + sqrt B > limit (1 +
-    /// 24 eps)`, which the rounding of the products and roots (below `10
-    /// eps`) cannot bring under `limit`: the square-root test would reject
-    /// too, so the answer is the same.
     #[inline(always)]
     fn lower(&self, node: &Pose<R>, limit: R) -> Option<Lower<R>> {
         let metric = self.metric;
@@ -572,13 +558,6 @@ impl<'m, R: Real> Scorer<'m, R> {
             R::ONE / n12
         };
         let cos_up = c * (R::ONE + R::EPSILON * R::from_f64(20.0)) * inv;
-        let om = (R::ONE - cos_up).max(R::ZERO);
-        let (t, b) = (n2 * self.wt2_plain, self.wr2x2 * om);
-        let s = t + b;
-        let l2 = limit * limit * (R::ONE + R::EPSILON * R::from_f64(64.0));
-        if s * s + R::from_f64(4.0) * t * b > l2 * s {
-            return None;
-        }
         // the same operations as `Metric::translation_term`, so the same bits
         let tt = metric.w_t * n2.sqrt();
         let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
