@@ -10,7 +10,10 @@
 //!    most `pi/2 max_step`);
 //! 3. gather the neighbours within the rewire radius (the closest
 //!    `max_neighbours`), sort them by the cost they would give the new node,
-//!    and take the first whose edge is collision-free as the parent;
+//!    and take the first whose edge is collision-free as the parent (the
+//!    radius query proves membership with bounds and leaves most distances
+//!    as lower bounds: only the candidates that come up, here and in step 4,
+//!    pay for the exact `atan2`; see [`Neighbours`]);
 //! 4. rewire: every neighbour that the new node would make cheaper, and whose
 //!    edge from the new node is free, is moved under it; the cost change is
 //!    propagated to its subtree;
@@ -44,7 +47,9 @@
 //! two index queries (O(n) for [`Linear`]), at most `2K + 1` edge checks of
 //! `E * Z` sphere tests each, and cost propagation: each of up to `K`
 //! rewired neighbours updates its subtree, so at most `K * n` node updates
-//! (in practice the subtrees are small and disjoint); the shortcut adds one
+//! (in practice the subtrees are small and disjoint); at most `K + 1` exact
+//! distances for deferred neighbours, in at most `2K + 3` choose-parent
+//! rounds of `O(K)` each; the shortcut adds one
 //! edge check (its chord is at most the bounds' diagonal) and one more
 //! propagation of at most `n` nodes. Most of that bound is never spent:
 //! see the broad phase of [`MotionCheck::check_edge`].
