@@ -5,19 +5,24 @@
 //! - [`nearest`](NearestIndex::nearest): the node with the smallest metric
 //!   distance to the query; ties go to the lowest node id;
 //! - [`within`](NearestIndex::within): the nodes at distance `<= radius`,
-//!   keeping the `cap` closest when there are more (ordered by distance, then
-//!   id), written to a [`Neighbours`] buffer.
+//!   keeping the `cap` closest by (distance, id) when there are more,
+//!   written to a [`Neighbours`] buffer, where a distance nobody needed yet
+//!   may be left as a lower bound (see [`Neighbours`];
+//!   [`Neighbours::finish`] gives the exact, ranked form).
 //!
 //! Distances are `metric.distance(node pose, query)`, node first.
 //! An index sees node ids and poses, never tree links.
 //!
 //! # Why both indexes give the same bits
-//! Every candidate goes through one function, [`distance_within`]: it either
+//! Every candidate goes through one scorer: for a nearest query it either
 //! returns exactly `metric.distance(node, query)` or proves, with bounds that
 //! are safe under rounding, that this distance exceeds a limit the caller
-//! would reject anyway. The indexes differ only in which nodes they offer to
-//! it and in which order, and both answers (the `(distance, id)` minimum, the
-//! `cap` smallest within the radius) do not depend on that order.
+//! would reject anyway ([`distance_within`]); for a radius query it may also
+//! prove the node inside the radius and return a lower bound instead. The
+//! indexes differ only in which nodes they offer and in which order, and the
+//! answers (the `(distance, id)` minimum; the set of the `cap` smallest
+//! within the radius, each with the same exact distance or the same bound)
+//! do not depend on that order.
 
 pub mod grid;
 pub mod linear;
