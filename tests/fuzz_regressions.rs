@@ -267,3 +267,72 @@ fn grid_accepts_what_linear_accepts_for_a_huge_translation_weight() {
     g.run(50);
     assert!(lin.nodes() == g.nodes(), "grid and linear trees differ");
 }
+
+/// `fuzz/regressions/planner/grid-subnormal-weight` (42 bytes, found while
+/// fuzzing the deferred radius query; the bug is older): f64, `w_t` = `w_r`
+/// = `f64::MIN_POSITIVE`, `max_step` as small, a shrinking radius with
+/// gamma 0, one neighbour. Broke "the grid index gives the linear scan's
+/// tree": the cell edge times `w_t` is subnormal, its square underflows to
+/// 0, the grid's budget became `0 * inf` = NaN and the row spans collapsed
+/// to the query's own cells, so nodes within the limit were never offered.
+const GRID_SUBNORMAL_WEIGHT: &[u8] = &[
+    0x6a, 0x22, 0x6a, 0x01, 0x2a, 0x27, 0x6a, 0x6a, 0x6b, 0x6a, 0x6a, 0x6a, 0x6a, 0x22, 0x6a, 0x6a,
+    0x6a, 0x6a, 0x6a, 0x6a, 0x6a, 0x6a, 0xde, 0x6a, 0x6a, 0x6a, 0x6a, 0x6a, 0x6a, 0x65, 0x6a, 0x6a,
+    0x6a, 0xde, 0xde, 0xde, 0xde, 0xde, 0xde, 0xde, 0x29, 0x6a,
+];
+
+#[test]
+fn planner_fuzz_input_grid_subnormal_weight() {
+    problem::FuzzProblem::decode(GRID_SUBNORMAL_WEIGHT).exercise();
+}
+
+/// The same bug, written out: with weights this small every distance is
+/// near the bottom of the normal range, the grid's cell bounds are no
+/// longer representable, and it must still give the linear scan's tree
+/// (it now scans: `edge * w_t` has to be a normal number for a cell search).
+#[test]
+fn grid_agrees_with_linear_for_the_smallest_normal_weights() {
+    let problem = Problem {
+        bounds: Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(2.0, 2.0, 2.0)),
+        start: Pose {
+            translation: Vec3::new(0.1, 0.1, 0.1),
+            rotation: Quat::IDENTITY,
+        },
+        goal: Pose {
+            translation: Vec3::new(1.9, 1.9, 1.9),
+            rotation: Quat::IDENTITY,
+        },
+        goal_tolerance: GoalTolerance {
+            translation: 0.2,
+            rotation: 0.5,
+        },
+        keep_out: &[],
+    };
+    for steering in [Steering::Screw, Steering::Decoupled] {
+        let config = Config {
+            max_step: f64::MIN_POSITIVE,
+            goal_bias: 0.05,
+            w_t: f64::MIN_POSITIVE,
+            w_r: f64::MIN_POSITIVE,
+            edge_resolution: 0.5,
+            rewire: Rewire::Shrinking { gamma: 0.0 },
+            max_neighbours: 4,
+            seed: 3,
+            steering,
+        };
+        let mut linear_nodes = [Node::<f64>::EMPTY; 64];
+        let mut lin = Planner::<f64, Linear, 16>::new(problem, config, &mut linear_nodes, Linear)
+            .expect("a valid configuration");
+        let mut nodes = [Node::<f64>::EMPTY; 64];
+        let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, 64)];
+        let grid = Grid::from_block(&config, 64, &mut words).expect("required_words is enough");
+        let mut g = Planner::<f64, Grid<'_, f64>, 16>::new(problem, config, &mut nodes, grid)
+            .expect("the grid takes what the linear index takes");
+        lin.run(200);
+        g.run(200);
+        assert!(
+            lin.nodes() == g.nodes(),
+            "{steering:?}: grid and linear trees differ"
+        );
+    }
+}

@@ -60,6 +60,9 @@ pub trait Real:
     const INFINITY: Self;
     /// Largest finite value.
     const MAX: Self;
+    /// Smallest positive normal value (below it, relative rounding bounds
+    /// no longer hold).
+    const MIN_POSITIVE: Self;
     /// Below this half angle (radians) the screw functions switch from their
     /// closed forms, which cancel catastrophically near 0 (error about
     /// `eps / h^2`), to Taylor series (error about `h^8`); the value balances
@@ -174,6 +177,7 @@ macro_rules! impl_real {
             const EPSILON: Self = <$t>::EPSILON;
             const INFINITY: Self = <$t>::INFINITY;
             const MAX: Self = <$t>::MAX;
+            const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
             const SERIES_ANGLE: Self = $series;
             const BYTES: usize = core::mem::size_of::<$t>();
 

@@ -181,11 +181,11 @@ struct Probe<R> {
     u: [R; 3],
     cell: [u32; 3],
     slack: [R; 3],
-    /// `(edge * w_t)^2 * (1 - 16 eps)`: a squared gap in cell units times this
-    /// is at most the squared translation term of any point across the gap.
-    scale2: R,
-    /// `1 / scale2`, rounded up.
-    inv_scale2: R,
+    /// `1 / (edge * w_t)`, rounded up by `16 eps`: a metric distance times
+    /// this is at least the gap, in cell units, that the translation term of
+    /// a point that far can cross. ([`Grid::searchable`] makes sure that
+    /// `edge * w_t` is a normal number, so relative bounds hold.)
+    inv_ew: R,
 }
 
 impl<R: Real> Probe<R> {
@@ -203,10 +203,7 @@ impl<R: Real> Probe<R> {
                 Layout::axis_cell(u[2], d[2]),
             ],
             slack: [slack(0), slack(1), slack(2)],
-            scale2: ew * ew * (R::ONE - R::EPSILON * R::from_f64(16.0)),
-            // rounded up, so a budget is never short of `limit^2 / scale2`
-            inv_scale2: R::ONE / (ew * ew * (R::ONE - R::EPSILON * R::from_f64(16.0)))
-                * (R::ONE + R::EPSILON * R::from_f64(4.0)),
+            inv_ew: R::ONE / ew * (R::ONE + R::EPSILON * R::from_f64(16.0)),
         }
     }
 
@@ -230,7 +227,7 @@ impl<R: Real> Probe<R> {
     /// farther than `limit` in the translation term alone.
     #[inline]
     fn beyond(&self, g2: R, limit: R) -> bool {
-        g2 * self.scale2 > limit * limit
+        g2 > self.budget(limit)
     }
 
     /// The cells `[lo, hi]` along axis `a` (clamped to `[0, n)`) that can
@@ -248,7 +245,10 @@ impl<R: Real> Probe<R> {
     /// `limit` as a squared gap in cell units (infinite for an infinite limit).
     #[inline]
     fn budget(&self, limit: R) -> R {
-        limit * limit * self.inv_scale2
+        // the reach first, then its square: `limit^2` alone would underflow
+        // for small limits long before the reach does
+        let reach = limit * self.inv_ew;
+        reach * reach * (R::ONE + R::EPSILON * R::from_f64(4.0))
     }
 
     /// Lower bound (cell units) of the gap to every cell of ring `k >= 1`
@@ -377,8 +377,12 @@ impl<'a, R: Real> Grid<'a, R> {
         // a tiny tree in many cells: a ring search would visit about
         // `cells / live` empty cells per node it finds, a scan `live` nodes
         let live = live as u64;
+        // the cell bounds are relative ones: `edge * w_t` must be a normal
+        // number with a finite inverse (a subnormal weight is scanned)
+        let ew = l.edge * metric.w_t;
         if self.broken
             || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
+            || !(ew >= R::MIN_POSITIVE && (R::ONE / ew).is_finite())
             || live * live * 2 < l.cells as u64
         {
             return None;

@@ -457,7 +457,12 @@ impl<'m, R: Real> Scorer<'m, R> {
         Self {
             metric,
             query: *query,
-            wt2: metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0)),
+            wt2: {
+                // a subnormal square has lost the relative precision the
+                // factor below relies on: then no translation shortcut
+                let w2 = metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0));
+                if w2 >= R::MIN_POSITIVE { w2 } else { R::ZERO }
+            },
             qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
         }
@@ -475,11 +480,14 @@ impl<'m, R: Real> Scorer<'m, R> {
     }
 
     /// The translation term alone is certainly above `limit`:
-    /// `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`.
+    /// `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`, when
+    /// `limit^2` is a normal number (a subnormal one is too coarse for the
+    /// relative factor; a product that underflows only ever says "not far").
     #[inline(always)]
     pub(crate) fn far(&self, node: &Pose<R>, limit: R) -> bool {
         let dt = node.translation - self.query.translation;
-        self.sound && dt.norm_squared() * self.wt2 > limit * limit
+        let l2 = limit * limit;
+        self.sound && l2 >= R::MIN_POSITIVE && dt.norm_squared() * self.wt2 > l2
     }
 
     /// The exact distance, `metric.distance(node, query)` (the same bits
