@@ -658,6 +658,7 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             nodes: live,
             radius,
             limit,
+            far2: R::INFINITY,
         };
         // when the last query filled its cap, this one likely will too: then
         // near cells first, so the shrinking `cap`-th distance prunes the rest;

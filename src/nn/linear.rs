@@ -52,15 +52,17 @@ pub(crate) fn scan_nearest<R: Real>(
 ) -> Option<Neighbour<R>> {
     let scorer = Scorer::new(metric, query);
     let mut best: Option<Neighbour<R>> = None;
+    let mut far2 = R::INFINITY;
     for (i, n) in nodes.iter().enumerate() {
         let bound = best.map_or(R::INFINITY, |b| b.distance);
-        if let Some(d) = scorer.score_far_first(n.pose(), bound) {
+        if let Some(d) = scorer.score_far_first(n.pose(), bound, far2) {
             // ascending ids and a strict test: a tie keeps the lower id
             if d < bound {
                 best = Some(Neighbour {
                     id: i as NodeId,
                     distance: d,
                 });
+                far2 = Scorer::<R>::far_threshold(d);
             }
         }
     }
@@ -86,9 +88,10 @@ pub(crate) fn scan_within<R: Real, const K: usize>(
         nodes,
         radius,
         limit,
+        far2: Scorer::<R>::far_threshold(limit),
     };
     for (i, n) in nodes.iter().enumerate() {
-        if !scorer.far(n.pose(), c.limit) {
+        if !scorer.far(n.pose(), c.far2) {
             c.node(i as NodeId, n.pose());
         }
     }

@@ -357,6 +357,8 @@ pub(crate) struct Collector<'s, 'm, 'o, 'n, R, const K: usize> {
     pub(crate) radius: R,
     /// `min(radius, out.worst())`, kept up to date.
     pub(crate) limit: R,
+    /// `Scorer::far_threshold(limit)`, for the linear scan's pre-test.
+    pub(crate) far2: R,
 }
 
 impl<R: Real, const K: usize> Collector<'_, '_, '_, '_, R, K> {
@@ -379,7 +381,11 @@ impl<R: Real, const K: usize> Collector<'_, '_, '_, '_, R, K> {
                         .resolve(|i| nodes.get(i as usize).map(|n| scorer.exact(n.pose())));
                 }
                 self.out.offer(id, d);
-                self.limit = self.radius.min(self.out.worst());
+                let limit = self.radius.min(self.out.worst());
+                if limit != self.limit {
+                    self.limit = limit;
+                    self.far2 = Scorer::<R>::far_threshold(limit);
+                }
             }
         }
     }
@@ -470,24 +476,32 @@ impl<'m, R: Real> Scorer<'m, R> {
 
     /// [`score`](Self::score) behind a cheap translation-only test with its
     /// own branch: for scans where most nodes are far (the branch is then
-    /// predictable). `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`.
+    /// predictable). `far2` is [`far_threshold`](Self::far_threshold)`(limit)`,
+    /// which the scan keeps up to date as its limit shrinks.
     #[inline(always)]
-    pub(crate) fn score_far_first(&self, node: &Pose<R>, limit: R) -> Option<R> {
-        if self.far(node, limit) {
+    pub(crate) fn score_far_first(&self, node: &Pose<R>, limit: R, far2: R) -> Option<R> {
+        if self.far(node, far2) {
             return None;
         }
         self.score(node, limit)
     }
 
-    /// The translation term alone is certainly above `limit`:
-    /// `w_t^2 |dt|^2 (1 - 16 eps) > limit^2` implies `tt > limit`, when
-    /// `limit^2` is a normal number (a subnormal one is too coarse for the
-    /// relative factor; a product that underflows only ever says "not far").
+    /// The threshold for [`far`](Self::far): `limit^2`, but at least the
+    /// smallest normal number (a subnormal square is too coarse for the
+    /// relative factor of `w_t^2`; a larger threshold only prunes less).
     #[inline(always)]
-    pub(crate) fn far(&self, node: &Pose<R>, limit: R) -> bool {
+    pub(crate) fn far_threshold(limit: R) -> R {
+        (limit * limit).max(R::MIN_POSITIVE)
+    }
+
+    /// The translation term alone is certainly above the limit whose
+    /// [`far_threshold`](Self::far_threshold) is `far2`: `w_t^2 |dt|^2 (1 -
+    /// 16 eps) > limit^2` implies `tt > limit` (with `w_t^2` normal, see
+    /// [`new`](Self::new); a product that underflows only says "not far").
+    #[inline(always)]
+    pub(crate) fn far(&self, node: &Pose<R>, far2: R) -> bool {
         let dt = node.translation - self.query.translation;
-        let l2 = limit * limit;
-        self.sound && l2 >= R::MIN_POSITIVE && dt.norm_squared() * self.wt2 > l2
+        self.sound && dt.norm_squared() * self.wt2 > far2
     }
 
     /// The exact distance, `metric.distance(node, query)` (the same bits
