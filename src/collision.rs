@@ -130,6 +130,13 @@ impl<R: Real> Validity<R> for KeepOut<'_, R> {
     }
 }
 
+/// The longest track an edge of this chord can have, with room for rounding:
+/// `k * chord * (1 + 1e-6) + tol`.
+#[inline]
+fn sum_bound<R: Real>(chord: R, k: R, tol: R) -> R {
+    k * chord * (R::ONE + R::from_f64(1e-6)) + tol
+}
+
 /// The edge checker: resolution, bounds and the validity of poses.
 #[derive(Clone, Copy, Debug)]
 pub struct MotionCheck<R> {
@@ -547,6 +554,14 @@ impl<R: Real> MotionCheck<R> {
         }
         let set = local.set(src);
         if !clear_of(zones, set, b, margin) {
+            return false;
+        }
+        // a helix is at most `pi/2` times its chord (a line exactly its
+        // chord): a longer computed track is rounding noise (translations
+        // far from the origin, e.g. 1e31 m in a point box), and checking it
+        // at the resolution would be billions of poses; such an edge is not
+        // free (this only ever rejects)
+        if !(length <= sum_bound(chord, k, self.planar_tol)) {
             return false;
         }
         let n = self.samples(length);
