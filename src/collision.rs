@@ -130,13 +130,6 @@ impl<R: Real> Validity<R> for KeepOut<'_, R> {
     }
 }
 
-/// The longest track an edge of this chord can have, with room for rounding:
-/// `k * chord * (1 + 1e-6) + tol`.
-#[inline]
-fn sum_bound<R: Real>(chord: R, k: R, tol: R) -> R {
-    k * chord * (R::ONE + R::from_f64(1e-6)) + tol
-}
-
 /// The edge checker: resolution, bounds and the validity of poses.
 #[derive(Clone, Copy, Debug)]
 pub struct MotionCheck<R> {
@@ -560,8 +553,9 @@ impl<R: Real> MotionCheck<R> {
         // chord): a longer computed track is rounding noise (translations
         // far from the origin, e.g. 1e31 m in a point box), and checking it
         // at the resolution would be billions of poses; such an edge is not
-        // free (this only ever rejects)
-        if !(length <= sum_bound(chord, k, self.planar_tol)) {
+        // free (this only ever rejects; `1e-6` and the tolerance are room
+        // for the rounding of a genuine helix)
+        if !(length <= chord * k * (R::ONE + R::from_f64(1e-6)) + self.planar_tol) {
             return false;
         }
         let n = self.samples(length);

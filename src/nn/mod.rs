@@ -301,20 +301,7 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
 
     /// Drops the entry of node `id`, keeping the others in order.
     pub fn remove(&mut self, id: NodeId) {
-        let Some(mut i) = self.items.iter().position(|n| n.id == id) else {
-            return;
-        };
-        // bubble it to the end, then cut it off
-        while let (Some([a, b]), Some([x, y])) =
-            (self.items.get_mut(i..=i + 1), self.exact.get_mut(i..=i + 1))
-        {
-            core::mem::swap(a, b);
-            core::mem::swap(x, y);
-            i += 1;
-        }
-        self.items.truncate(i);
-        self.exact.truncate(i);
-        self.heap = false;
+        self.retain(|n, _| n.id != id);
     }
 
     /// Keeps the entries for which `keep(entry, exact)` holds, in order.
@@ -519,7 +506,7 @@ impl<'m, R: Real> Scorer<'m, R> {
     /// and `N = |q1|^2 |q2|^2` in `[1/2, 2]`, the angle `phi` between the
     /// quaternions has `cos phi = c / sqrt(N) >= c min(1, 2 - N)` (`1/x >=
     /// 2 - x`), so `cos phi >= C`, with `c` and `N` moved by `64 eps` and
-    /// `16 eps` against the rounding of the dot product and the norms; then
+    /// `32 eps` against the rounding of the dot product and the norms; then
     /// `phi <= (pi / (2 sqrt 2)) sqrt(2 (1 - C))` (`sin x / x >= (2 sqrt 2)
     /// / pi` on `[0, pi/4]`), and the computed `h = atan2(|v|, c)` is within
     /// `256 eps` of `phi` (the rounding of `v`, `c` and `atan2` is below
