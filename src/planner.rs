@@ -834,7 +834,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         );
         // drop x itself from the candidates
         self.nbrs.remove(x);
-        let keep = self.nbrs.clone();
+        // choose-parent without a `near` only makes distances exact, which
+        // rewiring can use as they are: no copy of the list needed
         let old = self.tree.get(x).cost();
         if let Some((p, cost)) = self.choose_parent(&pose, None)
             && cost < old
@@ -844,7 +845,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             self.consider_goal(x);
             self.propagate(x);
         }
-        self.nbrs = keep;
         self.rewire_through(x);
     }
 }
