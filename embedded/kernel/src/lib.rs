@@ -27,8 +27,10 @@
 //! buffer.
 
 #![cfg_attr(not(test), no_std)]
+#![cfg_attr(target_arch = "sparc", feature(asm_experimental_arch))] // the markers' `nop`
 #![deny(missing_docs)]
 
+pub mod firmware;
 pub mod scenario;
 
 use core::fmt;

@@ -12,8 +12,10 @@
 //! - with the `defmt` feature, `dqrrt-defmt bytes=N`: the library's types
 //!   were formatted through defmt (a logger that counts the encoded bytes).
 //!
-//! `bench_start` / `bench_stop` bracket `planner.run(n)` (and, first, an
-//! empty window for calibration) for the instruction-counting QEMU plugin.
+//! The kernel's `bench_start` / `bench_stop` bracket `planner.run(n)` (and,
+//! first, an empty window for calibration) for the instruction-counting QEMU
+//! plugin; everything but the console, the exit and the stack pointer is
+//! shared with the other firmwares (`dqrrt_kernel::firmware`).
 
 #![no_std]
 #![no_main]
@@ -21,120 +23,47 @@
 use core::mem::size_of;
 use cortex_m as _; // its critical-section implementation
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::{debug, hprint, hprintln};
 use dqrrt::{Arena, Node, Planner};
-use dqrrt_kernel::{Outcome, Probe, plan, scenario::planner};
+use dqrrt_kernel::firmware;
 
-const N: usize = planner::MAX_NODES;
 /// Random inputs of the square-root check (vsqrt against libm).
 const SQRT_CHECKS: u32 = 1_000_000;
-
-/// Node storage. Only `main` touches these, once each, before any
-/// interrupt is enabled (none is).
-static mut ARENA_F32: Arena<f32, N> = Arena::new();
-#[cfg(feature = "f64")]
-static mut ARENA_F64: Arena<f64, N> = Arena::new();
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
     hprintln!("PANIC: {}", info);
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        core::hint::spin_loop();
-    }
+    exit(false)
 }
 
-/// Start of the instruction-count window (the plugin watches its address).
-#[inline(never)]
-#[unsafe(no_mangle)]
-pub extern "C" fn bench_start() {
-    // SAFETY: a `nop` touches nothing. The asm keeps the function (and its
-    // address) alive; an empty body would be removed.
-    unsafe { core::arch::asm!("nop", options(nomem, nostack)) }
-}
-
-/// End of the window. Its body differs from `bench_start`'s so that the two
-/// are never folded into one.
-#[inline(never)]
-#[unsafe(no_mangle)]
-pub extern "C" fn bench_stop() {
-    // SAFETY: as above.
-    unsafe { core::arch::asm!("nop", "nop", options(nomem, nostack)) }
-}
-
-struct Markers;
-
-impl Probe for Markers {
-    fn before_run(&mut self) {
-        bench_start();
-    }
-    fn after_run(&mut self) {
-        bench_stop();
-    }
-}
+dqrrt_kernel::stack_use_fn!("mov {}, sp", &raw const __sheap as usize);
 
 unsafe extern "C" {
     /// cortex-m-rt: the first free word after `.bss` and `.uninit`.
     static __sheap: u32;
 }
 
-const PAINT: u32 = 0xDEAD_BEEF;
-/// How far below the current stack pointer to paint (bytes).
-const PAINT_DEPTH: usize = 64 * 1024;
-
-/// Runs `f` and returns the deepest stack use it reached below this
-/// function's own frame, in bytes (`None` when it reached the end of the
-/// painted area, so the figure would be a lower bound only).
-#[inline(never)]
-fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
-    let sp: usize;
-    // SAFETY: reads the stack pointer into a register; no memory access.
-    unsafe {
-        core::arch::asm!("mov {}, sp", out(reg) sp, options(nomem, nostack, preserves_flags))
-    };
-    let heap = &raw const __sheap as usize;
-    let lo = sp.saturating_sub(PAINT_DEPTH).max(heap);
-    let mut p = lo;
-    // No calls in this loop: it writes below our own stack pointer, where a
-    // callee's frame would be.
-    while p < sp {
-        // SAFETY: [lo, sp) is RAM between the end of .bss/.uninit and the
-        // current stack pointer: unused stack, nobody else's memory.
-        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
-        p += 4;
-    }
-    let r = f();
-    let mut p = lo;
-    // SAFETY: the same words as above, read back.
-    while p < sp && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
-        p += 4;
-    }
-    (r, if p > lo { Some(sp - p) } else { None })
-}
-
-/// The f32 run. Never inlined: the stack analysis reports its bound next to
-/// the painted figure.
-#[inline(never)]
-fn plan32() -> Option<Outcome<f32>> {
-    let arena = &raw mut ARENA_F32;
-    // SAFETY: the only reference ever made to ARENA_F32 (main calls this
-    // once; no interrupt handler touches it).
-    let nodes = unsafe { (*arena).as_mut_slice() };
-    plan::<f32, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
-}
-
+dqrrt_kernel::plan_fn!(plan32, ARENA_F32, f32);
 #[cfg(feature = "f64")]
-#[inline(never)]
-fn plan64() -> Option<Outcome<f64>> {
-    let arena = &raw mut ARENA_F64;
-    // SAFETY: as in plan32, for ARENA_F64.
-    let nodes = unsafe { (*arena).as_mut_slice() };
-    plan::<f64, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
+dqrrt_kernel::plan_fn!(plan64, ARENA_F64, f64);
+
+/// The semihosting console as a `Write` (the kernel's report functions
+/// print through it).
+struct Console;
+
+impl core::fmt::Write for Console {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        hprint!("{}", s);
+        Ok(())
+    }
 }
 
-fn fail(what: &str) -> ! {
-    hprintln!("dqrrt-error {}", what);
-    debug::exit(debug::EXIT_FAILURE);
+fn exit(ok: bool) -> ! {
+    debug::exit(if ok {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
     loop {
         core::hint::spin_loop();
     }
@@ -158,36 +87,12 @@ fn main() -> ! {
     );
     #[cfg(feature = "defmt")]
     logger::exercise();
-    let (n, d) = dqrrt_kernel::sqrt_agreement_f32(SQRT_CHECKS);
-    hprintln!("dqrrt-sqrt f32 checked={} differ={}", n, d);
-    // calibration: the empty window
-    bench_start();
-    bench_stop();
-    let (o, depth) = stack_use(plan32);
-    let Some(o) = o else {
-        fail("f32 problem rejected")
-    };
-    hprintln!("{}", o);
-    match depth {
-        Some(d) => hprintln!("dqrrt-stack f32 painted={}", d),
-        None => fail("f32 stack use reached the end of the painted area"),
-    }
+    firmware::report_sqrt(&mut Console, SQRT_CHECKS, false);
+    firmware::calibration_window();
+    let ok = firmware::report(&mut Console, stack_use(plan32));
     #[cfg(feature = "f64")]
-    {
-        let (o, depth) = stack_use(plan64);
-        let Some(o) = o else {
-            fail("f64 problem rejected")
-        };
-        hprintln!("{}", o);
-        match depth {
-            Some(d) => hprintln!("dqrrt-stack f64 painted={}", d),
-            None => fail("f64 stack use reached the end of the painted area"),
-        }
-    }
-    debug::exit(debug::EXIT_SUCCESS);
-    loop {
-        core::hint::spin_loop();
-    }
+    let ok = ok && firmware::report(&mut Console, stack_use(plan64));
+    exit(ok)
 }
 
 /// A defmt global logger that only counts the encoded bytes: proof that the

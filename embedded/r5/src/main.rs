@@ -6,25 +6,21 @@
 //! memory), then for each precision the kernel's `dqrrt-hash` line and
 //! `dqrrt-stack <p> painted=N`. Exits QEMU with status 0, or 1 on any error
 //! or panic.
-//! `bench_start` / `bench_stop` bracket each `planner.run(n)` (after one
-//! empty calibration window) for the instruction-counting plugin.
+//! The kernel's `bench_start` / `bench_stop` bracket each `planner.run(n)`
+//! (after one empty calibration window) for the instruction-counting plugin;
+//! everything but the console, the exit and the stack pointer is shared with
+//! the other firmwares (`dqrrt_kernel::firmware`).
 
 #![no_std]
 #![no_main]
 
 use core::fmt::Write;
-use dqrrt::Arena;
-use dqrrt_kernel::{Outcome, Probe, plan, scenario::planner};
+use dqrrt_kernel::firmware;
 
 core::arch::global_asm!(include_str!("start.S"));
 
-const N: usize = planner::MAX_NODES;
 /// Random inputs of the square-root check (the library's sqrt against libm).
 const SQRT_CHECKS: u32 = 1_000_000;
-
-/// Node storage; only `main` touches these, once each (no interrupts).
-static mut ARENA_F32: Arena<f32, N> = Arena::new();
-static mut ARENA_F64: Arena<f64, N> = Arena::new();
 
 unsafe extern "C" {
     /// End of .bss (link.ld): the stack may grow down to here.
@@ -89,96 +85,10 @@ fn panic(i: &core::panic::PanicInfo) -> ! {
     exit(false)
 }
 
-fn fail(what: &str) -> ! {
-    let _ = writeln!(Console, "dqrrt-error {}", what);
-    exit(false)
-}
+dqrrt_kernel::stack_use_fn!("mov {}, sp", &raw const __bss_end as usize);
 
-/// Start of the instruction-count window (the plugin watches its address).
-#[inline(never)]
-#[unsafe(no_mangle)]
-pub extern "C" fn bench_start() {
-    // SAFETY: a `nop` touches nothing; it keeps the function alive.
-    unsafe { core::arch::asm!("nop", options(nomem, nostack)) }
-}
-
-/// End of the window (a different body, so never folded with the start).
-#[inline(never)]
-#[unsafe(no_mangle)]
-pub extern "C" fn bench_stop() {
-    // SAFETY: as above.
-    unsafe { core::arch::asm!("nop", "nop", options(nomem, nostack)) }
-}
-
-struct Markers;
-
-impl Probe for Markers {
-    fn before_run(&mut self) {
-        bench_start();
-    }
-    fn after_run(&mut self) {
-        bench_stop();
-    }
-}
-
-const PAINT: u32 = 0xDEAD_BEEF;
-const PAINT_DEPTH: usize = 64 * 1024;
-
-/// Runs `f`; returns the deepest stack use it reached below this function's
-/// stack pointer (`None` if it reached the end of the painted area).
-#[inline(never)]
-fn stack_use<T>(f: impl FnOnce() -> T) -> (T, Option<usize>) {
-    let sp: usize;
-    // SAFETY: copies the stack pointer into a register.
-    unsafe {
-        core::arch::asm!("mov {}, sp", out(reg) sp, options(nomem, nostack, preserves_flags))
-    };
-    let end = &raw const __bss_end as usize;
-    let lo = (sp.saturating_sub(PAINT_DEPTH).max(end) + 3) & !3;
-    let mut p = lo;
-    // no calls here: this writes below our own stack pointer
-    while p < sp {
-        // SAFETY: unused stack between the end of .bss and our stack pointer.
-        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
-        p += 4;
-    }
-    let r = f();
-    let mut p = lo;
-    // SAFETY: the same words, read back.
-    while p < sp && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
-        p += 4;
-    }
-    (r, if p > lo { Some(sp - p) } else { None })
-}
-
-#[inline(never)]
-fn plan32() -> Option<Outcome<f32>> {
-    let arena = &raw mut ARENA_F32;
-    // SAFETY: the only reference ever made to ARENA_F32.
-    let nodes = unsafe { (*arena).as_mut_slice() };
-    plan::<f32, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
-}
-
-#[inline(never)]
-fn plan64() -> Option<Outcome<f64>> {
-    let arena = &raw mut ARENA_F64;
-    // SAFETY: the only reference ever made to ARENA_F64.
-    let nodes = unsafe { (*arena).as_mut_slice() };
-    plan::<f64, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
-}
-
-fn report<R: dqrrt_kernel::Precision>(r: (Option<Outcome<R>>, Option<usize>)) {
-    let (Some(o), depth) = r else {
-        fail("problem rejected")
-    };
-    let _ = writeln!(Console, "{}", o);
-    match depth {
-        Some(d) => {
-            let _ = writeln!(Console, "dqrrt-stack {} painted={}", R::NAME, d);
-        }
-        None => fail("stack use reached the end of the painted area"),
-    }
-}
+dqrrt_kernel::plan_fn!(plan32, ARENA_F32, f32);
+dqrrt_kernel::plan_fn!(plan64, ARENA_F64, f64);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn rust_main() -> ! {
@@ -191,13 +101,10 @@ pub extern "C" fn rust_main() -> ! {
         "little-endian"
     };
     let _ = writeln!(Console, "dqrrt-target r5 armebv7r-none-eabihf {}", order);
-    let (n, d) = dqrrt_kernel::sqrt_agreement_f32(SQRT_CHECKS);
-    let _ = writeln!(Console, "dqrrt-sqrt f32 checked={} differ={}", n, d);
-    let (n, d) = dqrrt_kernel::sqrt_agreement_f64(SQRT_CHECKS);
-    let _ = writeln!(Console, "dqrrt-sqrt f64 checked={} differ={}", n, d);
-    bench_start();
-    bench_stop();
-    report(stack_use(plan32));
-    report(stack_use(plan64));
-    exit(true)
+    firmware::report_sqrt(&mut Console, SQRT_CHECKS, true);
+    firmware::calibration_window();
+    exit(
+        firmware::report(&mut Console, stack_use(plan32))
+            && firmware::report(&mut Console, stack_use(plan64)),
+    )
 }
