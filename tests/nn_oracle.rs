@@ -154,6 +154,18 @@ fn check_cloud<R: Real>(
     qs: &[([f64; 3], [f64; 4])],
     heads_len: usize,
 ) -> Result<(), TestCaseError> {
+    check_cloud_scaled::<R>(planar, pts, qs, heads_len, 1.0)
+}
+
+/// [`check_cloud`] with every fifth node's rotation scaled by `scale` (a
+/// quaternion that is not unit: the grid then leaves its unit-norm bounds).
+fn check_cloud_scaled<R: Real>(
+    planar: bool,
+    pts: &[([f64; 3], [f64; 4])],
+    qs: &[([f64; 3], [f64; 4])],
+    heads_len: usize,
+    scale: f64,
+) -> Result<(), TestCaseError> {
     let bounds = Bounds::new(
         Vec3::new(R::ZERO, R::ZERO, R::ZERO),
         Vec3::new(
@@ -166,7 +178,14 @@ fn check_cloud<R: Real>(
     let metric = config.metric();
     let nodes: Vec<Node<R>> = pts
         .iter()
-        .map(|&(t, q)| Node::new(pose(t, q), R::ZERO))
+        .enumerate()
+        .map(|(i, &(t, q))| {
+            let mut p = pose(t, q);
+            if i % 5 == 4 {
+                p.rotation = p.rotation.scale(R::from_f64(scale));
+            }
+            Node::new(p, R::ZERO)
+        })
         .collect();
     let mut heads = vec![0u32; heads_len];
     let mut next = vec![0u32; nodes.len()];
@@ -202,6 +221,18 @@ proptest! {
     #[test]
     fn grid_equals_linear_on_random_clouds_f32((planar, pts, qs) in cloud_strategy(), heads in 1usize..3000) {
         check_cloud::<f32>(planar, &pts, &qs, heads)?;
+    }
+
+    /// Nodes whose rotations are not unit (the grid's bounds for unit nodes
+    /// must not be used then): the answers stay the linear scan's.
+    #[test]
+    fn grid_equals_linear_with_non_unit_rotations(
+        (planar, pts, qs) in cloud_strategy(),
+        heads in 1usize..3000,
+        scale in prop_oneof![0.6..0.999f64, 1.001..1.6f64],
+    ) {
+        check_cloud_scaled::<f64>(planar, &pts, &qs, heads, scale)?;
+        check_cloud_scaled::<f32>(planar, &pts, &qs, heads, scale)?;
     }
 
     /// The shared evaluation either gives the metric's exact bits or proves

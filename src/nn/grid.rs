@@ -42,7 +42,7 @@
 //! linearly instead (same answer, fewer empty cells).
 
 use super::linear::{scan_nearest, scan_within};
-use super::{Collector, NearestIndex, Neighbour, Neighbours, Scorer};
+use super::{Collector, NearestIndex, Neighbour, Neighbours, Scorer, is_unit};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -291,6 +291,10 @@ pub struct Grid<'a, R> {
     /// An insert broke the contract (id out of order or storage too small):
     /// queries scan linearly until the next reset.
     broken: bool,
+    /// Every node inserted since the reset had a unit rotation (within a
+    /// few `eps`; the planner's always do): the queries' bounds then skip
+    /// the per-node norm ([`Scorer::for_unit_nodes`]).
+    unit: bool,
     /// The last radius query filled its cap (a hint for the visiting order
     /// only; it never changes an answer).
     full_hint: AtomicBool,
@@ -332,6 +336,7 @@ impl<'a, R: Real> Grid<'a, R> {
             layout: None,
             len: 0,
             broken: false,
+            unit: true,
             full_hint: AtomicBool::new(false),
         }
     }
@@ -531,12 +536,12 @@ trait Visitor<R> {
 }
 
 /// The nearest query: the `(distance, id)` minimum.
-struct NearestVisitor<'s, 'm, R> {
-    scorer: &'s Scorer<'m, R>,
+struct NearestVisitor<'s, 'm, R, const UNIT: bool> {
+    scorer: &'s Scorer<'m, R, UNIT>,
     best: Option<Neighbour<R>>,
 }
 
-impl<R: Real> Visitor<R> for NearestVisitor<'_, '_, R> {
+impl<R: Real, const UNIT: bool> Visitor<R> for NearestVisitor<'_, '_, R, UNIT> {
     #[inline(always)]
     fn limit(&self) -> R {
         self.best.map_or(R::INFINITY, |b| b.distance)
@@ -556,7 +561,9 @@ impl<R: Real> Visitor<R> for NearestVisitor<'_, '_, R> {
     }
 }
 
-impl<R: Real, const K: usize> Visitor<R> for Collector<'_, '_, '_, '_, R, K> {
+impl<R: Real, const K: usize, const UNIT: bool> Visitor<R>
+    for Collector<'_, '_, '_, '_, R, K, UNIT>
+{
     #[inline(always)]
     fn limit(&self) -> R {
         self.limit
@@ -578,6 +585,7 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         self.layout = None;
         self.len = 0;
         self.broken = false;
+        self.unit = true;
         if capacity > self.next.len()
             || capacity >= NIL as usize
             || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
@@ -600,6 +608,7 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             return;
         }
         let cell = layout.cell_of(pose.translation);
+        self.unit &= is_unit(&pose.rotation);
         match (self.heads.get_mut(cell), self.next.get_mut(id as usize)) {
             (Some(h), Some(n)) => {
                 *n = *h;
@@ -620,17 +629,12 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         let Some(layout) = self.searchable(metric, live.len()) else {
             return scan_nearest(live, metric, query);
         };
-        let scorer = Scorer::new(metric, query);
         let probe = Probe::new(layout, metric, query.translation);
-        let mut v = NearestVisitor {
-            scorer: &scorer,
-            best: None,
+        let found = match Scorer::for_unit_nodes(metric, query).filter(|_| self.unit) {
+            Some(scorer) => self.nearest_with(layout, &probe, live, &scorer),
+            None => self.nearest_with(layout, &probe, live, &Scorer::new(metric, query)),
         };
-        if self.rings(layout, &probe, live, &mut v, true) {
-            v.best
-        } else {
-            scan_nearest(live, metric, query)
-        }
+        found.unwrap_or_else(|| scan_nearest(live, metric, query))
     }
 
     fn within<const K: usize>(
@@ -648,12 +652,48 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         if !(radius >= R::ZERO) {
             return;
         }
-        let scorer = Scorer::new(metric, query);
         let probe = Probe::new(layout, metric, query.translation);
+        match Scorer::for_unit_nodes(metric, query).filter(|_| self.unit) {
+            Some(scorer) => self.within_with(layout, &probe, live, &scorer, radius, out),
+            None => {
+                let scorer = Scorer::new(metric, query);
+                self.within_with(layout, &probe, live, &scorer, radius, out)
+            }
+        }
+    }
+}
+
+impl<R: Real> Grid<'_, R> {
+    /// The nearest query with one kind of scorer: `None` when the rings
+    /// gave up on a sparse tree (the caller scans instead).
+    #[inline(always)]
+    fn nearest_with<const UNIT: bool>(
+        &self,
+        layout: &Layout<R>,
+        probe: &Probe<R>,
+        live: &[Node<R>],
+        scorer: &Scorer<'_, R, UNIT>,
+    ) -> Option<Option<Neighbour<R>>> {
+        let mut v = NearestVisitor { scorer, best: None };
+        self.rings(layout, probe, live, &mut v, true)
+            .then_some(v.best)
+    }
+
+    /// The radius query with one kind of scorer.
+    #[inline(always)]
+    fn within_with<const K: usize, const UNIT: bool>(
+        &self,
+        layout: &Layout<R>,
+        probe: &Probe<R>,
+        live: &[Node<R>],
+        scorer: &Scorer<'_, R, UNIT>,
+        radius: R,
+        out: &mut Neighbours<R, K>,
+    ) {
         let limit = radius.min(out.worst());
         let cap = out.cap;
         let mut v = Collector {
-            scorer: &scorer,
+            scorer,
             out,
             nodes: live,
             radius,
@@ -664,9 +704,9 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         // near cells first, so the shrinking `cap`-th distance prunes the rest;
         // otherwise memory order (the same answer either way)
         if self.full_hint.load(Ordering::Relaxed) {
-            self.rings(layout, &probe, live, &mut v, false);
+            self.rings(layout, probe, live, &mut v, false);
         } else {
-            self.raster(layout, &probe, live, &mut v);
+            self.raster(layout, probe, live, &mut v);
         }
         self.full_hint.store(v.out.len() >= cap, Ordering::Relaxed);
     }

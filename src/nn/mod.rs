@@ -337,8 +337,8 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
 
 /// The radius query's visitor, shared by both indexes so that they keep the
 /// same nodes with the same (exact or deferred) distances.
-pub(crate) struct Collector<'s, 'm, 'o, 'n, R, const K: usize> {
-    pub(crate) scorer: &'s Scorer<'m, R>,
+pub(crate) struct Collector<'s, 'm, 'o, 'n, R, const K: usize, const UNIT: bool = false> {
+    pub(crate) scorer: &'s Scorer<'m, R, UNIT>,
     pub(crate) out: &'o mut Neighbours<R, K>,
     pub(crate) nodes: &'n [Node<R>],
     pub(crate) radius: R,
@@ -348,7 +348,7 @@ pub(crate) struct Collector<'s, 'm, 'o, 'n, R, const K: usize> {
     pub(crate) far2: R,
 }
 
-impl<R: Real, const K: usize> Collector<'_, '_, '_, '_, R, K> {
+impl<R: Real, const K: usize, const UNIT: bool> Collector<'_, '_, '_, '_, R, K, UNIT> {
     /// Offers node `id` (whose pose is `pose`).
     #[inline(always)]
     pub(crate) fn node(&mut self, id: NodeId, pose: &Pose<R>) {
@@ -419,7 +419,12 @@ pub fn distance_within<R: Real>(
 
 /// [`distance_within`] with the per-query numbers computed once.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Scorer<'m, R> {
+///
+/// `UNIT`: every node's squared rotation norm is known to be within
+/// [`UNIT_SLACK`] of 1 (see [`Scorer::for_unit_nodes`]): the two per-node
+/// norm terms are then per-query constants (a type parameter, so that the
+/// per-node code has no branch on it).
+pub(crate) struct Scorer<'m, R, const UNIT: bool = false> {
     metric: &'m Metric<R>,
     query: Pose<R>,
     /// `w_t^2 (1 - 16 eps)`.
@@ -429,6 +434,45 @@ pub(crate) struct Scorer<'m, R> {
     qn2: R,
     /// Both weights are non-negative: the shortcuts are sound.
     sound: bool,
+    /// With `UNIT`: an upper bound of `1 / min(N, 1)` for every node
+    /// (`N = |q1|^2 |q2|^2`), the factor of [`Scorer::lower`]'s `cos_up`.
+    inv_unit: R,
+    /// With `UNIT`: an upper bound of `N` for every node, for the deferral
+    /// test of [`Scorer::score_in`].
+    n_unit: R,
+    /// With `UNIT`: `2 inv_unit (1 + 24 eps)`, so that `c * k2_unit` is at
+    /// least twice the general `cos_up` bound.
+    k2_unit: R,
+    /// With `UNIT`: `w_r (1 - 6 eps)`, the general bound's `1 - 4 eps` with
+    /// room for its own rounding and the product's.
+    wr_lo: R,
+}
+
+/// How far from 1 a computed squared rotation norm may be for
+/// [`Scorer::for_unit_nodes`] (relative, in units of `R::EPSILON`): the
+/// planner's poses are normalised, so theirs are within a few `eps`.
+pub(crate) const UNIT_SLACK: f64 = 64.0;
+
+/// `true` when the computed `|q|^2` of `rotation` is within
+/// [`UNIT_SLACK`]` eps` of 1 (`false` for NaN).
+#[inline]
+pub(crate) fn is_unit<R: Real>(rotation: &crate::math::quat::Quat<R>) -> bool {
+    let d = R::EPSILON * R::from_f64(UNIT_SLACK);
+    let n = rotation.norm_squared();
+    n >= R::ONE - d && n <= R::ONE + d
+}
+
+/// An upper bound of `1 / min(x, 1)` for `x > 0`: `3 - 2x >= 1/x` on
+/// `[1/2, 1]`, a division below (`+inf` for `x <= 0` or NaN).
+#[inline(always)]
+fn inv_min_one<R: Real>(x: R) -> R {
+    if x >= R::HALF {
+        (R::from_f64(3.0) - R::TWO * x).max(R::ONE)
+    } else if x > R::ZERO {
+        R::ONE / x
+    } else {
+        R::INFINITY
+    }
 }
 
 /// The bounds [`Scorer::lower`] computed on the way.
@@ -438,15 +482,65 @@ pub(crate) struct Lower<R> {
     tt: R,
     /// `|q1.q2|`.
     c: R,
-    /// `|q1|^2`.
+    /// `|q1|^2` (1 for unit nodes: not needed then).
     n1: R,
     /// `tt + w_r lb`: a lower bound of the computed distance.
     lower: R,
 }
 
 impl<'m, R: Real> Scorer<'m, R> {
+    /// The scorer for any nodes.
     #[inline(always)]
     pub(crate) fn new(metric: &'m Metric<R>, query: &Pose<R>) -> Self {
+        Self::base(metric, query)
+    }
+}
+
+impl<'m, R: Real> Scorer<'m, R, true> {
+    /// [`Scorer::new`] for nodes whose computed squared rotation norms
+    /// all passed [`is_unit`] (the grid checks each node as it is inserted):
+    /// the same answers, with the norm terms computed once per query;
+    /// `None` for a query whose own norm is too far from 1 (or NaN).
+    ///
+    /// With `n1c` the computed `|q1|^2` of a node, `1 - d <= n1c <= 1 + d`
+    /// (`d = UNIT_SLACK eps`, a power of two: `1 - d` and `1 + d` are
+    /// exact). The general bounds use the computed `n1c * qn2` as a lower
+    /// bound of `N` and the computed `n1c * qn2 (1 + 32 eps)` as an upper
+    /// one; here the computed `(1 - d) qn2 (1 - 4 eps)` is below the first
+    /// for every node and the computed `(1 + d) qn2 (1 + 32 eps) (1 + 8
+    /// eps)` above the second (the extra factors cover the roundings of both
+    /// products, at most `3 eps` each way). The bounds are monotonic in
+    /// these numbers, so every bound still holds, only `d` looser.
+    ///
+    /// The per-node lower bound is folded into two constants. `c k2_unit`:
+    /// `k2_unit / 2` is at least `inv (1 + 24 eps) (1 - eps)`, so `c k2_unit
+    /// / 2` is at least `c inv (1 + 21 eps)`, above the least value the
+    /// general `c (1 + 20 eps) inv` can round to, which its argument covers.
+    /// `lb * wr_lo` with `wr_lo <= w_r (1 - 6 eps) (1 + eps)` is at most `w_r
+    /// lb (1 - 5 eps)`, below `w_r` times the general rounded `lb (1 - 4
+    /// eps)`: the same half-angle bound, so the same `lower <= distance`.
+    #[inline(always)]
+    pub(crate) fn for_unit_nodes(metric: &'m Metric<R>, query: &Pose<R>) -> Option<Self> {
+        let mut s = Self::base(metric, query);
+        let eps = R::EPSILON;
+        let d = eps * R::from_f64(UNIT_SLACK);
+        let lo = (R::ONE - d) * s.qn2 * (R::ONE - eps * R::from_f64(4.0));
+        let hi = (R::ONE + d)
+            * s.qn2
+            * (R::ONE + eps * R::from_f64(32.0))
+            * (R::ONE + eps * R::from_f64(8.0));
+        s.inv_unit = inv_min_one(lo);
+        s.n_unit = hi;
+        s.k2_unit = R::TWO * (s.inv_unit * (R::ONE + eps * R::from_f64(24.0)));
+        (s.inv_unit.is_finite() && hi.is_finite()).then_some(s)
+    }
+}
+
+impl<'m, R: Real, const UNIT: bool> Scorer<'m, R, UNIT> {
+    /// The per-query numbers both kinds share.
+    #[inline(always)]
+    fn base(metric: &'m Metric<R>, query: &Pose<R>) -> Self {
+        let qn2 = query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0));
         Self {
             metric,
             query: *query,
@@ -456,8 +550,12 @@ impl<'m, R: Real> Scorer<'m, R> {
                 let w2 = metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0));
                 if w2 >= R::MIN_POSITIVE { w2 } else { R::ZERO }
             },
-            qn2: query.rotation.norm_squared() * (R::ONE - R::EPSILON * R::from_f64(12.0)),
+            qn2,
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
+            inv_unit: R::INFINITY,
+            n_unit: R::INFINITY,
+            k2_unit: R::INFINITY,
+            wr_lo: metric.w_r * (R::ONE - R::EPSILON * R::from_f64(6.0)),
         }
     }
 
@@ -524,7 +622,11 @@ impl<'m, R: Real> Scorer<'m, R> {
         if defer {
             let eps = R::EPSILON;
             // `n` is an upper bound of N: qn2 carries a (1 - 12 eps) factor
-            let n = n1 * self.qn2 * (R::ONE + eps * R::from_f64(32.0));
+            let n = if UNIT {
+                self.n_unit
+            } else {
+                n1 * self.qn2 * (R::ONE + eps * R::from_f64(32.0))
+            };
             if n >= R::HALF && n <= R::TWO {
                 let cos_lo = (c - eps * R::from_f64(64.0))
                     * (R::TWO - n).min(R::ONE)
@@ -563,20 +665,24 @@ impl<'m, R: Real> Scorer<'m, R> {
         let n2 = dt.norm_squared();
         let q1 = node.rotation;
         let c = q1.dot(self.query.rotation).abs();
-        let n1 = q1.norm_squared();
-        let n12 = n1 * self.qn2;
-        // an upper bound of 1 / min(n12, 1): 3 - 2x >= 1/x on [1/2, 1]
-        let inv = if n12 >= R::HALF {
-            (R::from_f64(3.0) - R::TWO * n12).max(R::ONE)
+        // `w_r` times the lower bound of the half angle
+        let (n1, rot) = if UNIT {
+            // the per-query constants of `for_unit_nodes`: `2 (1 - C)` is
+            // `2 - c k2` (scaling by 2 is exact)
+            let lb = (R::TWO - c * self.k2_unit).max(R::ZERO).sqrt();
+            (R::ONE, lb * self.wr_lo)
         } else {
-            R::ONE / n12
+            let n1 = q1.norm_squared();
+            // an upper bound of 1 / min(n1 qn2, 1)
+            let inv = inv_min_one(n1 * self.qn2);
+            let cos_up = c * (R::ONE + R::EPSILON * R::from_f64(20.0)) * inv;
+            let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
+                * (R::ONE - R::EPSILON * R::from_f64(4.0));
+            (n1, metric.w_r * lb)
         };
-        let cos_up = c * (R::ONE + R::EPSILON * R::from_f64(20.0)) * inv;
         // the same operations as `Metric::translation_term`, so the same bits
         let tt = metric.w_t * n2.sqrt();
-        let lb = (R::TWO * (R::ONE - cos_up)).max(R::ZERO).sqrt()
-            * (R::ONE - R::EPSILON * R::from_f64(4.0));
-        let lower = tt + metric.w_r * lb;
+        let lower = tt + rot;
         // `tt + w_r lb >= tt`, so this also rejects `tt > limit`, a negative
         // limit and NaN
         if !(lower <= limit) {
@@ -672,6 +778,92 @@ mod tests {
         let mut kept: Vec<_> = capped.as_slice().to_vec();
         kept.sort_by(|a, b| a.distance.total_cmp(&b.distance).then(a.id.cmp(&b.id)));
         assert_eq!(kept.as_slice(), &roomy.as_slice()[..5]);
+    }
+
+    /// The per-query bounds for unit nodes are exact or a proof, as the
+    /// general ones: on random pairs, pairs a hair apart (cosine near 1)
+    /// and at limits equal to the distance, in both precisions.
+    fn unit_scorer_is_exact_or_a_proof<R: Real>() {
+        let mut rng = Rng::new(11);
+        let metric = Metric::new(R::ONE, R::from_f64(10.0));
+        let (lo, hi) = (
+            Vec3::new(R::ZERO, R::ZERO, R::ZERO),
+            Vec3::new(R::from_f64(30.0), R::from_f64(30.0), R::from_f64(30.0)),
+        );
+        let mut checked = 0;
+        for i in 0..20_000 {
+            let q: Pose<R> = Pose {
+                translation: rng.point_in_box(lo, hi),
+                rotation: rng.rotation(),
+            };
+            let rotation = if i % 3 == 0 {
+                // a hair away from the query's rotation
+                let e = R::from_f64(1e-4) * rng.unit::<R>();
+                let r = q.rotation;
+                Quat::new(r.w + e, r.x - e, r.y, r.z + e)
+                    .try_normalize()
+                    .unwrap_or(r)
+            } else {
+                rng.rotation()
+            };
+            let node = Pose {
+                translation: rng.point_in_box(lo, hi),
+                rotation,
+            };
+            assert!(is_unit(&node.rotation) && is_unit(&q.rotation));
+            let fast = Scorer::for_unit_nodes(&metric, &q).expect("a unit query");
+            let d = metric.distance(&node, &q);
+            for limit in [
+                d,
+                d * R::from_f64(0.9),
+                d * R::from_f64(1.1),
+                R::from_f64(15.0),
+            ] {
+                match fast.score(&node, limit) {
+                    Some(x) => assert_eq!(x.to_bits_u64(), d.to_bits_u64()),
+                    None => assert!(d > limit, "pruned {d:?} <= {limit:?}"),
+                }
+                match fast.score_in(&node, limit, limit, true) {
+                    Scored::Far => assert!(d > limit),
+                    Scored::Deferred(lower) => {
+                        assert!(lower <= d && d <= limit, "{lower:?} {d:?} {limit:?}")
+                    }
+                    Scored::Exact(x) => assert_eq!(x.to_bits_u64(), d.to_bits_u64()),
+                }
+            }
+            // at the exact distance nothing may be pruned
+            assert!(fast.score(&node, d).is_some());
+            checked += 1;
+        }
+        assert_eq!(checked, 20_000);
+    }
+
+    #[test]
+    fn unit_scorer_is_exact_or_a_proof_f64() {
+        unit_scorer_is_exact_or_a_proof::<f64>();
+    }
+
+    #[test]
+    fn unit_scorer_is_exact_or_a_proof_f32() {
+        unit_scorer_is_exact_or_a_proof::<f32>();
+    }
+
+    #[test]
+    fn unit_check_takes_normalised_rotations_only() {
+        let Some(q) = Quat::new(0.3f64, -0.5, 0.7, 0.1).try_normalize() else {
+            panic!("a non-zero quaternion normalises");
+        };
+        assert!(is_unit(&q));
+        assert!(!is_unit(&q.scale(1.001)));
+        assert!(!is_unit(&Quat::new(f64::NAN, 0.0, 0.0, 0.0)));
+        // a query far from unit norm gets the general scorer
+        let m = Metric::new(1.0, 10.0);
+        let p = |r| Pose {
+            translation: Vec3::new(0.0, 0.0, 0.0),
+            rotation: r,
+        };
+        assert!(Scorer::for_unit_nodes(&m, &p(q)).is_some());
+        assert!(Scorer::for_unit_nodes(&m, &p(Quat::new(0.0, 0.0, 0.0, 0.0))).is_none());
     }
 
     #[test]
