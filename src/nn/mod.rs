@@ -463,15 +463,13 @@ pub(crate) fn is_unit<R: Real>(rotation: &crate::math::quat::Quat<R>) -> bool {
 }
 
 /// An upper bound of `1 / min(x, 1)` for `x > 0`: `3 - 2x >= 1/x` on
-/// `[1/2, 1]`, a division below (`+inf` for `x <= 0` or NaN).
+/// `[1/2, 1]`, a division below.
 #[inline(always)]
 fn inv_min_one<R: Real>(x: R) -> R {
     if x >= R::HALF {
         (R::from_f64(3.0) - R::TWO * x).max(R::ONE)
-    } else if x > R::ZERO {
-        R::ONE / x
     } else {
-        R::INFINITY
+        R::ONE / x
     }
 }
 
@@ -532,7 +530,7 @@ impl<'m, R: Real> Scorer<'m, R, true> {
         s.inv_unit = inv_min_one(lo);
         s.n_unit = hi;
         s.k2_unit = R::TWO * (s.inv_unit * (R::ONE + eps * R::from_f64(24.0)));
-        (s.inv_unit.is_finite() && hi.is_finite()).then_some(s)
+        (lo > R::ZERO && s.inv_unit.is_finite() && hi.is_finite()).then_some(s)
     }
 }
 
