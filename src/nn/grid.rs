@@ -30,6 +30,12 @@
 //!   the radius or, once `cap` neighbours are kept, the largest kept
 //!   distance (in a dense tree that prunes most of the radius ball).
 //!
+//! While every node inserted since the reset has a unit rotation (computed
+//! `|q|^2` within 64 eps of 1, as the planner's always are), candidates are
+//! scored with bounds whose norm terms are per-query constants
+//! (`Scorer::for_unit_nodes`, same answers); one other node puts the grid
+//! on the general bound until the next reset.
+//!
 //! The bounds are computed in cell units, where a node's cell is
 //! `floor((x - min) / edge)`: a per-axis slack of `4 eps (|u| + dims + 1)`
 //! covers the rounding of that formula for the node and the query, and a
