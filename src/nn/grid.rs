@@ -661,10 +661,14 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         let probe = Probe::new(layout, metric, query.translation);
         match Scorer::for_unit_nodes(metric, query).filter(|_| self.unit) {
             Some(scorer) => self.within_with(layout, &probe, live, &scorer, radius, out),
-            None => {
-                let scorer = Scorer::new(metric, query);
-                self.within_with(layout, &probe, live, &scorer, radius, out)
-            }
+            None => self.within_with(
+                layout,
+                &probe,
+                live,
+                &Scorer::new(metric, query),
+                radius,
+                out,
+            ),
         }
     }
 }

@@ -33,6 +33,7 @@ pub use linear::Linear;
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
+use crate::math::quat::Quat;
 use crate::math::real::Real;
 use crate::space::Bounds;
 use crate::tree::{Node, NodeId};
@@ -418,12 +419,12 @@ pub fn distance_within<R: Real>(
 }
 
 /// [`distance_within`] with the per-query numbers computed once.
-#[derive(Clone, Copy, Debug)]
 ///
 /// `UNIT`: every node's squared rotation norm is known to be within
 /// [`UNIT_SLACK`] of 1 (see [`Scorer::for_unit_nodes`]): the two per-node
 /// norm terms are then per-query constants (a type parameter, so that the
 /// per-node code has no branch on it).
+#[derive(Clone, Copy, Debug)]
 pub(crate) struct Scorer<'m, R, const UNIT: bool = false> {
     metric: &'m Metric<R>,
     query: Pose<R>,
@@ -456,7 +457,7 @@ pub(crate) const UNIT_SLACK: f64 = 64.0;
 /// `true` when the computed `|q|^2` of `rotation` is within
 /// [`UNIT_SLACK`]` eps` of 1 (`false` for NaN).
 #[inline]
-pub(crate) fn is_unit<R: Real>(rotation: &crate::math::quat::Quat<R>) -> bool {
+pub(crate) fn is_unit<R: Real>(rotation: &Quat<R>) -> bool {
     let d = R::EPSILON * R::from_f64(UNIT_SLACK);
     let n = rotation.norm_squared();
     n >= R::ONE - d && n <= R::ONE + d
@@ -729,7 +730,6 @@ pub trait NearestIndex<R: Real> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::quat::Quat;
     use crate::math::vec3::Vec3;
     use crate::rng::Rng;
 
@@ -788,7 +788,6 @@ mod tests {
             Vec3::new(R::ZERO, R::ZERO, R::ZERO),
             Vec3::new(R::from_f64(30.0), R::from_f64(30.0), R::from_f64(30.0)),
         );
-        let mut checked = 0;
         for i in 0..20_000 {
             let q: Pose<R> = Pose {
                 translation: rng.point_in_box(lo, hi),
@@ -831,9 +830,7 @@ mod tests {
             }
             // at the exact distance nothing may be pruned
             assert!(fast.score(&node, d).is_some());
-            checked += 1;
         }
-        assert_eq!(checked, 20_000);
     }
 
     #[test]
