@@ -29,7 +29,11 @@
 //! - **zones per iteration**: every edge of one iteration has an end at the
 //!   new pose `x` and the other within translation `D` of it, so it lies
 //!   within `D (1/2 + pi/4)` of `x`; the zones meeting that ball are gathered
-//!   once ([`NearZones`]) and each edge looks only at those;
+//!   once ([`NearZones`]) and each edge looks only at those. With many zones
+//!   ([`ZoneOrder`]: 64 to 512) they are kept in order along the axis their
+//!   centres spread most on, and the gathering reads only the slab of
+//!   centres within `D (1/2 + pi/4)` plus the largest radius and the margin
+//!   of `x` along it (a binary search, then a scan);
 //! - **broad phase per edge**: a path of arc length `L` from `a` to `b` lies in
 //!   the prolate spheroid `|p - a| + |p - b| <= L`, so a zone can matter only
 //!   if `|c - a| + |c - b| <= L + 2 (r + margin)`. A helix is at most `pi/2`
@@ -268,6 +272,121 @@ fn meets_spheroid<R: Real>(s: &Sphere<R>, a: Vec3<R>, b: Vec3<R>, sum: R, margin
     s.center.distance(a) + s.center.distance(b) <= lim
 }
 
+/// The keep-out zones in order along one axis (by centre), so that
+/// gathering the zones near a point reads only the slab of them that can
+/// reach it instead of every zone. Holds up to `Z` zone indices; with more
+/// zones, or fewer than [`ZoneOrder::MIN_ZONES`], nothing is ordered and
+/// every zone is read (the same zones are gathered either way).
+#[derive(Clone, Copy, Debug)]
+pub struct ZoneOrder<R, const Z: usize> {
+    order: [u16; Z],
+    /// Zones ordered (0: none, read every zone).
+    len: usize,
+    axis: usize,
+    /// The largest zone radius.
+    r_max: R,
+    /// The largest `|c.x| + |c.y| + |c.z|` of a centre.
+    c_max: R,
+}
+
+/// Component `a` of `v`.
+#[inline]
+fn comp<R: Copy>(v: Vec3<R>, a: usize) -> R {
+    match a {
+        0 => v.x,
+        1 => v.y,
+        _ => v.z,
+    }
+}
+
+impl<R: Real, const Z: usize> ZoneOrder<R, Z> {
+    /// Below this many zones a pass over all of them is as cheap.
+    pub const MIN_ZONES: usize = 64;
+
+    /// Orders `zones` (valid spheres: finite centres) along the axis their
+    /// centres spread most on; ties by index, so the order is unique.
+    pub fn new(zones: &[Sphere<R>]) -> Self {
+        const { assert!(Z <= u16::MAX as usize + 1, "zone indices are u16") };
+        let mut o = Self {
+            order: [0; Z],
+            len: 0,
+            axis: 0,
+            r_max: R::ZERO,
+            c_max: R::ZERO,
+        };
+        let n = zones.len();
+        if !(Self::MIN_ZONES..=Z).contains(&n) {
+            return o;
+        }
+        let inf = R::INFINITY;
+        let (mut lo, mut hi) = (Vec3::new(inf, inf, inf), Vec3::new(-inf, -inf, -inf));
+        for s in zones {
+            let c = s.center;
+            lo = Vec3::new(lo.x.min(c.x), lo.y.min(c.y), lo.z.min(c.z));
+            hi = Vec3::new(hi.x.max(c.x), hi.y.max(c.y), hi.z.max(c.z));
+            o.r_max = o.r_max.max(s.radius);
+            o.c_max = o.c_max.max(c.x.abs() + c.y.abs() + c.z.abs());
+        }
+        let spread = hi - lo;
+        o.axis = if spread.x >= spread.y && spread.x >= spread.z {
+            0
+        } else if spread.y >= spread.z {
+            1
+        } else {
+            2
+        };
+        for (i, slot) in o.order.iter_mut().take(n).enumerate() {
+            *slot = i as u16;
+        }
+        o.len = n;
+        let axis = o.axis;
+        let key = |i: u16| {
+            zones
+                .get(i as usize)
+                .map_or(R::ZERO, |s| comp(s.center, axis))
+        };
+        // (key, index) order: keys are finite, so this is total
+        let before = |a: u16, b: u16| key(a) < key(b) || (key(a) == key(b) && a < b);
+        heap_sort(o.order.get_mut(..n).unwrap_or(&mut []), before);
+        o
+    }
+
+    /// `true` when the zones are ordered (gathering reads a slab).
+    pub fn is_ordered(&self) -> bool {
+        self.len > 0
+    }
+}
+
+/// Sorts `v` by `before` (a strict total order) with no recursion and no
+/// extra memory.
+fn heap_sort(v: &mut [u16], before: impl Fn(u16, u16) -> bool) {
+    let sift = |v: &mut [u16], mut i: usize, n: usize| {
+        // one level down per round
+        while 2 * i + 1 < n {
+            let mut c = 2 * i + 1;
+            if c + 1 < n
+                && let (Some(&l), Some(&r)) = (v.get(c), v.get(c + 1))
+                && before(l, r)
+            {
+                c += 1;
+            }
+            match (v.get(i), v.get(c)) {
+                (Some(&p), Some(&ch)) if before(p, ch) => v.swap(i, c),
+                _ => break,
+            }
+            i = c;
+        }
+    };
+    let n = v.len();
+    for i in (0..n / 2).rev() {
+        sift(v, i, n);
+    }
+    for end in (1..n).rev() {
+        v.swap(0, end);
+        sift(v, 0, end);
+    }
+}
+
 impl<const N: usize> NearZones<N> {
     /// No zones.
     pub const fn new() -> Self {
@@ -289,6 +408,61 @@ impl<const N: usize> NearZones<N> {
                 match self.idx.get_mut(self.len) {
                     Some(slot) => {
                         *slot = i as u32;
+                        self.len += 1;
+                    }
+                    None => {
+                        self.overflow = true;
+                        return;
+                    }
+                }
+            }
+        }
+    }
+
+    /// [`gather`](Self::gather) through `order`: the same zones (in the
+    /// order's order), reading only those whose centre is within the
+    /// largest reach any zone could need along the order's axis.
+    pub fn gather_ordered<R: Real, const Z: usize>(
+        &mut self,
+        zones: &[Sphere<R>],
+        order: &ZoneOrder<R, Z>,
+        center: Vec3<R>,
+        reach: R,
+        margin: R,
+    ) {
+        // `meets` keeps a zone only if `|c - center|` is at most its
+        // slacked `reach + radius + margin`; `w` bounds that for every zone,
+        // with room for the rounding of `w` itself and of `c_a - p`
+        let sixty_four_eps = R::EPSILON * R::from_f64(64.0);
+        let p = comp(center, order.axis);
+        let reach_s = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
+        let w = reach_s + order.r_max + margin;
+        let w = (w + sixty_four_eps * (w + order.c_max)) * (R::ONE + sixty_four_eps)
+            + sixty_four_eps * p.abs();
+        let ids = order.order.get(..order.len).unwrap_or(&[]);
+        if ids.is_empty() || !(w.is_finite() && p.is_finite()) {
+            return self.gather(zones, center, reach, margin);
+        }
+        self.len = 0;
+        self.overflow = false;
+        let key = |i: u16| {
+            zones
+                .get(i as usize)
+                .map_or(R::ZERO, |s| comp(s.center, order.axis))
+        };
+        let (lo, hi) = (p - w, p + w);
+        let start = ids.partition_point(|&i| key(i) < lo);
+        for &i in ids.get(start..).unwrap_or(&[]) {
+            let Some(s) = zones.get(i as usize) else {
+                continue;
+            };
+            if comp(s.center, order.axis) > hi {
+                break;
+            }
+            if meets(s, center, reach_s, margin) {
+                match self.idx.get_mut(self.len) {
+                    Some(slot) => {
+                        *slot = u32::from(i);
                         self.len += 1;
                     }
                     None => {
@@ -654,6 +828,113 @@ mod tests {
                 Vec3::new(100.0, 100.0, 100.0),
             ),
             planar_tol: 1e-9,
+        }
+    }
+
+    /// Random zones in a box (planar when `flat`), some of them far out.
+    fn random_zones<R: Real>(n: usize, seed: u64, flat: bool) -> Vec<Sphere<R>> {
+        let mut rng = crate::rng::Rng::new(seed);
+        let (lo, hi) = (R::from_f64(-50.0), R::from_f64(50.0));
+        let z_hi = if flat { lo } else { hi };
+        (0..n)
+            .map(|i| {
+                let mut c = rng.point_in_box(Vec3::new(lo, lo, lo), Vec3::new(hi, hi, z_hi));
+                if i % 23 == 7 {
+                    c.y += R::from_f64(1e4); // far along another axis
+                }
+                Sphere {
+                    center: c,
+                    radius: rng.uniform(R::from_f64(0.01), R::from_f64(12.0)),
+                }
+            })
+            .collect()
+    }
+
+    /// Sorted indices of what `z` gathered, or `None` after an overflow.
+    fn gathered<const N: usize>(z: &NearZones<N>) -> Option<Vec<u32>> {
+        let mut v = z.as_slice()?.to_vec();
+        v.sort_unstable();
+        Some(v)
+    }
+
+    fn ordered_gather_matches_full_gather<R: Real>() {
+        let mut rng = crate::rng::Rng::new(5);
+        for (case, &n) in [64usize, 65, 200, 300, 512].iter().enumerate() {
+            let zones = random_zones::<R>(n, case as u64 + 1, case % 2 == 1);
+            let order: ZoneOrder<R, 512> = ZoneOrder::new(&zones);
+            assert!(order.is_ordered(), "{n} zones");
+            for q in 0..400 {
+                let l = R::from_f64(-70.0);
+                let h = R::from_f64(70.0);
+                let mut c = rng.point_in_box(Vec3::new(l, l, l), Vec3::new(h, h, h));
+                let reach =
+                    rng.uniform(R::ZERO, R::from_f64(if q % 7 == 0 { 200.0 } else { 20.0 }));
+                let margin = rng.uniform(R::ZERO, R::ONE);
+                if q % 5 == 0 {
+                    // a zone just within reach along the order's axis (the
+                    // largest one at every other such query): the slab's edge
+                    let big = zones
+                        .iter()
+                        .fold(zones[0], |a, &b| if b.radius > a.radius { b } else { a });
+                    let s = if q % 10 == 0 { big } else { zones[q % n] };
+                    let d = (s.radius + reach + margin) * R::from_f64(1.0 - 1e-5);
+                    c = s.center;
+                    match order.axis {
+                        0 => c.x -= d,
+                        1 => c.y -= d,
+                        _ => c.z -= d,
+                    }
+                }
+                let (mut all, mut slab) = (NearZones::<64>::new(), NearZones::<64>::new());
+                all.gather(&zones, c, reach, margin);
+                slab.gather_ordered(&zones, &order, c, reach, margin);
+                assert_eq!(gathered(&all), gathered(&slab), "{n} zones, query {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn ordered_gather_matches_full_gather_f64() {
+        ordered_gather_matches_full_gather::<f64>();
+    }
+
+    #[test]
+    fn ordered_gather_matches_full_gather_f32() {
+        ordered_gather_matches_full_gather::<f32>();
+    }
+
+    #[test]
+    fn zone_order_sorts_by_the_widest_axis_and_index() {
+        let mut zones = random_zones::<f64>(300, 9, false);
+        for s in zones.iter_mut() {
+            s.center.x *= 0.1; // y or z spreads most now
+            s.center.y = (s.center.y * 0.1).round(); // ties on y, broken by index
+        }
+        zones[3].center.y = 1e4; // y spreads most
+        let o: ZoneOrder<f64, 512> = ZoneOrder::new(&zones);
+        assert_eq!(o.axis, 1);
+        let ids = &o.order[..o.len];
+        let mut seen = ids.to_vec();
+        seen.sort_unstable();
+        assert!(seen.iter().copied().eq(0..300u16), "a permutation");
+        for w in ids.windows(2) {
+            let (a, b) = (zones[w[0] as usize].center.y, zones[w[1] as usize].center.y);
+            assert!(a < b || (a == b && w[0] < w[1]), "{w:?}");
+        }
+    }
+
+    #[test]
+    fn too_few_or_too_many_zones_are_not_ordered_and_gather_all_the_same() {
+        let few = random_zones::<f64>(ZoneOrder::<f64, 512>::MIN_ZONES - 1, 2, false);
+        let many = random_zones::<f64>(513, 3, false);
+        for zones in [&few, &many] {
+            let o: ZoneOrder<f64, 512> = ZoneOrder::new(zones);
+            assert!(!o.is_ordered());
+            let (mut all, mut slab) = (NearZones::<64>::new(), NearZones::<64>::new());
+            let c = Vec3::new(1.0, 2.0, 3.0);
+            all.gather(zones, c, 15.0, 0.25);
+            slab.gather_ordered(zones, &o, c, 15.0, 0.25);
+            assert_eq!(gathered(&all), gathered(&slab));
         }
     }
 

@@ -62,7 +62,7 @@
 //! non-negative number never decreases), so the test fails. The shortcut
 //! hangs a node on its own grandparent, which is never in its subtree.
 
-use crate::collision::{KeepOut, MotionCheck, NearZones, Sphere, Validity};
+use crate::collision::{KeepOut, MotionCheck, NearZones, Sphere, Validity, ZoneOrder};
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -196,6 +196,8 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
     via: heapless::Vec<Via<R>, K>,
     /// The zones that can matter for this iteration's edges.
     zones: NearZones<ZONES>,
+    /// The keep-out zones in order along one axis, for gathering them.
+    zone_order: ZoneOrder<R, ZONE_ORDER>,
     /// The shortcut step's state.
     sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
@@ -239,6 +241,10 @@ impl<R: Real> Shortcut<R> {
 
 /// Zones remembered per iteration (more than this: all are tested).
 const ZONES: usize = 64;
+
+/// Most zones put in order for gathering (more: every zone is read each
+/// iteration, with the same result).
+const ZONE_ORDER: usize = 512;
 
 impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// Validates everything and makes a planner whose tree holds the start.
@@ -286,6 +292,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             nbrs: Neighbours::new(config.max_neighbours as usize),
             via: heapless::Vec::new(),
             zones: NearZones::new(),
+            zone_order: ZoneOrder::new(problem.keep_out),
             sc: Shortcut::new(),
             shortcut_on: true,
         };
@@ -491,8 +498,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
     /// is within `reach (1/2 + pi/4)` of `x` (see [`MotionCheck::check_edge`]).
     fn gather_zones(&mut self, x: &Pose<R>, reach: R) {
         let r = reach * (R::HALF + R::FRAC_PI_2 * R::HALF);
-        self.zones.gather(
+        self.zones.gather_ordered(
             self.problem.keep_out,
+            &self.zone_order,
             x.translation,
             r,
             self.config.edge_resolution * R::HALF,
