@@ -13,7 +13,8 @@
 //! Each line has: `scenario`, `seed`, `steering`, `index`, `precision`,
 //! `iterations`, `wall_ms`, `us_per_iter`, `first_solution_iteration`,
 //! `first_solution_ms`, `solved`, `cost`, `nodes`, `bytes` (planner, node
-//! arena and index storage) and `bytes_per_node` (`bytes / max_nodes`), plus
+//! arena, index storage and, with 64 zones or more, the zone order) and
+//! `bytes_per_node` (`bytes / max_nodes`), plus
 //! `cpu_ms` / `cpu_us_per_iter` (the planning thread's CPU time, Linux only;
 //! steadier than the wall clock on a shared machine).
 //!

@@ -30,10 +30,12 @@
 //!   new pose `x` and the other within translation `D` of it, so it lies
 //!   within `D (1/2 + pi/4)` of `x`; the zones meeting that ball are gathered
 //!   once ([`NearZones`]) and each edge looks only at those. With many zones
-//!   ([`ZoneOrder`]: 64 to 512) they are kept in order along the axis their
-//!   centres spread most on, and the gathering reads only the slab of
-//!   centres within `D (1/2 + pi/4)` plus the largest radius and the margin
-//!   of `x` along it (a binary search, then a scan);
+//!   and storage for their order ([`ZoneOrder`],
+//!   [`Planner::order_zones`](crate::Planner::order_zones)) they are kept
+//!   in order along the axis their centres spread most on, and the
+//!   gathering reads only the slab of centres within `D (1/2 + pi/4)` plus
+//!   the largest radius and the margin of `x` along it (a binary search,
+//!   then a scan);
 //! - **broad phase per edge**: a path of arc length `L` from `a` to `b` lies in
 //!   the prolate spheroid `|p - a| + |p - b| <= L`, so a zone can matter only
 //!   if `|c - a| + |c - b| <= L + 2 (r + margin)`. A helix is at most `pi/2`
@@ -274,14 +276,12 @@ fn meets_spheroid<R: Real>(s: &Sphere<R>, a: Vec3<R>, b: Vec3<R>, sum: R, margin
 
 /// The keep-out zones in order along one axis (by centre), so that
 /// gathering the zones near a point reads only the slab of them that can
-/// reach it instead of every zone. Holds up to `Z` zone indices; with more
-/// zones, or fewer than [`ZoneOrder::MIN_ZONES`], nothing is ordered and
-/// every zone is read (the same zones are gathered either way).
+/// reach it instead of every zone. The indices live in caller storage (one
+/// `u16` per zone); the zones themselves stay where and as they are.
 #[derive(Clone, Copy, Debug)]
-pub struct ZoneOrder<R, const Z: usize> {
-    order: [u16; Z],
-    /// Zones ordered (0: none, read every zone).
-    len: usize,
+pub struct ZoneOrder<'a, R> {
+    /// Zone indices by `(centre[axis], index)`; empty: none in order.
+    order: &'a [u16],
     axis: usize,
     /// The largest zone radius.
     r_max: R,
@@ -299,47 +299,51 @@ fn comp<R: Copy>(v: Vec3<R>, a: usize) -> R {
     }
 }
 
-impl<R: Real, const Z: usize> ZoneOrder<R, Z> {
-    /// Below this many zones a pass over all of them is as cheap.
+impl<'a, R: Real> ZoneOrder<'a, R> {
+    /// Below this many zones a pass over all of them is as cheap (with 30
+    /// and 48 zones the ordered gathering ran more instructions).
     pub const MIN_ZONES: usize = 64;
 
-    /// Orders `zones` (valid spheres: finite centres) along the axis their
-    /// centres spread most on; ties by index, so the order is unique.
-    pub fn new(zones: &[Sphere<R>]) -> Self {
-        const { assert!(Z <= u16::MAX as usize + 1, "zone indices are u16") };
-        let mut o = Self {
-            order: [0; Z],
-            len: 0,
-            axis: 0,
-            r_max: R::ZERO,
-            c_max: R::ZERO,
-        };
+    /// No zones in order (gathering reads every zone).
+    pub const NONE: Self = Self {
+        order: &[],
+        axis: 0,
+        r_max: R::ZERO,
+        c_max: R::ZERO,
+    };
+
+    /// Puts the indices of `zones` (valid spheres: finite centres) in
+    /// `storage`, in order along the axis their centres spread most on,
+    /// ties by index (so the order is unique). `None`, with `storage`
+    /// untouched, for fewer than [`MIN_ZONES`](Self::MIN_ZONES) zones, more
+    /// than 65,536, or a `storage` shorter than `zones`.
+    pub fn new(zones: &[Sphere<R>], storage: &'a mut [u16]) -> Option<Self> {
         let n = zones.len();
-        if !(Self::MIN_ZONES..=Z).contains(&n) {
-            return o;
+        if n < Self::MIN_ZONES || n > usize::from(u16::MAX) + 1 {
+            return None;
         }
+        let ids = storage.get_mut(..n)?;
         let inf = R::INFINITY;
         let (mut lo, mut hi) = (Vec3::new(inf, inf, inf), Vec3::new(-inf, -inf, -inf));
+        let (mut r_max, mut c_max) = (R::ZERO, R::ZERO);
         for s in zones {
             let c = s.center;
             lo = Vec3::new(lo.x.min(c.x), lo.y.min(c.y), lo.z.min(c.z));
             hi = Vec3::new(hi.x.max(c.x), hi.y.max(c.y), hi.z.max(c.z));
-            o.r_max = o.r_max.max(s.radius);
-            o.c_max = o.c_max.max(c.x.abs() + c.y.abs() + c.z.abs());
+            r_max = r_max.max(s.radius);
+            c_max = c_max.max(c.x.abs() + c.y.abs() + c.z.abs());
         }
         let spread = hi - lo;
-        o.axis = if spread.x >= spread.y && spread.x >= spread.z {
+        let axis = if spread.x >= spread.y && spread.x >= spread.z {
             0
         } else if spread.y >= spread.z {
             1
         } else {
             2
         };
-        for (i, slot) in o.order.iter_mut().take(n).enumerate() {
+        for (i, slot) in ids.iter_mut().enumerate() {
             *slot = i as u16;
         }
-        o.len = n;
-        let axis = o.axis;
         let key = |i: u16| {
             zones
                 .get(i as usize)
@@ -347,13 +351,18 @@ impl<R: Real, const Z: usize> ZoneOrder<R, Z> {
         };
         // (key, index) order: keys are finite, so this is total
         let before = |a: u16, b: u16| key(a) < key(b) || (key(a) == key(b) && a < b);
-        heap_sort(o.order.get_mut(..n).unwrap_or(&mut []), before);
-        o
+        heap_sort(ids, before);
+        Some(Self {
+            order: ids,
+            axis,
+            r_max,
+            c_max,
+        })
     }
 
-    /// `true` when the zones are ordered (gathering reads a slab).
+    /// `true` when the zones are in order (gathering reads a slab).
     pub fn is_ordered(&self) -> bool {
-        self.len > 0
+        !self.order.is_empty()
     }
 }
 
@@ -419,17 +428,22 @@ impl<const N: usize> NearZones<N> {
         }
     }
 
-    /// [`gather`](Self::gather) through `order`: the same zones (in the
-    /// order's order), reading only those whose centre is within the
-    /// largest reach any zone could need along the order's axis.
-    pub fn gather_ordered<R: Real, const Z: usize>(
+    /// [`gather`](Self::gather) through `order` (made from these `zones`):
+    /// the same zones (in the order's order), reading only those whose
+    /// centre is within the largest reach any zone could need along the
+    /// order's axis. With no order, the plain pass.
+    pub fn gather_ordered<R: Real>(
         &mut self,
         zones: &[Sphere<R>],
-        order: &ZoneOrder<R, Z>,
+        order: &ZoneOrder<'_, R>,
         center: Vec3<R>,
         reach: R,
         margin: R,
     ) {
+        let ids = order.order;
+        if ids.is_empty() {
+            return self.gather(zones, center, reach, margin);
+        }
         // `meets` keeps a zone only if `|c - center|` is at most its
         // slacked `reach + radius + margin`; `w` bounds that for every zone,
         // with room for the rounding of `w` itself and of `c_a - p`
@@ -439,8 +453,7 @@ impl<const N: usize> NearZones<N> {
         let w = reach_s + order.r_max + margin;
         let w = (w + sixty_four_eps * (w + order.c_max)) * (R::ONE + sixty_four_eps)
             + sixty_four_eps * p.abs();
-        let ids = order.order.get(..order.len).unwrap_or(&[]);
-        if ids.is_empty() || !(w.is_finite() && p.is_finite()) {
+        if !(w.is_finite() && p.is_finite()) {
             return self.gather(zones, center, reach, margin);
         }
         self.len = 0;
@@ -861,8 +874,11 @@ mod tests {
         let mut rng = crate::rng::Rng::new(5);
         for (case, &n) in [64usize, 65, 200, 300, 512].iter().enumerate() {
             let zones = random_zones::<R>(n, case as u64 + 1, case % 2 == 1);
-            let order: ZoneOrder<R, 512> = ZoneOrder::new(&zones);
-            assert!(order.is_ordered(), "{n} zones");
+            let mut store = vec![0u16; n];
+            let Some(order) = ZoneOrder::new(&zones, &mut store) else {
+                panic!("{n} zones not ordered");
+            };
+            assert!(order.is_ordered());
             for q in 0..400 {
                 let l = R::from_f64(-70.0);
                 let h = R::from_f64(70.0);
@@ -911,9 +927,13 @@ mod tests {
             s.center.y = (s.center.y * 0.1).round(); // ties on y, broken by index
         }
         zones[3].center.y = 1e4; // y spreads most
-        let o: ZoneOrder<f64, 512> = ZoneOrder::new(&zones);
+        let mut store = [0u16; 301];
+        let Some(o) = ZoneOrder::new(&zones, &mut store) else {
+            panic!("not ordered");
+        };
         assert_eq!(o.axis, 1);
-        let ids = &o.order[..o.len];
+        let ids = o.order;
+        assert_eq!(ids.len(), 300);
         let mut seen = ids.to_vec();
         seen.sort_unstable();
         assert!(seen.iter().copied().eq(0..300u16), "a permutation");
@@ -924,18 +944,20 @@ mod tests {
     }
 
     #[test]
-    fn too_few_or_too_many_zones_are_not_ordered_and_gather_all_the_same() {
-        let few = random_zones::<f64>(ZoneOrder::<f64, 512>::MIN_ZONES - 1, 2, false);
-        let many = random_zones::<f64>(513, 3, false);
-        for zones in [&few, &many] {
-            let o: ZoneOrder<f64, 512> = ZoneOrder::new(zones);
-            assert!(!o.is_ordered());
-            let (mut all, mut slab) = (NearZones::<64>::new(), NearZones::<64>::new());
-            let c = Vec3::new(1.0, 2.0, 3.0);
-            all.gather(zones, c, 15.0, 0.25);
-            slab.gather_ordered(zones, &o, c, 15.0, 0.25);
-            assert_eq!(gathered(&all), gathered(&slab));
-        }
+    fn too_few_zones_or_short_storage_order_nothing() {
+        let few = random_zones::<f64>(ZoneOrder::<f64>::MIN_ZONES - 1, 2, false);
+        let mut store = [7u16; 600];
+        assert!(ZoneOrder::new(&few, &mut store).is_none());
+        let many = random_zones::<f64>(300, 3, false);
+        assert!(ZoneOrder::new(&many, &mut store[..299]).is_none());
+        assert!(store.iter().all(|&v| v == 7), "storage untouched");
+        // no order: the full pass
+        let (mut all, mut none) = (NearZones::<64>::new(), NearZones::<64>::new());
+        let c = Vec3::new(1.0, 2.0, 3.0);
+        all.gather(&many, c, 15.0, 0.25);
+        none.gather_ordered(&many, &ZoneOrder::NONE, c, 15.0, 0.25);
+        assert_eq!(gathered(&all), gathered(&none));
+        assert!(gathered(&all).is_some_and(|v| !v.is_empty()));
     }
 
     #[test]

@@ -327,6 +327,18 @@ fn run_bits<R: Real, I: NearestIndex<R>>(
     index: I,
     iterations: u32,
 ) -> Vec<u64> {
+    run_bits_with(s, steering, index, iterations, false)
+}
+
+/// [`run_bits`], with the keep-out zones put in order first when
+/// `order_zones` (which must then take).
+fn run_bits_with<R: Real, I: NearestIndex<R>>(
+    s: &Scenario,
+    steering: Steering,
+    index: I,
+    iterations: u32,
+    order_zones: bool,
+) -> Vec<u64> {
     let zones = s.spheres::<R>();
     let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
     let problem = Problem {
@@ -338,8 +350,12 @@ fn run_bits<R: Real, I: NearestIndex<R>>(
     };
     let config = s.config::<R>(steering, 11);
     let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
+    let mut order = vec![0u16; zones.len()];
     let mut p: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
         .unwrap_or_else(|e| panic!("{}: {e}", s.name));
+    if order_zones {
+        assert!(p.order_zones(&mut order), "{}: zones not ordered", s.name);
+    }
     let prog = p.run(iterations);
     let mut bits = vec![u64::from(prog.nodes), prog.best_cost.to_bits_u64()];
     let mut path = vec![Pose::IDENTITY; p.path_len().unwrap_or(0)];
@@ -378,6 +394,45 @@ fn same_seed_gives_the_same_path_bits_with_either_index() {
                 lin.len() > 2 || lin[1] == f64::INFINITY.to_bits(),
                 "{name}: no path and a finite cost"
             );
+        }
+    }
+}
+
+#[test]
+fn ordering_the_zones_changes_no_bit_of_the_plan() {
+    fn check<R: Real>(s: &Scenario, steering: Steering, iterations: u32) {
+        let cap = s.planner.max_nodes;
+        let config = s.config::<R>(steering, 11);
+        let (bounds, ..) = s.parts::<R>();
+        let cells = Grid::required_cells(&bounds, &config, cap);
+        let (mut h1, mut n1) = (vec![0u32; cells], vec![0u32; cap]);
+        let (mut h2, mut n2) = (vec![0u32; cells], vec![0u32; cap]);
+        let plain = run_bits_with::<R, _>(
+            s,
+            steering,
+            Grid::new(&config, &mut h1, &mut n1),
+            iterations,
+            false,
+        );
+        let ordered = run_bits_with::<R, _>(
+            s,
+            steering,
+            Grid::new(&config, &mut h2, &mut n2),
+            iterations,
+            true,
+        );
+        assert_eq!(plain, ordered, "{} {steering:?}", s.name);
+        assert!(plain.len() > 2, "{}: no path to compare", s.name);
+    }
+    for (name, text) in ALL {
+        let s = Scenario::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        if s.keep_out.len() < dqrrt::collision::ZoneOrder::<f64>::MIN_ZONES {
+            continue;
+        }
+        let iterations = if name == "scale-50k" { 3000 } else { 1500 };
+        for steering in [Steering::Screw, Steering::Decoupled] {
+            check::<f64>(&s, steering, iterations);
+            check::<f32>(&s, steering, iterations);
         }
     }
 }

@@ -137,9 +137,16 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
         keep_out: &zones,
     };
     let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
+    let mut zone_order = vec![0u16; zones.len()];
     let config = s.config::<R>(o.steering, o.seed);
     let mut planner: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
         .map_err(|e| format!("invalid problem: {e}"))?;
+    // many zones: each iteration reads only a slab of them (same plan)
+    let order_bytes = if planner.order_zones(&mut zone_order) {
+        zones.len() * core::mem::size_of::<u16>()
+    } else {
+        0
+    };
     let cpu0 = thread_cpu_ns();
     if x.no_shortcut {
         planner.set_path_shortcut(false);
@@ -179,7 +186,8 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
     }
     let bytes = core::mem::size_of::<Planner<'_, R, I>>()
         + s.planner.max_nodes * core::mem::size_of::<Node<R>>()
-        + index_bytes;
+        + index_bytes
+        + order_bytes;
     Ok(RunResult {
         solved: p.solved,
         iterations: p.iterations,

@@ -169,6 +169,8 @@ pub(crate) struct Layout {
     pub zones: usize,
     pub index: usize,
     pub index_words: usize,
+    /// The zone order: `max_keep_out` `u16`s.
+    pub order: usize,
     pub total: usize,
 }
 
@@ -196,15 +198,20 @@ pub(crate) fn layout<P: Precision>(max_nodes: u32, max_keep_out: u32) -> Result<
     let index = align_up(zones_end, align_of::<u32>()).ok_or(Field::MaxKeepOut)?;
     let index_words =
         <P::Index as FfiIndex<P::R>>::storage_words(max_nodes).ok_or(Field::MaxNodes)?;
-    let total = index_words
+    let order = index_words
         .checked_mul(size_of::<u32>())
         .and_then(|b| b.checked_add(index))
         .ok_or(Field::MaxNodes)?;
+    let total = (max_keep_out as usize)
+        .checked_mul(size_of::<u16>())
+        .and_then(|b| b.checked_add(order))
+        .ok_or(Field::MaxKeepOut)?;
     Ok(Layout {
         nodes,
         zones,
         index,
         index_words,
+        order,
         total,
     })
 }
@@ -557,6 +564,8 @@ pub(crate) unsafe fn init<P: Precision>(
         }
         let words = mem.add(lay.index) as *mut u32;
         ptr::write_bytes(words, 0, lay.index_words);
+        let order = mem.add(lay.order) as *mut u16;
+        ptr::write_bytes(order, 0, s.max_keep_out as usize);
     }
     let inner = Inner::<P> {
         magic: P::MAGIC,
@@ -614,16 +623,20 @@ impl<P: Precision> Inner<P> {
         // are made.
         self.planner = None;
         let lay = self.layout;
-        // SAFETY: the arena (initialised by init) and the index storage lie
-        // inside the block, and the only references to them were held by
-        // the planner just dropped.
-        let (nodes, storage) = unsafe {
+        // SAFETY: the arena, the index storage and the zone order
+        // (initialised by init) lie inside the block, apart (`layout`), and
+        // the only references to them were held by the planner just dropped.
+        let (nodes, storage, order) = unsafe {
             (
                 core::slice::from_raw_parts_mut(
                     base.add(lay.nodes) as *mut Node<P::R>,
                     self.settings.max_nodes as usize,
                 ),
                 core::slice::from_raw_parts_mut(base.add(lay.index) as *mut u32, lay.index_words),
+                core::slice::from_raw_parts_mut(
+                    base.add(lay.order) as *mut u16,
+                    self.settings.max_keep_out as usize,
+                ),
             )
         };
         let problem = Problem {
@@ -640,7 +653,9 @@ impl<P: Precision> Inner<P> {
         )
         .and_then(|index| Planner::new(problem, self.settings.config, nodes, index));
         match built {
-            Ok(p) => {
+            Ok(mut p) => {
+                // many zones: each iteration reads a slab of them (same plan)
+                p.order_zones(order);
                 self.planner = Some(p);
                 self.ends = Some(ends);
                 self.zone_count = self.zone_count.saturating_add(extra as u32);

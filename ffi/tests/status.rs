@@ -54,7 +54,8 @@ fn size_grows_by_one_node_per_node<A: Api>() {
     let scalar = std::mem::size_of::<A::R>();
     let want_node = 8 * scalar + 8;
     assert_eq!(node, want_node, "{}", A::NAME);
-    assert_eq!(zone, 4 * scalar, "{}", A::NAME);
+    // the sphere, and its index in the zone order
+    assert_eq!(zone, 4 * scalar + 2, "{}", A::NAME);
     // capacity is chosen at run time: a million nodes is just more memory
     assert_eq!(
         A::size(1_000_000, 3) - A::size(100, 3),
