@@ -387,4 +387,42 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         );
     }
     assert!(gp.nodes() == &snapshot[..], "grid and linear trees differ");
+    // the zones repeated until there are enough to put in order (the free
+    // space is the same), in order: the same tree, bit for bit
+    if zones.is_empty() {
+        return;
+    }
+    let min = dqrrt::collision::ZoneOrder::<R>::MIN_ZONES;
+    let many: Vec<Sphere<R>> = zones
+        .iter()
+        .cycle()
+        .take(min.max(zones.len()))
+        .copied()
+        .collect();
+    let mut order = vec![0u16; many.len()];
+    let mut o_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let again = Problem {
+        keep_out: &many,
+        ..problem
+    };
+    let mut op = match Planner::<R, Linear, K>::new(again, config, &mut o_nodes, Linear) {
+        Ok(o) => o,
+        Err(e) => panic!("accepted, rejected with the zones repeated: {e:?}"),
+    };
+    assert!(
+        op.order_zones(&mut order),
+        "{} zones not put in order",
+        many.len()
+    );
+    for (i, &c) in costs.iter().enumerate() {
+        let pr = op.step();
+        assert!(
+            pr.best_cost.to_bits_u64() == c,
+            "ordered, repeated zones differ at step {i}"
+        );
+    }
+    assert!(
+        op.nodes() == &snapshot[..],
+        "ordered, repeated zones: trees differ"
+    );
 }
