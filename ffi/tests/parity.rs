@@ -213,19 +213,23 @@ fn check_path_independently<A: Api>(sc: &Scenario, dense: &[A::Pose], label: &st
 }
 
 fn parity<A: Api, R: Real>(steering: Steering, seed: u64) {
-    let sc = Scenario::default_scenario();
+    parity_on::<A, R>(&Scenario::default_scenario(), steering, seed);
+}
+
+/// [`parity`] on another scenario.
+fn parity_on<A: Api, R: Real>(sc: &Scenario, steering: Steering, seed: u64) {
     let iterations = sc.planner.max_iterations;
-    let label = format!("{} {steering:?} seed {seed}", A::NAME);
-    let rust = rust_run::<R>(&sc, steering, seed, iterations).expect("the Rust API solves it");
+    let label = format!("{} {} {steering:?} seed {seed}", A::NAME, sc.name);
+    let rust = rust_run::<R>(sc, steering, seed, iterations).expect("the Rust API solves it");
     // one call, and bounded calls of 97 iterations: the same bits
     for chunk in [iterations, 97] {
-        let (c, dense) = c_run::<A>(&sc, steering, seed, iterations, chunk);
+        let (c, dense) = c_run::<A>(sc, steering, seed, iterations, chunk);
         assert_eq!(c.iterations, rust.iterations, "{label}");
         assert_eq!(c.nodes, rust.nodes, "{label}");
         assert_eq!(c.cost_bits, rust.cost_bits, "{label}: best cost");
         assert_eq!(c.path, rust.path, "{label}: node path (chunk {chunk})");
         assert_eq!(c.dense, rust.dense, "{label}: dense path (chunk {chunk})");
-        check_path_independently::<A>(&sc, &dense, &label);
+        check_path_independently::<A>(sc, &dense, &label);
     }
 }
 
@@ -247,4 +251,21 @@ fn f32_screw_seed_1() {
 #[test]
 fn f32_decoupled_seed_3() {
     parity::<F32, f32>(Steering::Decoupled, 3);
+}
+
+/// 300 zones: the C API keeps them in order (its block holds the order),
+/// the Rust run here does not; the plans are the same bits.
+fn clutter() -> Scenario {
+    let text = include_str!("../../scenarios/clutter-300.json");
+    Scenario::parse(text).unwrap_or_else(|e| panic!("clutter-300: {e}"))
+}
+
+#[test]
+fn f64_screw_clutter_seed_2() {
+    parity_on::<F64, f64>(&clutter(), Steering::Screw, 2);
+}
+
+#[test]
+fn f32_decoupled_clutter_seed_4() {
+    parity_on::<F32, f32>(&clutter(), Steering::Decoupled, 4);
 }
