@@ -55,7 +55,8 @@ def main():
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--seeds", default="1-10")
     ap.add_argument("scenarios", nargs="*", default=DEFAULT)
-    a = ap.parse_args()
+    # intermixed: scenarios may come after the options, as the usage shows
+    a = ap.parse_intermixed_args()
     for name in a.scenarios:
         path = os.path.join(ROOT, "scenarios", name + ".json")
         extra = ["--yaw-only"] if name.startswith("planar") else []
