@@ -413,17 +413,8 @@ impl<const N: usize> NearZones<N> {
         self.overflow = false;
         let reach = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
         for (i, s) in zones.iter().enumerate() {
-            if meets(s, center, reach, margin) {
-                match self.idx.get_mut(self.len) {
-                    Some(slot) => {
-                        *slot = i as u32;
-                        self.len += 1;
-                    }
-                    None => {
-                        self.overflow = true;
-                        return;
-                    }
-                }
+            if meets(s, center, reach, margin) && !self.push(i as u32) {
+                return;
             }
         }
     }
@@ -472,17 +463,24 @@ impl<const N: usize> NearZones<N> {
             if comp(s.center, order.axis) > hi {
                 break;
             }
-            if meets(s, center, reach_s, margin) {
-                match self.idx.get_mut(self.len) {
-                    Some(slot) => {
-                        *slot = u32::from(i);
-                        self.len += 1;
-                    }
-                    None => {
-                        self.overflow = true;
-                        return;
-                    }
-                }
+            if meets(s, center, reach_s, margin) && !self.push(u32::from(i)) {
+                return;
+            }
+        }
+    }
+
+    /// Keeps zone `i`; `false` (and the overflow flag) when the list is full.
+    #[inline]
+    fn push(&mut self, i: u32) -> bool {
+        match self.idx.get_mut(self.len) {
+            Some(slot) => {
+                *slot = i;
+                self.len += 1;
+                true
+            }
+            None => {
+                self.overflow = true;
+                false
             }
         }
     }
