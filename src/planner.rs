@@ -686,6 +686,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             return;
         };
         self.index.insert(id, &new);
+        self.index.grow(self.tree.nodes());
         self.consider_goal(id);
         self.rewire_through(id);
     }

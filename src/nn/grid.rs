@@ -18,6 +18,18 @@
 //! for at most `capacity / 2` of them (at most 2 bytes per node). An axis of
 //! zero extent (a planar problem) gets one layer of cells.
 //!
+//! # Growth
+//! That edge suits a full tree; a young one would be spread over mostly
+//! empty cells, and a nearest query walks every empty cell within its reach.
+//! So the grid starts with at most 64 cells and, each time the tree doubles
+//! from 128 nodes on, lays the cells out again with at most one cell per
+//! node (the same rule for the edge, with that smaller cell budget), until
+//! the layout of the full storage is reached. The planner calls
+//! [`grow`](NearestIndex::grow) after every insert; a re-layout relinks every
+//! node in id order (`O(nodes + cells)`, about `2 capacity` node relinks over
+//! a whole run), so the lists stay in decreasing id order and the answers do
+//! not change: any layout gives the exact answer.
+//!
 //! # Queries
 //! Both queries read poses from the node slice and evaluate candidates with
 //! [`distance_within`](super::distance_within), so they return exactly what
@@ -67,6 +79,10 @@ const MAX_AXIS: u32 = 1 << 20;
 
 /// Cells per node slot asked for by [`Grid::required_cells`]: `1/2`.
 const CELLS_PER_NODE_DIV: usize = 2;
+
+/// Cells of a new grid (see the module docs, "Growth"); the first re-layout
+/// comes at twice this many nodes.
+const FIRST_CELLS: u32 = 64;
 
 /// The cell layout for one set of bounds.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -292,6 +308,10 @@ pub struct Grid<'a, R> {
     /// The edge asked for (from the configuration).
     edge: R,
     layout: Option<Layout<R>>,
+    /// The bounds of the last reset (for re-laying the cells out as the tree grows).
+    bounds: Option<Bounds<R>>,
+    /// The node count at which [`grow`](NearestIndex::grow) lays the cells out again.
+    grow_at: u32,
     /// One past the highest id inserted.
     len: u32,
     /// An insert broke the contract (id out of order or storage too small):
@@ -340,6 +360,8 @@ impl<'a, R: Real> Grid<'a, R> {
             next,
             edge: Self::preferred_edge(config),
             layout: None,
+            bounds: None,
+            grow_at: 0,
             len: 0,
             broken: false,
             unit: true,
@@ -366,17 +388,19 @@ impl<'a, R: Real> Grid<'a, R> {
         Ok(Self::new(config, heads, next))
     }
 
-    /// The cell edge in use (after a successful reset).
+    /// The cell edge in use (after a successful reset; it shrinks as the
+    /// tree grows, see the module docs).
     pub fn edge(&self) -> Option<R> {
         self.layout.map(|l| l.edge)
     }
 
-    /// Cells per axis in use (after a successful reset).
+    /// Cells per axis in use (after a successful reset; they grow with the tree).
     pub fn dims(&self) -> Option<[u32; 3]> {
         self.layout.map(|l| l.dims)
     }
 
-    /// Bytes of index storage in use: the heads in use plus the links.
+    /// Bytes of index storage in use: the heads in use (more as the tree
+    /// grows) plus the links.
     pub fn bytes_used(&self) -> usize {
         (self.layout.map_or(0, |l| l.cells) + self.next.len()) * core::mem::size_of::<u32>()
     }
@@ -598,12 +622,20 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         {
             return Err(ConfigError::IndexSetup);
         }
-        let layout =
-            Layout::new(bounds, self.edge, self.heads.len()).ok_or(ConfigError::IndexSetup)?;
+        // validate against the full storage, then start coarse
+        Layout::new(bounds, self.edge, self.heads.len()).ok_or(ConfigError::IndexSetup)?;
+        let layout = Layout::new(
+            bounds,
+            self.edge,
+            self.heads.len().min(FIRST_CELLS as usize),
+        )
+        .ok_or(ConfigError::IndexSetup)?;
         if let Some(h) = self.heads.get_mut(..layout.cells) {
             h.fill(NIL);
         }
         self.layout = Some(layout);
+        self.bounds = Some(*bounds);
+        self.grow_at = 2 * FIRST_CELLS;
         Ok(())
     }
 
@@ -623,6 +655,39 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             }
             _ => self.broken = true,
         }
+    }
+
+    fn grow(&mut self, nodes: &[Node<R>]) {
+        if self.broken || self.len < self.grow_at {
+            return;
+        }
+        let (Some(old), Some(bounds)) = (self.layout, self.bounds) else {
+            return;
+        };
+        // one cell per node now, two nodes per cell at the next re-layout
+        self.grow_at = self.grow_at.saturating_mul(2);
+        let max = self.heads.len().min(self.len as usize);
+        let Some(layout) = Layout::new(&bounds, self.edge, max) else {
+            return;
+        };
+        if layout.cells <= old.cells {
+            return;
+        }
+        let Some(live) = nodes.get(..self.len as usize) else {
+            self.broken = true;
+            return;
+        };
+        if let Some(h) = self.heads.get_mut(..layout.cells) {
+            h.fill(NIL);
+        }
+        for (id, n) in live.iter().enumerate() {
+            let cell = layout.cell_of(n.pose().translation);
+            if let (Some(h), Some(x)) = (self.heads.get_mut(cell), self.next.get_mut(id)) {
+                *x = *h;
+                *h = id as u32;
+            }
+        }
+        self.layout = Some(layout);
     }
 
     fn nearest(
@@ -849,6 +914,67 @@ mod tests {
         check_agree(b, true, 4096);
     }
 
+    /// Queries of every kind agree with the scan at `nodes.len()` nodes.
+    fn assert_agrees(g: &Grid<'_, f64>, nodes: &[Node<f64>], b: &Bounds<f64>, seed: u64) {
+        let metric = cfg().metric();
+        let mut rng = Rng::new(seed);
+        for t in 0..60 {
+            let q = if t % 9 == 0 {
+                *nodes[t % nodes.len()].pose()
+            } else {
+                Pose {
+                    translation: rng.point_in_box(b.min, b.max),
+                    rotation: rng.rotation(),
+                }
+            };
+            let n = nodes.len();
+            assert_eq!(
+                g.nearest(nodes, &metric, &q),
+                Linear.nearest(nodes, &metric, &q),
+                "{n} nodes, query {t}"
+            );
+            for (radius, cap) in [(20.0, 64usize), (45.0, 6)] {
+                let mut a: Neighbours<f64, 64> = Neighbours::new(cap);
+                let mut l: Neighbours<f64, 64> = Neighbours::new(cap);
+                g.within(nodes, &metric, &q, radius, &mut a);
+                Linear.within(nodes, &metric, &q, radius, &mut l);
+                a.finish(nodes, &metric, &q);
+                l.finish(nodes, &metric, &q);
+                assert_eq!(a.as_slice(), l.as_slice(), "{n} nodes, query {t}");
+            }
+        }
+    }
+
+    #[test]
+    fn growing_tree_gets_finer_cells_and_the_same_answers() {
+        for planar in [false, true] {
+            let hi = Vec3::new(100.0, 100.0, if planar { 0.0 } else { 100.0 });
+            let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), hi);
+            let nodes = cloud(1500, &b, 21, planar);
+            let mut heads = vec![0u32; 2048];
+            let mut next = vec![0u32; nodes.len()];
+            let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+            assert_eq!(g.reset(&b, &cfg().metric(), nodes.len()), Ok(()));
+            let cells = |g: &Grid<'_, f64>| g.dims().map_or(0, |d| d.iter().product::<u32>());
+            let mut seen = vec![cells(&g)];
+            for (i, n) in nodes.iter().enumerate() {
+                g.insert(i as NodeId, n.pose());
+                g.grow(&nodes);
+                let live = i + 1;
+                if [1, 20, 127, 128, 129, 300, 513, 1024, 1500].contains(&live) {
+                    assert_agrees(&g, &nodes[..live], &b, live as u64);
+                    seen.push(cells(&g));
+                }
+            }
+            // coarse while young, then finer as the tree grows, never past
+            // the storage or one cell per node at the last re-layout
+            assert!(seen[0] <= FIRST_CELLS, "{seen:?}");
+            assert!(seen.windows(2).all(|w| w[0] <= w[1]), "{seen:?}");
+            assert!(seen[seen.len() - 1] > 2 * seen[0], "{seen:?}");
+            assert!(seen.iter().all(|&c| c <= 1024), "{seen:?}");
+        }
+    }
+
     #[test]
     fn planar_bounds_get_one_layer() {
         let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 0.0));
@@ -887,11 +1013,18 @@ mod tests {
         let mut block = vec![0u32; Grid::required_words(&b, &cfg(), 50_000)];
         let mut g = Grid::from_block(&cfg(), 50_000, &mut block).unwrap_or_else(|_| unreachable!());
         assert_eq!(g.reset(&b, &cfg().metric(), 50_000), Ok(()));
-        assert_eq!(
+        let cells = |g: &Grid<'_, f64>| {
             g.dims()
-                .map(|d| d[0] as usize * d[1] as usize * d[2] as usize),
-            Some(c)
-        );
+                .map(|d| d[0] as usize * d[1] as usize * d[2] as usize)
+        };
+        assert!(cells(&g).is_some_and(|n| n <= FIRST_CELLS as usize));
+        // a full tree has every head in use
+        let nodes = cloud(50_000, &b, 5, false);
+        for (i, n) in nodes.iter().enumerate() {
+            g.insert(i as NodeId, n.pose());
+            g.grow(&nodes);
+        }
+        assert_eq!(cells(&g), Some(c));
     }
 
     #[test]

@@ -708,6 +708,14 @@ pub trait NearestIndex<R: Real> {
     /// Adds node `id` (ids arrive in order 0, 1, 2, ...).
     fn insert(&mut self, id: NodeId, pose: &Pose<R>);
 
+    /// Called after each insert with the tree's nodes (`nodes[id]` is the
+    /// pose inserted as `id`): an index may reorganise itself here as the
+    /// tree grows. The default does nothing.
+    #[inline]
+    fn grow(&mut self, nodes: &[Node<R>]) {
+        let _ = nodes;
+    }
+
     /// The nearest node to `query` and its distance; `None` only when empty.
     fn nearest(
         &self,
