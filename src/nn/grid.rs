@@ -235,14 +235,13 @@ impl<R: Real> Probe<R> {
     fn gap(&self, a: usize, i: u32, n: u32) -> R {
         let u = self.u[a];
         let lo = R::from_u32(i);
-        let g = if i > 0 && u < lo {
-            lo - u
-        } else if i + 1 < n && u > lo + R::ONE {
-            u - (lo + R::ONE)
-        } else {
-            return R::ZERO;
-        };
-        (g - self.slack[a]).max(R::ZERO)
+        // branch-free: which side the query is on is a coin flip per row;
+        // the end cells reach to infinity (and a NaN gives 0)
+        let below = if i > 0 { lo } else { -R::INFINITY };
+        let above = if i + 1 < n { lo + R::ONE } else { R::INFINITY };
+        let g = R::ZERO.max(below - u).max(u - above);
+        // (`max` keeps its receiver on a NaN, here 0)
+        R::ZERO.max(g - self.slack[a])
     }
 
     /// `true` when every point across a gap of `g2` (squared, cell units) is
