@@ -5,6 +5,7 @@
 
 pub mod collision;
 pub mod error;
+mod heap;
 pub mod math;
 pub mod metrics;
 pub mod nn;
