@@ -14,8 +14,8 @@ use crate::bytes::{Bytes, Writer};
 use crate::check::{PathSpec, check_path, check_tree};
 use dqrrt::nn::Grid;
 use dqrrt::{
-    Bounds, Config, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Real, Rewire,
-    Sphere, Steering, Vec3,
+    Bounds, Config, GoalTolerance, Linear, NearestIndex, Node, Planner, Pose, Problem, Quat, Real,
+    Rewire, Sphere, Steering, Vec3,
 };
 
 /// The planner's neighbour scratch capacity in the target (small, fast).
@@ -357,17 +357,7 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     // determinism: a reset repeats the run bit for bit
     let snapshot: Vec<Node<R>> = planner.nodes().to_vec();
     planner.reset();
-    for (i, &c) in costs.iter().enumerate() {
-        let pr = planner.step();
-        assert!(
-            pr.best_cost.to_bits_u64() == c,
-            "after reset, step {i} differs"
-        );
-    }
-    assert!(
-        planner.nodes() == &snapshot[..],
-        "after reset the tree differs"
-    );
+    replay(&mut planner, &costs, &snapshot, "after a reset");
     // the grid index gives the same tree, bit for bit
     let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
     let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, p.capacity)];
@@ -379,14 +369,7 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         Ok(g) => g,
         Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
     };
-    for (i, &c) in costs.iter().enumerate() {
-        let pr = gp.step();
-        assert!(
-            pr.best_cost.to_bits_u64() == c,
-            "grid and linear differ at step {i}"
-        );
-    }
-    assert!(gp.nodes() == &snapshot[..], "grid and linear trees differ");
+    replay(&mut gp, &costs, &snapshot, "with the grid");
     // the zones repeated until there are enough to put in order (the free
     // space is the same), in order: the same tree, bit for bit
     if zones.is_empty() {
@@ -414,15 +397,25 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         "{} zones not put in order",
         many.len()
     );
-    for (i, &c) in costs.iter().enumerate() {
-        let pr = op.step();
-        assert!(
-            pr.best_cost.to_bits_u64() == c,
-            "ordered, repeated zones differ at step {i}"
-        );
-    }
-    assert!(
-        op.nodes() == &snapshot[..],
-        "ordered, repeated zones: trees differ"
+    replay(
+        &mut op,
+        &costs,
+        &snapshot,
+        "with the zones repeated and ordered",
     );
+}
+
+/// Steps `planner` once per entry of `costs` and requires the same best
+/// cost at every step and then the same tree, bit for bit, as the first run.
+fn replay<R: Real, I: NearestIndex<R>>(
+    planner: &mut Planner<'_, R, I, K>,
+    costs: &[u64],
+    snapshot: &[Node<R>],
+    how: &str,
+) {
+    for (i, &c) in costs.iter().enumerate() {
+        let pr = planner.step();
+        assert!(pr.best_cost.to_bits_u64() == c, "{how}: step {i} differs");
+    }
+    assert!(planner.nodes() == snapshot, "{how}: the tree differs");
 }
