@@ -414,7 +414,10 @@ impl<const N: usize> NearZones<N> {
         let w = reach_s + order.r_max + margin;
         let w = (w + sixty_four_eps * (w + order.c_max)) * (R::ONE + sixty_four_eps)
             + sixty_four_eps * p.abs();
-        if !(w.is_finite() && p.is_finite()) {
+        // `meets` compares squares: when a zone's `r * r` overflows it keeps
+        // the zone however far (inf <= inf), which no slab reproduces; `w`
+        // bounds every zone's `r`, so a finite `w * w` rules that out
+        if !(w.is_finite() && p.is_finite() && (w * w).is_finite()) {
             return self.gather(zones, center, reach, margin);
         }
         self.len = 0;
@@ -885,6 +888,42 @@ mod tests {
     #[test]
     fn ordered_gather_matches_full_gather_f32() {
         ordered_gather_matches_full_gather::<f32>();
+    }
+
+    /// Centres so far out that a zone's slacked reach squared overflows:
+    /// the plain pass keeps such zones (`inf <= inf`), so the ordered one
+    /// must too (the planner fuzz target found the two disagreeing).
+    fn ordered_gather_matches_full_gather_when_squares_overflow<R: Real>() {
+        let far = R::MAX / R::from_f64(1e10);
+        let mut zones = random_zones::<R>(64, 4, false);
+        zones[10].center.x = far;
+        zones[20].center.y = -far;
+        let mut store = vec![0u16; zones.len()];
+        let Some(order) = ZoneOrder::new(&zones, &mut store) else {
+            panic!("64 zones not ordered");
+        };
+        for reach in [R::ZERO, R::ONE, R::from_f64(1e3), far] {
+            let c = Vec3::new(R::ZERO, R::ZERO, R::ZERO);
+            let (mut all, mut slab) = (NearZones::<128>::new(), NearZones::<128>::new());
+            all.gather(&zones, c, reach, R::ZERO);
+            slab.gather_ordered(&zones, &order, c, reach, R::ZERO);
+            assert_eq!(
+                gathered(&all),
+                gathered(&slab),
+                "reach {:e}",
+                reach.to_f64()
+            );
+        }
+    }
+
+    #[test]
+    fn ordered_gather_matches_full_gather_when_squares_overflow_f64() {
+        ordered_gather_matches_full_gather_when_squares_overflow::<f64>();
+    }
+
+    #[test]
+    fn ordered_gather_matches_full_gather_when_squares_overflow_f32() {
+        ordered_gather_matches_full_gather_when_squares_overflow::<f32>();
     }
 
     #[test]

@@ -362,3 +362,24 @@ const HUGE_COORDINATES: &[u8] = &[
 fn planner_fuzz_input_huge_coordinates() {
     problem::FuzzProblem::decode(HUGE_COORDINATES).exercise();
 }
+
+/// `fuzz/regressions/planner/zone-order-overflowing-reach` (61 bytes,
+/// minimised): f64, a point box at 1e-30 m, one zone of radius 1e-30 at
+/// 2e243 m, `edge_resolution` 2e243. Broke "putting the zones in order
+/// changes no bit of the plan" (the target repeats the zone 64 times and
+/// orders them): the zone's slacked reach (about 3e230, from the rounding
+/// room of its huge centre) squares to infinity, so the plain gathering
+/// kept every copy (`inf <= inf`), overflowed its list and tested every
+/// zone, while the ordered slab kept none. The ordered gathering now takes
+/// the plain pass whenever the slab's half-width squared overflows.
+const ZONE_ORDER_OVERFLOW: &[u8] = &[
+    0x4e, 0xea, 0x72, 0x09, 0x01, 0x00, 0x00, 0xc2, 0xfb, 0x00, 0x00, 0x72, 0x72, 0x72, 0x72, 0x72,
+    0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72,
+    0x72, 0x72, 0x72, 0x72, 0x72, 0x32, 0x74, 0x74, 0x72, 0x72, 0x74, 0x74, 0x72, 0x74, 0x72, 0x72,
+    0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0xef, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72,
+];
+
+#[test]
+fn planner_fuzz_input_zone_order_overflowing_reach() {
+    problem::FuzzProblem::decode(ZONE_ORDER_OVERFLOW).exercise();
+}
