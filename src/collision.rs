@@ -351,7 +351,7 @@ impl<'a, R: Real> ZoneOrder<'a, R> {
         };
         // (key, index) order: keys are finite, so this is total
         let before = |a: u16, b: u16| key(a) < key(b) || (key(a) == key(b) && a < b);
-        crate::heap::sort(ids, |&a, &b| before(a, b));
+        heap_sort(ids, before);
         Some(Self {
             order: ids,
             axis,
@@ -363,6 +363,36 @@ impl<'a, R: Real> ZoneOrder<'a, R> {
     /// `true` when the zones are in order (gathering reads a slab).
     pub fn is_ordered(&self) -> bool {
         !self.order.is_empty()
+    }
+}
+
+/// Sorts `v` by `before` (a strict total order) with no recursion and no
+/// extra memory.
+fn heap_sort(v: &mut [u16], before: impl Fn(u16, u16) -> bool) {
+    let sift = |v: &mut [u16], mut i: usize, n: usize| {
+        // one level down per round
+        while 2 * i + 1 < n {
+            let mut c = 2 * i + 1;
+            if c + 1 < n
+                && let (Some(&l), Some(&r)) = (v.get(c), v.get(c + 1))
+                && before(l, r)
+            {
+                c += 1;
+            }
+            match (v.get(i), v.get(c)) {
+                (Some(&p), Some(&ch)) if before(p, ch) => v.swap(i, c),
+                _ => break,
+            }
+            i = c;
+        }
+    };
+    let n = v.len();
+    for i in (0..n / 2).rev() {
+        sift(v, i, n);
+    }
+    for end in (1..n).rev() {
+        v.swap(0, end);
+        sift(v, 0, end);
     }
 }
 

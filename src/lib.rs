@@ -5,7 +5,6 @@
 
 pub mod collision;
 pub mod error;
-mod heap;
 pub mod math;
 pub mod metrics;
 pub mod nn;

@@ -31,7 +31,6 @@ pub use grid::{Grid, GridStorage};
 pub use linear::Linear;
 
 use crate::error::ConfigError;
-use crate::heap;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::quat::Quat;
@@ -83,6 +82,35 @@ pub struct Neighbours<R, const K: usize> {
 #[inline(always)]
 fn before<R: Real>(a: &Neighbour<R>, b: &Neighbour<R>) -> bool {
     a.distance < b.distance || (a.distance == b.distance && a.id < b.id)
+}
+
+/// Swaps `v[i]` and `v[j]` for `i < j` (nothing when out of range; no panic path).
+#[inline(always)]
+fn swap_pair<T>(v: &mut [T], i: usize, j: usize) {
+    if let Some((a, b)) = v.split_at_mut_checked(j)
+        && let (Some(x), Some(y)) = (a.get_mut(i), b.first_mut())
+    {
+        core::mem::swap(x, y);
+    }
+}
+
+/// Restores the max-heap below `i` (by (distance, id)).
+fn sift_down<R: Real>(v: &mut [Neighbour<R>], mut i: usize) {
+    let n = v.len();
+    // each round moves one level down: at most log2(K) rounds
+    while 2 * i + 1 < n {
+        let mut c = 2 * i + 1;
+        if let (Some(l), Some(r)) = (v.get(c), v.get(c + 1))
+            && before(l, r)
+        {
+            c += 1;
+        }
+        match (v.get(i), v.get(c)) {
+            (Some(p), Some(ch)) if before(p, ch) => swap_pair(v, i, c),
+            _ => break,
+        }
+        i = c;
+    }
 }
 
 impl<R: Real, const K: usize> Neighbours<R, K> {
@@ -227,7 +255,9 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
                 return;
             }
             // full: from now on a max-heap (bottom-up build, O(cap))
-            heap::build(&mut self.items, before);
+            for i in (0..self.items.len() / 2).rev() {
+                sift_down(&mut self.items, i);
+            }
             self.exact.iter_mut().for_each(|e| *e = true);
             self.heap = true;
         }
@@ -235,7 +265,7 @@ impl<R: Real, const K: usize> Neighbours<R, K> {
             Some(top) if before(&new, top) => *top = new,
             _ => return,
         }
-        heap::sift_down(&mut self.items, 0, before);
+        sift_down(&mut self.items, 0);
     }
 
     /// Adds an exact entry at the end, ignoring order and the limit
