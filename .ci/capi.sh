@@ -120,9 +120,17 @@ cargo build -q -p dqrrt-ffi --release --features no-panic-proof
 build_c "$LIB" -Wl,--gc-sections
 "$OUT/every_export" > /dev/null
 echo "PROOF x86_64: release static library with an undefined panic handler links plan.c and every_export.c"
-HANDLER=$(nm "$LIB" 2>/dev/null | awk '/ T .*rust_begin_unwind$/ && !s {s = $3} END {print s}')
+# The negative control forces the panic handler in by name. The release
+# profile's LTO internalises the handler (it is no longer a global symbol),
+# so the control links the same code built without LTO; the proof above is
+# on the shipped (LTO) build.
+CARGO_PROFILE_RELEASE_LTO=false CARGO_TARGET_DIR=target/no-lto \
+    cargo build -q -p dqrrt-ffi --release --features no-panic-proof
+NLIB=target/no-lto/release/libdqrrt_ffi.a
+build_c "$NLIB" -Wl,--gc-sections
+HANDLER=$(nm "$NLIB" 2>/dev/null | awk '/ T .*rust_begin_unwind$/ && !s {s = $3} END {print s}')
 [ -n "$HANDLER" ] || { echo "panic handler symbol not found"; exit 1; }
-if gcc -std=c99 -O2 -Iinclude examples/c/every_export.c "$LIB" -lm -Wl,--gc-sections \
+if gcc -std=c99 -O2 -Iinclude examples/c/every_export.c "$NLIB" -lm -Wl,--gc-sections \
         -Wl,--undefined="$HANDLER" -o "$OUT/negative" 2> "$OUT/negative.txt"; then
     echo "negative control linked: the proof cannot fail, so it proves nothing"
     exit 1
