@@ -424,6 +424,20 @@ impl<'a, R: Real> Grid<'a, R> {
         Some(l)
     }
 
+    /// Pushes node `id` on the list of `cell`; `false` when either is out
+    /// of the storage.
+    #[inline]
+    fn link(&mut self, cell: usize, id: NodeId) -> bool {
+        match (self.heads.get_mut(cell), self.next.get_mut(id as usize)) {
+            (Some(h), Some(n)) => {
+                *n = *h;
+                *h = id;
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// Offers every live node of `cell` to `v`.
     #[inline(always)]
     fn scan_cell<V: Visitor<R>>(&self, live: &[Node<R>], cell: usize, v: &mut V) {
@@ -644,15 +658,11 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             self.broken = true;
             return;
         }
-        let cell = layout.cell_of(pose.translation);
         self.unit &= is_unit(&pose.rotation);
-        match (self.heads.get_mut(cell), self.next.get_mut(id as usize)) {
-            (Some(h), Some(n)) => {
-                *n = *h;
-                *h = id;
-                self.len = id + 1;
-            }
-            _ => self.broken = true,
+        if self.link(layout.cell_of(pose.translation), id) {
+            self.len = id + 1;
+        } else {
+            self.broken = true;
         }
     }
 
@@ -680,11 +690,8 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             h.fill(NIL);
         }
         for (id, n) in live.iter().enumerate() {
-            let cell = layout.cell_of(n.pose().translation);
-            if let (Some(h), Some(x)) = (self.heads.get_mut(cell), self.next.get_mut(id)) {
-                *x = *h;
-                *h = id as u32;
-            }
+            // in range: `cell < layout.cells <= heads.len()`, `id < len <= next.len()`
+            let _ = self.link(layout.cell_of(n.pose().translation), id as NodeId);
         }
         self.layout = Some(layout);
     }
