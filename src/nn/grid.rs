@@ -869,41 +869,21 @@ mod tests {
         slots
     }
 
+    /// A grid over a 600-node cloud in `b`, grown as the planner grows it,
+    /// answers as the scan does.
     fn check_agree(b: Bounds<f64>, planar: bool, heads_len: usize) {
         let config = cfg();
-        let metric = config.metric();
         let nodes = cloud(600, &b, 9, planar);
         let mut heads = vec![0u32; heads_len];
         let mut next = vec![0u32; nodes.len()];
         let mut g = Grid::new(&config, &mut heads, &mut next);
-        assert_eq!(g.reset(&b, &metric, nodes.len()), Ok(()));
+        assert_eq!(g.reset(&b, &config.metric(), nodes.len()), Ok(()));
         for (i, n) in nodes.iter().enumerate() {
             g.insert(i as NodeId, n.pose());
+            g.grow(&nodes);
         }
-        let mut rng = Rng::new(77);
-        for t in 0..300 {
-            let mut q = Pose {
-                translation: rng.point_in_box(b.min, b.max),
-                rotation: rng.rotation(),
-            };
-            if t % 7 == 0 {
-                q.translation = q.translation + Vec3::new(-50.0, 10.0, 0.0);
-            }
-            if t % 13 == 0 {
-                q = *nodes[t % nodes.len()].pose(); // distance 0 and a duplicate: ties
-            }
-            let lin = Linear.nearest(&nodes, &metric, &q);
-            assert_eq!(g.nearest(&nodes, &metric, &q), lin, "query {t}");
-            for (radius, cap) in [(20.0, 64usize), (8.0, 5), (60.0, 64), (0.0, 3)] {
-                let mut a: Neighbours<f64, 64> = Neighbours::new(cap);
-                let mut l: Neighbours<f64, 64> = Neighbours::new(cap);
-                g.within(&nodes, &metric, &q, radius, &mut a);
-                Linear.within(&nodes, &metric, &q, radius, &mut l);
-                a.finish(&nodes, &metric, &q);
-                l.finish(&nodes, &metric, &q);
-                assert_eq!(a.as_slice(), l.as_slice(), "query {t} radius {radius}");
-            }
-        }
+        let radii = [(20.0, 64usize), (8.0, 5), (60.0, 64), (0.0, 3)];
+        assert_agrees(&g, &nodes, &b, 77, 300, &radii);
     }
 
     #[test]
@@ -920,33 +900,48 @@ mod tests {
         check_agree(b, true, 4096);
     }
 
-    /// Queries of every kind agree with the scan at `nodes.len()` nodes.
-    fn assert_agrees(g: &Grid<'_, f64>, nodes: &[Node<f64>], b: &Bounds<f64>, seed: u64) {
+    /// `queries` queries of every kind (in the bounds, outside them, at a
+    /// node's pose: distance 0 and ties) agree with the scan at
+    /// `nodes.len()` nodes, for each `(radius, cap)` of `radii`.
+    fn assert_agrees(
+        g: &Grid<'_, f64>,
+        nodes: &[Node<f64>],
+        b: &Bounds<f64>,
+        seed: u64,
+        queries: usize,
+        radii: &[(f64, usize)],
+    ) {
         let metric = cfg().metric();
         let mut rng = Rng::new(seed);
-        for t in 0..60 {
-            let q = if t % 9 == 0 {
-                *nodes[t % nodes.len()].pose()
-            } else {
-                Pose {
-                    translation: rng.point_in_box(b.min, b.max),
-                    rotation: rng.rotation(),
-                }
+        let n = nodes.len();
+        for t in 0..queries {
+            let mut q = Pose {
+                translation: rng.point_in_box(b.min, b.max),
+                rotation: rng.rotation(),
             };
-            let n = nodes.len();
+            if t % 7 == 0 {
+                q.translation = q.translation + Vec3::new(-50.0, 10.0, 0.0);
+            }
+            if t % 9 == 0 {
+                q = *nodes[t % n].pose();
+            }
             assert_eq!(
                 g.nearest(nodes, &metric, &q),
                 Linear.nearest(nodes, &metric, &q),
                 "{n} nodes, query {t}"
             );
-            for (radius, cap) in [(20.0, 64usize), (45.0, 6)] {
+            for &(radius, cap) in radii {
                 let mut a: Neighbours<f64, 64> = Neighbours::new(cap);
                 let mut l: Neighbours<f64, 64> = Neighbours::new(cap);
                 g.within(nodes, &metric, &q, radius, &mut a);
                 Linear.within(nodes, &metric, &q, radius, &mut l);
                 a.finish(nodes, &metric, &q);
                 l.finish(nodes, &metric, &q);
-                assert_eq!(a.as_slice(), l.as_slice(), "{n} nodes, query {t}");
+                assert_eq!(
+                    a.as_slice(),
+                    l.as_slice(),
+                    "{n} nodes, query {t} radius {radius}"
+                );
             }
         }
     }
@@ -968,7 +963,8 @@ mod tests {
                 g.grow(&nodes);
                 let live = i + 1;
                 if [1, 20, 127, 128, 129, 300, 513, 1024, 1500].contains(&live) {
-                    assert_agrees(&g, &nodes[..live], &b, live as u64);
+                    let radii = [(20.0, 64), (45.0, 6)];
+                    assert_agrees(&g, &nodes[..live], &b, live as u64, 60, &radii);
                     seen.push(cells(&g));
                 }
             }
