@@ -1,8 +1,10 @@
 //! The committed header agrees with the library: every status and field
 //! constant in `include/dqrrt.h` has the number whose name the library
 //! reports, the numbering has no duplicates, every exported function is
-//! declared, and the version functions report the crate manifest's
-//! version. (CI also regenerates the header and diffs it.)
+//! declared, the hand-kept binding lists of the test harness and the C-API
+//! fuzz target name every per-precision function, and the version
+//! functions report the crate manifest's version. (CI also regenerates the
+//! header and diffs it.)
 
 use dqrrt_ffi::*;
 use std::ffi::CStr;
@@ -91,19 +93,8 @@ fn enum_values_in_the_header_are_the_rust_values() {
 #[test]
 fn every_export_is_declared_and_documented() {
     let h = header();
-    let src = ["api.rs", "api_f32.rs"]
-        .map(|f| {
-            let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("src")
-                .join(f);
-            std::fs::read_to_string(p).expect("source")
-        })
-        .join("\n");
-    let exports: Vec<&str> = src
-        .lines()
-        .filter_map(|l| l.split("extern \"C\" fn ").nth(1))
-        .filter_map(|rest| rest.split('(').next())
-        .collect();
+    let mut exports = exports_of("api.rs");
+    exports.extend(exports_of("api_f32.rs"));
     assert!(exports.len() >= 30, "{exports:?}");
     let lines: Vec<&str> = h.lines().collect();
     for e in exports {
@@ -118,6 +109,44 @@ fn every_export_is_declared_and_documented() {
             at > 0 && lines[at - 1].starts_with("///"),
             "{e} has no doc comment"
         );
+    }
+}
+
+/// The exported function names of one source file of the library.
+fn exports_of(file: &str) -> Vec<String> {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("src")
+        .join(file);
+    std::fs::read_to_string(p)
+        .expect("source")
+        .lines()
+        .filter_map(|l| l.split("extern \"C\" fn ").nth(1))
+        .filter_map(|rest| rest.split('(').next())
+        .map(str::to_string)
+        .collect()
+}
+
+/// The shared test harness (`tests/common`) and the C-API fuzz target bind
+/// the per-precision functions by name in lists kept by hand: a function
+/// missing from one of them would go untested in that precision there.
+#[test]
+fn every_per_precision_export_is_bound_by_the_harness_and_the_fuzz_target() {
+    let f32_names = exports_of("api_f32.rs");
+    let per_precision: Vec<String> = exports_of("api.rs")
+        .into_iter()
+        .filter(|e| f32_names.contains(&format!("{e}_f32")))
+        .flat_map(|e| [format!("{e}_f32"), e])
+        .collect();
+    assert!(per_precision.len() >= 28, "{per_precision:?}");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for user in ["tests/common/mod.rs", "../fuzz/fuzz_targets/capi.rs"] {
+        let text = std::fs::read_to_string(dir.join(user)).expect("binding list");
+        let words: std::collections::HashSet<&str> = text
+            .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .collect();
+        for e in &per_precision {
+            assert!(words.contains(e.as_str()), "{user} does not bind {e}");
+        }
     }
 }
 
