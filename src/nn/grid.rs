@@ -1,10 +1,16 @@
 //! Exact uniform-grid index over the translation.
 //!
 //! # Storage
-//! Two caller-provided `u32` arrays and nothing else: one list head per cell
-//! and one "next" link per node (a node is pushed on its cell's list when it
-//! is inserted; nodes never move, so nothing is ever unlinked). With the
-//! planner's node arena that is `4 + 4 * cells / capacity` bytes per node.
+//! Two caller-provided `u32` arrays and nothing else: one head per cell and
+//! one "next" link per node. Each row of cells (fixed `y` and `z`) is one
+//! linked list, its cells in `x` order and each cell's nodes in decreasing
+//! id order; a cell's head is the row's first node at or after that cell.
+//! So the cells `a..=b` of a row are one walk, from the head of `a` to the
+//! head of `b + 1`: the list's length, which no branch predictor can guess,
+//! ends one loop per row instead of one per cell. (With a list per cell that
+//! exit was about 40 % of the mispredicted branches of a planner run.) Nodes
+//! never move, so nothing is ever unlinked. With the planner's node arena
+//! that is `4 + 4 * cells / capacity` bytes per node.
 //! [`Grid::required_cells`] sizes the heads for a problem, [`Grid::new`] takes
 //! two slices, [`Grid::from_block`] splits one block (the C API's shape), and
 //! [`GridStorage`] holds both arrays with the sizes in the type.
@@ -27,8 +33,8 @@
 //! the layout of the full storage is reached. The planner calls
 //! [`grow`](NearestIndex::grow) after every insert; a re-layout relinks every
 //! node in id order (`O(nodes + cells)`, about `2 capacity` node relinks over
-//! a whole run), so the lists stay in decreasing id order and the answers do
-//! not change: any layout gives the exact answer.
+//! a whole run), so each cell's nodes stay in decreasing id order and the
+//! answers do not change: any layout gives the exact answer.
 //!
 //! # Queries
 //! Both queries read poses from the node slice and evaluate candidates with
@@ -71,7 +77,7 @@ use crate::space::Bounds;
 use crate::tree::{Node, NodeId};
 use core::sync::atomic::{AtomicBool, Ordering};
 
-/// The "no node" link of the lists.
+/// The "no node" link of the row lists.
 const NIL: u32 = u32::MAX;
 
 /// Largest cell count along one axis (keeps cell coordinates exact in `f32`).
@@ -424,35 +430,88 @@ impl<'a, R: Real> Grid<'a, R> {
         Some(l)
     }
 
-    /// Pushes node `id` on the list of `cell`; `false` when either is out
-    /// of the storage.
+    /// Links node `id` into `cell` of `layout`, at the front of the cell's
+    /// part of its row's list (module docs, "Storage"); `false` when either
+    /// is out of the storage or the list is not as it should be. Walks back
+    /// over the empty cells before `cell` (they now start at `id`; at most
+    /// the row's length) and along the previous non-empty cell's nodes to
+    /// its tail, which now links to `id`.
     #[inline]
-    fn link(&mut self, cell: usize, id: NodeId) -> bool {
-        match (self.heads.get_mut(cell), self.next.get_mut(id as usize)) {
-            (Some(h), Some(n)) => {
-                *n = *h;
+    fn link(&mut self, layout: &Layout<R>, cell: usize, id: NodeId) -> bool {
+        let d0 = layout.dims[0] as usize;
+        let row = cell - cell % d0.max(1);
+        let (Some(&old), Some(n)) = (self.heads.get(cell), self.next.get_mut(id as usize)) else {
+            return false;
+        };
+        *n = old;
+        let mut c = cell;
+        let mut tail_of = None;
+        loop {
+            // `c` is `cell` or an empty cell before it, whose head was `old`
+            if let Some(h) = self.heads.get_mut(c) {
                 *h = id;
-                true
             }
-            _ => false,
-        }
-    }
-
-    /// Offers every live node of `cell` to `v`.
-    #[inline(always)]
-    fn scan_cell<V: Visitor<R>>(&self, live: &[Node<R>], cell: usize, v: &mut V) {
-        let mut id = self.heads.get(cell).copied().unwrap_or(NIL);
-        while id != NIL {
-            if let Some(n) = live.get(id as usize) {
-                v.node(id, n.pose());
-            }
-            let nx = self.next.get(id as usize).copied().unwrap_or(NIL);
-            // lists are strictly decreasing (ids are inserted in order); the
-            // test also rules out a cycle
-            if nx != NIL && nx >= id {
+            if c == row {
                 break;
             }
-            id = nx;
+            c -= 1;
+            match self.heads.get(c) {
+                Some(&h) if h == old => {}
+                Some(&h) => {
+                    tail_of = Some(h);
+                    break;
+                }
+                None => return false,
+            }
+        }
+        // the last node of the non-empty cell before: it pointed at `old`
+        let Some(mut t) = tail_of else { return true };
+        for _ in 0..self.next.len() {
+            let Some(nx) = self.next.get_mut(t as usize) else {
+                return false;
+            };
+            if *nx == old {
+                *nx = id;
+                return true;
+            }
+            t = *nx;
+        }
+        false
+    }
+
+    /// Offers every live node of the cells `a..=b` of the row starting at
+    /// cell `row` to `v`: one walk, from the head of `a` to the head of `b +
+    /// 1` (the end of the list after the row's last cell).
+    #[inline(always)]
+    fn scan_run<V: Visitor<R>>(
+        &self,
+        layout: &Layout<R>,
+        live: &[Node<R>],
+        row: usize,
+        a: u32,
+        b: u32,
+        v: &mut V,
+    ) {
+        if a > b {
+            return;
+        }
+        let mut id = self.heads.get(row + a as usize).copied().unwrap_or(NIL);
+        let stop = if b + 1 < layout.dims[0] {
+            self.heads.get(row + b as usize + 1).copied().unwrap_or(NIL)
+        } else {
+            NIL
+        };
+        // a chain visits each live node at most once: the count only
+        // guards against a broken chain
+        for _ in 0..live.len() {
+            if id == stop {
+                break;
+            }
+            let Some(n) = live.get(id as usize) else {
+                break;
+            };
+            v.node(id, n.pose());
+            id = self.next.get(id as usize).copied().unwrap_or(NIL);
         }
     }
 
@@ -474,7 +533,7 @@ impl<'a, R: Real> Grid<'a, R> {
     ) -> bool {
         let dims = layout.dims;
         let [cx, cy, cz] = probe.cell;
-        self.scan_cell(live, layout.flat(cx, cy, cz), v);
+        self.scan_run(layout, live, layout.flat(0, cy, cz), cx, cx, v);
         let max_k = dims[0].max(dims[1]).max(dims[2]);
         for k in 1..=max_k {
             let Some(rg) = probe.ring_gap(k, dims) else {
@@ -514,16 +573,14 @@ impl<'a, R: Real> Grid<'a, R> {
                     let (a, b) = probe.span(0, dims[0], left);
                     if ez || y.abs_diff(cy) == k {
                         // a face of the ring: the part of the row within reach
-                        for x in a.max(x0)..=b.min(x1) {
-                            self.scan_cell(live, row + x as usize, v);
-                        }
+                        self.scan_run(layout, live, row, a.max(x0), b.min(x1), v);
                     } else {
                         // inside the ring's faces: only the row's two ends
                         if k <= cx && cx - k >= a {
-                            self.scan_cell(live, row + (cx - k) as usize, v);
+                            self.scan_run(layout, live, row, cx - k, cx - k, v);
                         }
                         if cx + k < dims[0] && cx + k <= b {
-                            self.scan_cell(live, row + (cx + k) as usize, v);
+                            self.scan_run(layout, live, row, cx + k, cx + k, v);
                         }
                     }
                 }
@@ -562,9 +619,7 @@ impl<R: Real> Grid<'_, R> {
                 }
                 let (x0, x1) = probe.span(0, dims[0], left);
                 let row = layout.flat(0, y, z);
-                for x in x0..=x1 {
-                    self.scan_cell(live, row + x as usize, v);
-                }
+                self.scan_run(layout, live, row, x0, x1, v);
             }
         }
     }
@@ -659,7 +714,7 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             return;
         }
         self.unit &= is_unit(&pose.rotation);
-        if self.link(layout.cell_of(pose.translation), id) {
+        if self.link(&layout, layout.cell_of(pose.translation), id) {
             self.len = id + 1;
         } else {
             self.broken = true;
@@ -690,8 +745,13 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
             h.fill(NIL);
         }
         for (id, n) in live.iter().enumerate() {
-            // in range: `cell < layout.cells <= heads.len()`, `id < len <= next.len()`
-            let _ = self.link(layout.cell_of(n.pose().translation), id as NodeId);
+            // in range (`cell < layout.cells <= heads.len()`, `id < len <=
+            // next.len()`) and the chains are built here, so this holds; if
+            // it did not, the queries would scan instead
+            if !self.link(&layout, layout.cell_of(n.pose().translation), id as NodeId) {
+                self.broken = true;
+                return;
+            }
         }
         self.layout = Some(layout);
     }
@@ -974,6 +1034,70 @@ mod tests {
             assert!(seen.windows(2).all(|w| w[0] <= w[1]), "{seen:?}");
             assert!(seen[seen.len() - 1] > 2 * seen[0], "{seen:?}");
             assert!(seen.iter().all(|&c| c <= 1024), "{seen:?}");
+        }
+    }
+
+    /// Records what a walk offers.
+    struct Seen(Vec<NodeId>);
+
+    impl Visitor<f64> for Seen {
+        fn limit(&self) -> f64 {
+            f64::INFINITY
+        }
+        fn node(&mut self, id: NodeId, _: &Pose<f64>) {
+            self.0.push(id);
+        }
+    }
+
+    /// Every run of cells of every row is walked as exactly its cells'
+    /// nodes, in cell order and decreasing ids within a cell: after inserts
+    /// into every position of a row (first, last, between, empty rows) and
+    /// after each re-layout.
+    #[test]
+    fn each_run_of_a_row_walks_exactly_its_cells_nodes() {
+        for (planar, heads_len) in [(false, 4096), (true, 4096), (false, 7)] {
+            let hi = Vec3::new(100.0, 100.0, if planar { 0.0 } else { 100.0 });
+            let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), hi);
+            let nodes = cloud(700, &b, 31, planar);
+            let mut heads = vec![0u32; heads_len];
+            let mut next = vec![0u32; nodes.len()];
+            let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+            assert_eq!(g.reset(&b, &cfg().metric(), nodes.len()), Ok(()));
+            let mut layouts = 0;
+            for (i, n) in nodes.iter().enumerate() {
+                g.insert(i as NodeId, n.pose());
+                let before = g.layout;
+                g.grow(&nodes);
+                let live = i + 1;
+                if before != g.layout || [1, 2, 3, 10, 50, 700].contains(&live) {
+                    layouts += usize::from(before != g.layout);
+                    let Some(l) = g.layout else {
+                        panic!("no layout")
+                    };
+                    assert!(!g.broken);
+                    let cell = |id: NodeId| l.cell_of(nodes[id as usize].pose().translation);
+                    let d0 = l.dims[0];
+                    for row in (0..l.cells).step_by(d0 as usize) {
+                        for a in 0..d0 {
+                            for z in a..d0 {
+                                let mut seen = Seen(Vec::new());
+                                g.scan_run(&l, &nodes[..live], row, a, z, &mut seen);
+                                let mut want: Vec<NodeId> = (0..live as NodeId)
+                                    .filter(|&id| {
+                                        (row + a as usize..=row + z as usize).contains(&cell(id))
+                                    })
+                                    .collect();
+                                want.sort_by_key(|&id| (cell(id), core::cmp::Reverse(id)));
+                                assert_eq!(
+                                    seen.0, want,
+                                    "{live} nodes, row {row}, cells {a}..={z}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+            assert!(layouts >= 2 || heads_len < 64, "{layouts} re-layouts");
         }
     }
 
