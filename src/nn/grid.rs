@@ -207,6 +207,10 @@ impl<R: Real> Layout<R> {
 /// slack per axis, and the scale from cell units to metric units.
 struct Probe<R> {
     u: [R; 3],
+    /// `u` clamped to the grid, `[0, dims]` (NaN stays NaN): the gap to an
+    /// end cell, which reaches to infinity, is then 0 from outside too, and
+    /// to the others no larger than from `u` (still a lower bound).
+    uc: [R; 3],
     cell: [u32; 3],
     slack: [R; 3],
     /// `1 / (edge * w_t)`, rounded up by `16 eps`: a metric distance times
@@ -223,8 +227,10 @@ impl<R: Real> Probe<R> {
         let four_eps = R::EPSILON * R::from_f64(4.0);
         let slack = |a: usize| four_eps * (u[a].abs() + R::from_u32(d[a]) + R::ONE);
         let ew = layout.edge * metric.w_t;
+        let uc = |a: usize| u[a].max(R::ZERO).min(R::from_u32(d[a]));
         Self {
             u,
+            uc: [uc(0), uc(1), uc(2)],
             cell: [
                 Layout::axis_cell(u[0], d[0]),
                 Layout::axis_cell(u[1], d[1]),
@@ -236,16 +242,14 @@ impl<R: Real> Probe<R> {
     }
 
     /// Gap (cell units, shrunk by the slack, `>= 0`) from the query to cell
-    /// `i` of an axis with `n` cells; the end cells reach to infinity.
+    /// `i` of axis `a`; the end cells reach to infinity.
     #[inline]
-    fn gap(&self, a: usize, i: u32, n: u32) -> R {
-        let u = self.u[a];
+    fn gap(&self, a: usize, i: u32) -> R {
+        // from the clamped coordinate: no branch on the end cells (which
+        // side the query is on is a coin flip per row), and a NaN gives 0
+        let u = self.uc[a];
         let lo = R::from_u32(i);
-        // branch-free: which side the query is on is a coin flip per row;
-        // the end cells reach to infinity (and a NaN gives 0)
-        let below = if i > 0 { lo } else { -R::INFINITY };
-        let above = if i + 1 < n { lo + R::ONE } else { R::INFINITY };
-        let g = R::ZERO.max(below - u).max(u - above);
+        let g = R::ZERO.max(lo - u).max(u - (lo + R::ONE));
         // (`max` keeps its receiver on a NaN, here 0)
         R::ZERO.max(g - self.slack[a])
     }
@@ -556,7 +560,7 @@ impl<'a, R: Real> Grid<'a, R> {
                 }
             }
             for z in z0..=z1 {
-                let gz = probe.gap(2, z, dims[2]);
+                let gz = probe.gap(2, z);
                 let ez = z.abs_diff(cz) == k;
                 let left_z = probe.budget(v.limit()) - gz * gz;
                 if left_z < R::ZERO {
@@ -564,25 +568,34 @@ impl<'a, R: Real> Grid<'a, R> {
                 }
                 let (ya, yb) = probe.span(1, dims[1], left_z);
                 for y in y0.max(ya)..=y1.min(yb) {
-                    let gy = probe.gap(1, y, dims[1]);
+                    let gy = probe.gap(1, y);
                     let left = probe.budget(v.limit()) - (gz * gz + gy * gy);
                     if left < R::ZERO {
                         continue;
                     }
                     let row = layout.flat(0, y, z);
                     let (a, b) = probe.span(0, dims[0], left);
-                    if ez || y.abs_diff(cy) == k {
-                        // a face of the ring: the part of the row within reach
-                        self.scan_run(layout, live, row, a.max(x0), b.min(x1), v);
+                    // a face of the ring: the part of the row within reach;
+                    // inside the ring's faces: only the row's two ends, each
+                    // when in the grid and within reach (selects, not
+                    // branches: which kind of row comes next is a coin flip)
+                    let face = ez | (y.abs_diff(cy) == k);
+                    let left_ok = (k <= cx) & (cx.wrapping_sub(k) >= a);
+                    let right_ok = (cx + k < dims[0]) & (cx + k <= b);
+                    let (l1, r1) = if face {
+                        (a.max(x0), b.min(x1))
+                    } else if left_ok {
+                        (cx - k, cx - k)
                     } else {
-                        // inside the ring's faces: only the row's two ends
-                        if k <= cx && cx - k >= a {
-                            self.scan_run(layout, live, row, cx - k, cx - k, v);
-                        }
-                        if cx + k < dims[0] && cx + k <= b {
-                            self.scan_run(layout, live, row, cx + k, cx + k, v);
-                        }
-                    }
+                        (1, 0)
+                    };
+                    let (l2, r2) = if !face & right_ok {
+                        (cx + k, cx + k)
+                    } else {
+                        (1, 0)
+                    };
+                    self.scan_run(layout, live, row, l1, r1, v);
+                    self.scan_run(layout, live, row, l2, r2, v);
                 }
             }
         }
@@ -605,14 +618,14 @@ impl<R: Real> Grid<'_, R> {
         let dims = layout.dims;
         let (z0, z1) = probe.span(2, dims[2], probe.budget(v.limit()));
         for z in z0..=z1 {
-            let gz = probe.gap(2, z, dims[2]);
+            let gz = probe.gap(2, z);
             let left_z = probe.budget(v.limit()) - gz * gz;
             if left_z < R::ZERO {
                 continue;
             }
             let (y0, y1) = probe.span(1, dims[1], left_z);
             for y in y0..=y1 {
-                let gy = probe.gap(1, y, dims[1]);
+                let gy = probe.gap(1, y);
                 let left = probe.budget(v.limit()) - (gz * gz + gy * gy);
                 if left < R::ZERO {
                     continue;
