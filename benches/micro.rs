@@ -139,7 +139,9 @@ fn nearest(c: &mut Criterion) {
     let (bounds, ..) = s.parts::<f64>();
     let config = s.config::<f64>(Steering::Screw, 1);
     let metric = config.metric();
-    let queries = poses(64, 7, 0.0, 1000.0);
+    // many distinct queries: a few dozen, repeated, would let the branch
+    // predictor learn their walks, which the planner's fresh samples never do
+    let queries = poses(8192, 7, 0.0, 1000.0);
     let mut g = c.benchmark_group("nearest");
     for n in [1_000usize, 10_000, 50_000] {
         let nodes = &tree[..n.min(tree.len())];
@@ -149,8 +151,11 @@ fn nearest(c: &mut Criterion) {
         if grid.reset(&bounds, &metric, nodes.len()).is_err() {
             panic!("grid storage");
         }
+        // as the planner does: insert, then let the grid lay its cells out
+        // again as the tree grows (without `grow` it keeps its first 64)
         for (i, nd) in nodes.iter().enumerate() {
             grid.insert(i as u32, nd.pose());
+            grid.grow(nodes);
         }
         let mut k = 0;
         g.bench_with_input(BenchmarkId::new("grid", n), &n, |bn, _| {
