@@ -337,6 +337,29 @@ fn grid_agrees_with_linear_for_the_smallest_normal_weights() {
     }
 }
 
+/// `fuzz/regressions/planner/grid-underflowing-squares` (45 bytes, found
+/// after the grid's row lists; the bug is older: the commit before them
+/// fails the same input): f32, a box of 1e-30 m, `max_step` 1e-30, `w_t`
+/// pi, `w_r` 1e-30. Broke "the grid index gives the linear scan's tree":
+/// the squares of the coordinate differences (about 1e-62) underflow, so
+/// the metric's computed translation term is far below the true distance
+/// (0 for most pairs), and the grid skipped cells on a bound of the true
+/// distance that no longer bounded the computed one. The grid's search
+/// reach now has an absolute term for underflow
+/// (`nn::grid::underflow_reach`); `nn::grid::tests::
+/// agrees_with_linear_when_squares_underflow` writes the case out (f32 and
+/// f64), and fails without it.
+const GRID_UNDERFLOWING_SQUARES: &[u8] = &[
+    0x1b, 0xea, 0x72, 0x0d, 0x01, 0x00, 0x80, 0x08, 0x00, 0x00, 0x00, 0x72, 0x72, 0x72, 0x62, 0x72,
+    0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x7a, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0xfd, 0xff,
+    0xff, 0x72, 0x72, 0x72, 0x72, 0x72, 0x7a, 0x72, 0x2b, 0x72, 0x08, 0x72, 0x72,
+];
+
+#[test]
+fn planner_fuzz_input_grid_underflowing_squares() {
+    problem::FuzzProblem::decode(GRID_UNDERFLOWING_SQUARES).exercise();
+}
+
 /// `fuzz/regressions/planner/huge-coordinates-rotation-edge` (a timeout, not
 /// a crash): f64, a point box at 1.9e31 m (start and goal there, rotations
 /// differ), `edge_resolution` 1, two zones. Broke "one step is bounded

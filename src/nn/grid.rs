@@ -240,6 +240,30 @@ impl<R: Real> Layout<R> {
     }
 }
 
+/// How far (cell units) the computed translation term can fall below `w_t`
+/// times the true distance beyond the relative slack, through underflow.
+///
+/// With `u` the smallest subnormal (an upper bound of the absolute error of
+/// any operation whose result underflows), the metric's computed `|dt|^2`
+/// is at least `d^2 (1 - 5 eps) - 2 sqrt(3) u d - 6 u` for a true distance
+/// `d`, so (by `sqrt(a - b) >= sqrt(a) - sqrt(b)` and `sqrt(u d) <= eps d +
+/// u / eps`, with `u / eps` far below `sqrt(u)`) its computed square root
+/// is at least `d (1 - 6 eps) - 3 sqrt(u)`, and the computed term `w_t
+/// sqrt(..)` at least `w_t d (1 - 7 eps) - 3 w_t sqrt(u) - u`. The relative
+/// part is within the `16 eps` of `Probe::inv_ew`; so a cell farther than
+/// `limit` by that bound plus `(3 sqrt(u) + u / w_t) / edge` cells (here
+/// with room: 4 and 2) holds no node whose computed distance is within
+/// `limit`. About `1e-22` cells in `f32` for a 1 m edge: it only matters
+/// for cells of about `1e-19` m and less (`1e-150` m in `f64`), where
+/// squares of coordinate differences underflow.
+fn underflow_reach<R: Real>(inv_edge: R, w_t: R) -> R {
+    let u = R::MIN_POSITIVE * R::EPSILON;
+    let up = R::ONE + R::EPSILON * R::from_f64(16.0);
+    let cells = (R::from_f64(4.0) * u.sqrt() * up + R::TWO * u / w_t) * inv_edge * up;
+    // an infinite or NaN floor (a huge inverse edge) only widens the search
+    if cells >= R::ZERO { cells } else { R::INFINITY }
+}
+
 /// One query's view of the grid: its cell coordinates, its cell, the rounding
 /// slack per axis, and the scale from cell units to metric units.
 struct Probe<R> {
@@ -262,7 +286,12 @@ impl<R: Real> Probe<R> {
         let u = layout.coords(p);
         let d = layout.dims;
         let four_eps = R::EPSILON * R::from_f64(4.0);
-        let slack = |a: usize| four_eps * (u[a].abs() + R::from_u32(d[a]) + R::ONE);
+        // each gap is shrunk by `f` too: with `g_a` the gaps, `g_a - f` the
+        // shrunk ones (where positive), `|g - f| > reach` gives `|g| > reach
+        // + f` (`sum (s_a + f)^2 >= (|s| + f)^2` for `s_a >= 0`), the room
+        // `underflow_reach` asks for
+        let f = underflow_reach(layout.inv_edge, metric.w_t);
+        let slack = |a: usize| four_eps * (u[a].abs() + R::from_u32(d[a]) + R::ONE) + f;
         let ew = layout.edge * metric.w_t;
         let uc = |a: usize| u[a].max(R::ZERO).min(R::from_u32(d[a]));
         Self {
@@ -1185,6 +1214,76 @@ mod tests {
             }
             assert!(layouts >= 1 || heads_len < 64, "{layouts} re-layouts");
         }
+    }
+
+    /// Translations so small that the metric's squares underflow: the
+    /// computed translation term is then below the true distance by more
+    /// than any relative slack (0 for `dz^2` under the smallest subnormal),
+    /// and a cell may only be skipped on a bound of the computed term.
+    fn agrees_when_squares_underflow<R: Real>(scale: f64) {
+        let s = R::from_f64(scale);
+        let b = Bounds::new(
+            Vec3::new(R::ZERO, R::ZERO, R::ZERO),
+            Vec3::new(R::ZERO, R::ZERO, s),
+        );
+        let mut config = Config::<R>::scenario_defaults();
+        // cells of s / 60: a translation term of a few cells is far below
+        // the rotation term (`w_r = s`, half angles of about 0.1-1.5)
+        config.max_step = s / R::from_f64(20.0);
+        config.rewire = Rewire::Fixed(config.max_step);
+        config.w_t = R::ONE;
+        config.w_r = s;
+        let metric = config.metric();
+        let mut rng = Rng::new(11);
+        let n = 300;
+        let poses: Vec<Pose<R>> = (0..n)
+            .map(|_| Pose {
+                translation: Vec3::new(R::ZERO, R::ZERO, s * rng.uniform(R::ZERO, R::ONE)),
+                rotation: rng.rotation(),
+            })
+            .collect();
+        let mut slots = vec![Node::EMPTY; n];
+        {
+            let Some(mut tree) = Tree::with_root(&mut slots, poses[0]) else {
+                panic!("no root")
+            };
+            for p in &poses[1..] {
+                let _ = tree.push(*p, R::ZERO, 0);
+            }
+        }
+        let mut heads = vec![0u32; 4096];
+        let mut next = vec![0u32; n];
+        let mut g = Grid::new(&config, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric, n), Ok(()));
+        for (i, nd) in slots.iter().enumerate() {
+            g.insert(i as NodeId, nd.pose());
+            g.grow(&slots);
+        }
+        assert!(g.dims().is_some_and(|d| d[2] >= 30), "{:?}", g.dims());
+        for t in 0..200 {
+            let q = Pose {
+                translation: Vec3::new(R::ZERO, R::ZERO, s * rng.uniform(R::ZERO, R::ONE)),
+                rotation: rng.rotation(),
+            };
+            assert_eq!(
+                g.nearest(&slots, &metric, &q),
+                Linear.nearest(&slots, &metric, &q),
+                "query {t}"
+            );
+            let mut a: Neighbours<R, 64> = Neighbours::new(8);
+            let mut l: Neighbours<R, 64> = Neighbours::new(8);
+            g.within(&slots, &metric, &q, s * R::from_f64(0.3), &mut a);
+            Linear.within(&slots, &metric, &q, s * R::from_f64(0.3), &mut l);
+            a.finish(&slots, &metric, &q);
+            l.finish(&slots, &metric, &q);
+            assert_eq!(a.as_slice(), l.as_slice(), "query {t}");
+        }
+    }
+
+    #[test]
+    fn agrees_with_linear_when_squares_underflow() {
+        agrees_when_squares_underflow::<f32>(1e-30);
+        agrees_when_squares_underflow::<f64>(1e-200);
     }
 
     #[test]
