@@ -58,8 +58,10 @@
 //!
 //! The bounds are computed in cell units, where a node's cell is
 //! `floor((x - min) / edge)`: a per-axis slack of `4 eps (|u| + dims + 1)`
-//! covers the rounding of that formula for the node and the query, and a
-//! relative `16 eps` covers the rest. The outermost cells also hold anything
+//! covers the rounding of that formula for the node and the query, a
+//! relative `16 eps` covers the rest, and an absolute term covers underflow
+//! in the metric's squares (`underflow_reach`; it only matters for cells
+//! below about `1e-19` m in `f32`). The outermost cells also hold anything
 //! beyond the bounds (they are treated as reaching to infinity), so any pose,
 //! even outside the bounds, is found.
 //!
