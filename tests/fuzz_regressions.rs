@@ -360,6 +360,28 @@ fn planner_fuzz_input_grid_underflowing_squares() {
     problem::FuzzProblem::decode(GRID_UNDERFLOWING_SQUARES).exercise();
 }
 
+/// `fuzz/regressions/planner/scan-weight-squared-overflows` (57 bytes, found
+/// 54 s into a run after finding 7's fix; older: a2530f8 fails it too):
+/// f32, a box of 2.2e-16 m along x, `w_t` 4.8e30, `w_r` 1e-30. Broke "the
+/// grid index gives the linear scan's tree", but here the grid was right:
+/// `w_t^2` overflows to infinity in f32, and the scan's translation
+/// pre-test (`w_t^2 |dt|^2 > limit^2`) then called every node after the
+/// first far, so the linear index returned the first node instead of the
+/// nearest. The pre-test is now off when `w_t^2` is not finite (as it was
+/// when subnormal); `nn::tests::scan_is_the_metric_minimum_when_the_
+/// weight_squared_overflows` writes it out and fails without the fix.
+const SCAN_WEIGHT_SQUARED_OVERFLOWS: &[u8] = &[
+    0x1b, 0xea, 0x72, 0x09, 0x01, 0x00, 0x02, 0x00, 0x1c, 0x00, 0x00, 0x31, 0x72, 0x72, 0x72, 0x26,
+    0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0x7a, 0x72, 0x72, 0x72, 0x72, 0x72, 0x72, 0xfd, 0xff,
+    0xff, 0xff, 0xff, 0xcf, 0x8d, 0xcf, 0x72, 0x72, 0x73, 0x72, 0x72, 0x2b, 0x72, 0x72, 0x2b, 0x72,
+    0x72, 0x72, 0x72, 0x72, 0xff, 0xff, 0xff, 0x08, 0x3d,
+];
+
+#[test]
+fn planner_fuzz_input_scan_weight_squared_overflows() {
+    problem::FuzzProblem::decode(SCAN_WEIGHT_SQUARED_OVERFLOWS).exercise();
+}
+
 /// `fuzz/regressions/planner/huge-coordinates-rotation-edge` (a timeout, not
 /// a crash): f64, a point box at 1.9e31 m (start and goal there, rotations
 /// differ), `edge_resolution` 1, two zones. Broke "one step is bounded

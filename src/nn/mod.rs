@@ -545,9 +545,14 @@ impl<'m, R: Real, const UNIT: bool> Scorer<'m, R, UNIT> {
             query: *query,
             wt2: {
                 // a subnormal square has lost the relative precision the
-                // factor below relies on: then no translation shortcut
+                // factor below relies on, and an infinite one would call
+                // every node far: then no translation shortcut
                 let w2 = metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0));
-                if w2 >= R::MIN_POSITIVE { w2 } else { R::ZERO }
+                if w2 >= R::MIN_POSITIVE && w2.is_finite() {
+                    w2
+                } else {
+                    R::ZERO
+                }
             },
             qn2,
             sound: metric.w_t >= R::ZERO && metric.w_r >= R::ZERO,
@@ -758,6 +763,54 @@ mod tests {
                 )
             })
             .collect()
+    }
+
+    /// The scan's translation pre-test with `w_t^2` overflowing (`f32`,
+    /// `w_t` 5e30): it called every node after the first far, so the scan
+    /// returned the first node, not the nearest (fuzz finding 8). The scan
+    /// must give the metric's own minimum (ties: lower id) and radius set.
+    #[test]
+    fn scan_is_the_metric_minimum_when_the_weight_squared_overflows() {
+        let metric = Metric::<f32> {
+            w_t: 5e30,
+            w_r: 1e-30,
+        };
+        let mut rng = Rng::new(3);
+        let (lo, hi) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(1e-16, 1e-16, 1e-16));
+        let nodes: Vec<Node<f32>> = (0..50)
+            .map(|_| {
+                let p = Pose {
+                    translation: rng.point_in_box(lo, hi),
+                    rotation: rng.rotation(),
+                };
+                Node::new(p, 0.0)
+            })
+            .collect();
+        for t in 0..100 {
+            let q = Pose {
+                translation: rng.point_in_box(lo, hi),
+                rotation: rng.rotation(),
+            };
+            let best = nodes
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (metric.distance(n.pose(), &q), i))
+                .fold(None, |b: Option<(f32, usize)>, (d, i)| match b {
+                    Some((bd, _)) if !(d < bd) => b,
+                    _ => Some((d, i)),
+                });
+            let got = crate::nn::Linear.nearest(&nodes, &metric, &q);
+            assert_eq!(got.map(|n| (n.distance, n.id as usize)), best, "query {t}");
+            let radius = best.map_or(0.0, |b| b.0) * 3.0;
+            let mut out: Neighbours<f32, 64> = Neighbours::new(64);
+            crate::nn::Linear.within(&nodes, &metric, &q, radius, &mut out);
+            out.finish(&nodes, &metric, &q);
+            let want = nodes
+                .iter()
+                .filter(|n| metric.distance(n.pose(), &q) <= radius)
+                .count();
+            assert_eq!(out.len(), want, "query {t}");
+        }
     }
 
     #[test]
