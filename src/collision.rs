@@ -289,16 +289,6 @@ pub struct ZoneOrder<'a, R> {
     c_max: R,
 }
 
-/// Component `a` of `v`.
-#[inline]
-fn comp<R: Copy>(v: Vec3<R>, a: usize) -> R {
-    match a {
-        0 => v.x,
-        1 => v.y,
-        _ => v.z,
-    }
-}
-
 impl<'a, R: Real> ZoneOrder<'a, R> {
     /// Below this many zones a pass over all of them is as cheap (with 30
     /// and 48 zones the ordered gathering ran more instructions).
@@ -347,7 +337,7 @@ impl<'a, R: Real> ZoneOrder<'a, R> {
         let key = |i: u16| {
             zones
                 .get(i as usize)
-                .map_or(R::ZERO, |s| comp(s.center, axis))
+                .map_or(R::ZERO, |s| s.center.axis(axis))
         };
         // (key, index) order: keys are finite, so this is total
         let before = |a: u16, b: u16| key(a) < key(b) || (key(a) == key(b) && a < b);
@@ -439,7 +429,7 @@ impl<const N: usize> NearZones<N> {
         // slacked `reach + radius + margin`; `w` bounds that for every zone,
         // with room for the rounding of `w` itself and of `c_a - p`
         let sixty_four_eps = R::EPSILON * R::from_f64(64.0);
-        let p = comp(center, order.axis);
+        let p = center.axis(order.axis);
         let reach_s = slacked(reach, center.x.abs() + center.y.abs() + center.z.abs());
         let w = reach_s + order.r_max + margin;
         let w = (w + sixty_four_eps * (w + order.c_max)) * (R::ONE + sixty_four_eps)
@@ -455,7 +445,7 @@ impl<const N: usize> NearZones<N> {
         let key = |i: u16| {
             zones
                 .get(i as usize)
-                .map_or(R::ZERO, |s| comp(s.center, order.axis))
+                .map_or(R::ZERO, |s| s.center.axis(order.axis))
         };
         let (lo, hi) = (p - w, p + w);
         let start = ids.partition_point(|&i| key(i) < lo);
@@ -463,7 +453,7 @@ impl<const N: usize> NearZones<N> {
             let Some(s) = zones.get(i as usize) else {
                 continue;
             };
-            if comp(s.center, order.axis) > hi {
+            if s.center.axis(order.axis) > hi {
                 break;
             }
             if meets(s, center, reach_s, margin) && !self.push(u32::from(i)) {

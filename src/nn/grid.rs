@@ -111,16 +111,6 @@ struct Layout<R> {
     cells: usize,
 }
 
-/// Component `a` of `v` (0 = x, 1 = y, otherwise z).
-#[inline]
-fn comp<R: Copy>(v: Vec3<R>, a: usize) -> R {
-    match a {
-        0 => v.x,
-        1 => v.y,
-        _ => v.z,
-    }
-}
-
 impl<R: Real> Layout<R> {
     /// The layout with the smallest edge `>= edge` (25 % steps) whose cell
     /// count is at most `max_cells`; `None` for bad bounds or no storage.
@@ -186,7 +176,7 @@ impl<R: Real> Layout<R> {
                         _ => [2, 0, 1],
                     };
                     return Some(Self {
-                        origin: axes.map(|a| comp(lo, a.into())),
+                        origin: axes.map(|a| lo.axis(a.into())),
                         edge: e,
                         inv_edge: inv,
                         dims: axes.map(|a| n.get(usize::from(a)).copied().unwrap_or(1)),
@@ -207,7 +197,7 @@ impl<R: Real> Layout<R> {
     /// clamped).
     #[inline]
     fn coords(&self, p: Vec3<R>) -> [R; 3] {
-        let w = [p.x, p.y, p.z];
+        let w = p.to_array();
         let at = |i: usize| {
             let a = self.axes.get(i).map_or(i, |&a| usize::from(a));
             let (x, o) = (w.get(a).copied(), self.origin.get(i).copied());
