@@ -10,7 +10,9 @@
 //! ends one loop per row instead of one per cell. (With a list per cell that
 //! exit was about 40 % of the mispredicted branches of a planner run.) The
 //! rows run along the axis with the most cells (a plane `x = const` gets
-//! rows along `y`, not rows of one cell). Nodes never move, so nothing is
+//! rows along `y`, not rows of one cell), and a row longer than 64 cells is
+//! cut into lists of 64, so that an insert, which walks back over the empty
+//! cells before its own, does at most 64 steps of it. Nodes never move, so nothing is
 //! ever unlinked. With the planner's node arena that is `4 + 4 * cells /
 //! capacity` bytes per node.
 //! [`Grid::required_cells`] sizes the heads for a problem, [`Grid::new`] takes
@@ -89,6 +91,11 @@ const MAX_AXIS: u32 = 1 << 20;
 
 /// Cells per node slot asked for by [`Grid::required_cells`]: `1/2`.
 const CELLS_PER_NODE_DIV: usize = 2;
+
+/// Most cells of one row list (a power of two): a longer row is cut into
+/// lists of this many cells, so that an insert walks back over at most
+/// this many empty cells however long the row (module docs, "Storage").
+const SEGMENT: u32 = 64;
 
 /// Cells of a new grid (see the module docs, "Growth"); the first re-layout
 /// comes at twice this many nodes.
@@ -505,13 +512,14 @@ impl<'a, R: Real> Grid<'a, R> {
     /// Links node `id` into `cell` of `layout`, at the front of the cell's
     /// part of its row's list (module docs, "Storage"); `false` when either
     /// is out of the storage or the list is not as it should be. Walks back
-    /// over the empty cells before `cell` (they now start at `id`; at most
-    /// the row's length) and along the previous non-empty cell's nodes to
-    /// its tail, which now links to `id`.
+    /// over the empty cells before `cell` in its segment (they now start at
+    /// `id`; at most [`SEGMENT`] of them) and along the previous non-empty
+    /// cell's nodes to its tail, which now links to `id`.
     #[inline]
     fn link(&mut self, layout: &Layout<R>, cell: usize, id: NodeId) -> bool {
-        let d0 = layout.dims[0] as usize;
-        let row = cell - cell % d0.max(1);
+        // the first cell of this cell's segment of its row
+        let d0 = layout.dims[0].max(1) as usize;
+        let row = cell - cell % d0 % SEGMENT as usize;
         let (Some(&old), Some(n)) = (self.heads.get(cell), self.next.get_mut(id as usize)) else {
             return false;
         };
@@ -552,8 +560,9 @@ impl<'a, R: Real> Grid<'a, R> {
     }
 
     /// Offers every live node of the cells `a..=b` of the row starting at
-    /// cell `row` to `v`: one walk, from the head of `a` to the head of `b +
-    /// 1` (the end of the list after the row's last cell).
+    /// cell `row` to `v`: one walk per segment, from the head of its first
+    /// cell to the head after its last (the end of the list after a
+    /// segment's last cell).
     #[inline(always)]
     fn scan_run<V: Visitor<R>>(
         &self,
@@ -564,26 +573,34 @@ impl<'a, R: Real> Grid<'a, R> {
         b: u32,
         v: &mut V,
     ) {
-        if a > b {
-            return;
-        }
-        let mut id = self.heads.get(row + a as usize).copied().unwrap_or(NIL);
-        let stop = if b + 1 < layout.dims[0] {
-            self.heads.get(row + b as usize + 1).copied().unwrap_or(NIL)
-        } else {
-            NIL
-        };
-        // a chain visits each live node at most once: the count only
-        // guards against a broken chain
-        for _ in 0..live.len() {
-            if id == stop {
-                break;
-            }
-            let Some(n) = live.get(id as usize) else {
-                break;
+        let d0 = layout.dims[0];
+        let mut a = a;
+        // `a` moves past a segment each round: at most `d0 / SEGMENT + 1`
+        while a <= b && a < d0 {
+            let end = (a - a % SEGMENT + SEGMENT).min(d0);
+            let last = b.min(end - 1);
+            let mut id = self.heads.get(row + a as usize).copied().unwrap_or(NIL);
+            let stop = if last + 1 < end {
+                self.heads
+                    .get(row + last as usize + 1)
+                    .copied()
+                    .unwrap_or(NIL)
+            } else {
+                NIL
             };
-            v.node(id, n.pose());
-            id = self.next.get(id as usize).copied().unwrap_or(NIL);
+            // a list visits each live node at most once: the count only
+            // guards against a broken one
+            for _ in 0..live.len() {
+                if id == stop {
+                    break;
+                }
+                let Some(n) = live.get(id as usize) else {
+                    break;
+                };
+                v.node(id, n.pose());
+                id = self.next.get(id as usize).copied().unwrap_or(NIL);
+            }
+            a = last + 1;
         }
     }
 
@@ -1043,6 +1060,7 @@ mod tests {
             Vec3::new(20.0, 30.0, 100.0),
             Vec3::new(30.0, 100.0, 20.0),
             Vec3::new(0.0, 100.0, 60.0),
+            Vec3::new(10.0, 1000.0, 10.0),
         ] {
             check_agree(Bounds::new(o, hi), false, 4096);
         }
@@ -1163,6 +1181,8 @@ mod tests {
             (true, 4096, Vec3::new(100.0, 100.0, 0.0)),
             (false, 7, Vec3::new(100.0, 100.0, 100.0)),
             (false, 4096, z_long),
+            // rows of 150 cells: cut into lists of SEGMENT
+            (false, 4096, Vec3::new(1000.0, 10.0, 10.0)),
         ] {
             let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), hi);
             let nodes = cloud(700, &b, 31, planar);
@@ -1205,6 +1225,10 @@ mod tests {
                 }
             }
             assert!(layouts >= 1 || heads_len < 64, "{layouts} re-layouts");
+            if hi.x > 500.0 {
+                let d = g.dims().unwrap_or_default();
+                assert!(d[0] > SEGMENT, "{d:?}: rows of several segments");
+            }
         }
     }
 
