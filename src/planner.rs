@@ -44,7 +44,9 @@
 //! With `n` nodes, `K = max_neighbours`, `Z` keep-out zones, `E` checked poses
 //! per edge (at most `ceil(pi/2 * r / (w_t * edge_resolution))` for an edge of
 //! metric length `r`; a helix is at most `pi/2` times its chord): one sample,
-//! two index queries (O(n) for [`Linear`]), at most `2K + 1` edge checks of
+//! two index queries (O(n) for [`Linear`]; O(cells + n) for [`Grid`](crate::nn::Grid), whose
+//! insert walks at most 64 empty cells and which relinks all `n` nodes each
+//! time the tree doubles until its full layout), at most `2K + 1` edge checks of
 //! `E * Z` sphere tests each, and cost propagation: each of up to `K`
 //! rewired neighbours updates its subtree, so at most `K * n` node updates
 //! (in practice the subtrees are small and disjoint); at most `K + 1` exact
