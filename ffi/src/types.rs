@@ -9,6 +9,13 @@
 //!
 //! Numbering: every status and field value is written out explicitly and
 //! never reused. A retired value stays here as a comment.
+//!
+//! Each struct is written out once per precision, not made by a macro:
+//! cbindgen reads the source as written (expanding macros needs a nightly
+//! compiler), so a macro-made struct would be missing from the header. The
+//! conversions, which C never sees, are shared (`precision.rs`), and a
+//! header test (`float_structs_have_the_double_structs_fields`) checks that
+//! both precisions keep the same fields in the same order.
 
 #![allow(non_camel_case_types)]
 

@@ -2,8 +2,9 @@
 //! constant in `include/dqrrt.h` has the number whose name the library
 //! reports, the numbering has no duplicates, every exported function is
 //! declared, the hand-kept binding lists of the test harness and the C-API
-//! fuzz target name every per-precision function, and the version
-//! functions report the crate manifest's version. (CI also regenerates the
+//! fuzz target name every per-precision function, each float struct has
+//! its double twin's fields, and the version functions report the crate
+//! manifest's version. (CI also regenerates the
 //! header and diffs it.)
 
 use dqrrt_ffi::*;
@@ -147,6 +148,64 @@ fn every_per_precision_export_is_bound_by_the_harness_and_the_fuzz_target() {
         for e in &per_precision {
             assert!(words.contains(e.as_str()), "{user} does not bind {e}");
         }
+    }
+}
+
+/// The field declarations (`type name[...];`, comments dropped) of
+/// `typedef struct NAME { ... } NAME;` in the header.
+fn struct_fields(h: &str, name: &str) -> Vec<String> {
+    let open = format!("typedef struct {name} {{");
+    let close = format!("}} {name};");
+    let body = h
+        .split_once(&open)
+        .and_then(|(_, rest)| rest.split_once(&close))
+        .map(|(body, _)| body)
+        .unwrap_or_else(|| panic!("struct {name} is not in the header"));
+    body.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with("//"))
+        .map(str::to_string)
+        .collect()
+}
+
+/// The C structs are written out once per precision (cbindgen does not see
+/// macro-made items, see `ffi/src/types.rs`): each float struct must have
+/// its double twin's fields, in the same order, with `float` for `double`
+/// and the `_f32` twin of every struct-typed field.
+#[test]
+fn float_structs_have_the_double_structs_fields() {
+    let h = header();
+    let twins = [
+        "dqrrt_bounds",
+        "dqrrt_config",
+        "dqrrt_sphere",
+        "dqrrt_pose",
+        "dqrrt_goal_tolerance",
+        "dqrrt_progress",
+    ];
+    for name in twins {
+        let double = struct_fields(&h, name);
+        assert!(!double.is_empty(), "{name} has no fields");
+        let expected: Vec<String> = double
+            .iter()
+            .map(|f| {
+                let (ty, field) = f.rsplit_once(' ').expect("`type name;`");
+                let ty: Vec<String> = ty
+                    .split(' ')
+                    .map(|w| match w {
+                        "double" => "float".to_string(),
+                        w if w.starts_with("dqrrt_") => format!("{w}_f32"),
+                        w => w.to_string(),
+                    })
+                    .collect();
+                format!("{} {field}", ty.join(" "))
+            })
+            .collect();
+        assert_eq!(
+            struct_fields(&h, &format!("{name}_f32")),
+            expected,
+            "{name}_f32 differs from {name}"
+        );
     }
 }
 
