@@ -119,9 +119,9 @@ enum dqrrt_config_field
   DQRRT_CONFIG_FIELD_MAX_NEIGHBOURS = 12,
   /// `steering` is not a `dqrrt_steering` value.
   DQRRT_CONFIG_FIELD_STEERING = 13,
-  /// The start pose is not finite, has a zero quaternion, lies outside the
-  /// bounds, lies in a keep-out zone, or (planar bounds) rotates about
-  /// another axis than the plane's normal.
+  /// The start pose is not finite, has a zero (or too small) quaternion,
+  /// lies outside the bounds, lies in a keep-out zone, or (planar bounds)
+  /// rotates about another axis than the plane's normal.
   DQRRT_CONFIG_FIELD_START = 14,
   /// The goal pose, for the same reasons as `START`.
   DQRRT_CONFIG_FIELD_GOAL = 15,

@@ -19,9 +19,11 @@ pub enum ConfigError {
     BoundsNotFinite,
     /// `bounds.min > bounds.max` on some axis.
     BoundsInverted,
-    /// The start pose has a non-finite number or a zero quaternion.
+    /// The start pose has a non-finite number, or a quaternion too close to
+    /// zero (or too large) to normalise exactly.
     StartInvalid,
-    /// The goal pose has a non-finite number or a zero quaternion.
+    /// The goal pose has a non-finite number, or a quaternion too close to
+    /// zero (or too large) to normalise exactly.
     GoalInvalid,
     /// The start lies outside the bounds.
     StartOutOfBounds,
@@ -69,8 +71,12 @@ impl fmt::Display for ConfigError {
             Self::CapacityTooLarge => "node capacity exceeds MAX_NODES (2^21 - 1)",
             Self::BoundsNotFinite => "bounds are not finite",
             Self::BoundsInverted => "bounds min > max",
-            Self::StartInvalid => "start pose is not finite or has a zero quaternion",
-            Self::GoalInvalid => "goal pose is not finite or has a zero quaternion",
+            Self::StartInvalid => {
+                "start pose is not finite or its quaternion is zero or too small or large to normalise"
+            }
+            Self::GoalInvalid => {
+                "goal pose is not finite or its quaternion is zero or too small or large to normalise"
+            }
             Self::StartOutOfBounds => "start is outside the bounds",
             Self::GoalOutOfBounds => "goal is outside the bounds",
             Self::StartInCollision => "start is inside a keep-out zone",

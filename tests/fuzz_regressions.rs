@@ -361,3 +361,94 @@ const ZONE_ORDER_OVERFLOW: &[u8] =
 fn planner_fuzz_input_zone_order_overflowing_reach() {
     problem::FuzzProblem::decode(ZONE_ORDER_OVERFLOW).exercise();
 }
+
+/// `fuzz/regressions/planner/subnormal-start-quaternion` (found on the
+/// planner target at bdb5540; the bug is as old as the planner): f64, a
+/// start rotation of norm 6.3e-162 (components -4.4e-162, 8e-320, 0,
+/// -4.6e-162). Broke "the returned path passes the independent re-check":
+/// its first pose's rotation had norm 1.0188. The squares of such
+/// components are subnormal (4.4e-162^2 = 2e-323, three significant bits),
+/// so the computed norm was 2 % off and `Planner::new` "normalised" the start
+/// to a non-unit quaternion. `Quat::try_normalize` now refuses squared norms
+/// below `MIN_POSITIVE / EPSILON`, where a square can lose bits.
+const SUBNORMAL_START: &[u8] =
+    include_bytes!("../fuzz/regressions/planner/subnormal-start-quaternion");
+
+#[test]
+fn planner_fuzz_input_subnormal_start_quaternion() {
+    problem::FuzzProblem::decode(SUBNORMAL_START).exercise();
+}
+
+/// The same bug, written out, in both precisions: a start or goal rotation
+/// whose squares are subnormal is refused (`StartInvalid` / `GoalInvalid`)
+/// instead of being made into a non-unit quaternion, and one just above the
+/// threshold is accepted and comes out unit to rounding.
+#[test]
+fn rotations_with_subnormal_squares_are_refused_not_mis_normalised() {
+    fn case<R: dqrrt::Real>(tiny: f64, fine: f64) {
+        let r = R::from_f64;
+        let q = |s: f64| Quat::new(r(-s), r(s * 1e-6), R::ZERO, r(-s * 1.04));
+        let problem = |start_q: Quat<R>, goal_q: Quat<R>| Problem {
+            bounds: Bounds::new(
+                Vec3::new(r(0.0), r(0.0), r(0.0)),
+                Vec3::new(r(100.0), r(100.0), r(100.0)),
+            ),
+            start: Pose {
+                translation: Vec3::new(r(5.0), r(5.0), r(5.0)),
+                rotation: start_q,
+            },
+            goal: Pose {
+                translation: Vec3::new(r(95.0), r(95.0), r(95.0)),
+                rotation: goal_q,
+            },
+            goal_tolerance: GoalTolerance {
+                translation: r(1.0),
+                rotation: r(0.05),
+            },
+            keep_out: &[],
+        };
+        let config = Config {
+            max_step: r(8.0),
+            goal_bias: r(0.05),
+            w_t: r(1.0),
+            w_r: r(10.0),
+            edge_resolution: r(0.5),
+            rewire: Rewire::Fixed(r(20.0)),
+            max_neighbours: 16,
+            seed: 1,
+            steering: Steering::Screw,
+        };
+        let mut nodes = [Node::<R>::EMPTY; 8];
+        let new =
+            |p| Planner::<R, Linear, 16>::new(p, config, &mut [Node::<R>::EMPTY; 8], Linear).err();
+        assert_eq!(
+            new(problem(q(tiny), Quat::IDENTITY)),
+            Some(ConfigError::StartInvalid),
+            "start {tiny:e}"
+        );
+        assert_eq!(
+            new(problem(Quat::IDENTITY, q(tiny))),
+            Some(ConfigError::GoalInvalid),
+            "goal {tiny:e}"
+        );
+        // just above the threshold: accepted, and the root is unit
+        let Ok(p) = Planner::<R, Linear, 16>::new(
+            problem(q(fine), Quat::IDENTITY),
+            config,
+            &mut nodes,
+            Linear,
+        ) else {
+            panic!("a start rotation of norm about {fine:e} was refused");
+        };
+        let n = p.nodes()[0].pose().rotation.norm().to_f64();
+        let eps = R::EPSILON.to_f64();
+        assert!(
+            (n - 1.0).abs() <= 4.0 * eps,
+            "root rotation norm {n} (start scale {fine:e})"
+        );
+    }
+    // f64: squares subnormal below ~1.5e-154; the threshold is a norm of ~1e-146
+    case::<f64>(4.4e-162, 1e-145);
+    // f32: squares subnormal below ~1.1e-19; the threshold is a norm of ~3e-16
+    case::<f32>(1e-21, 1e-15);
+}

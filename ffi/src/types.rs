@@ -98,9 +98,9 @@ pub enum dqrrt_config_field {
     MaxNeighbours = 12,
     /// `steering` is not a `dqrrt_steering` value.
     Steering = 13,
-    /// The start pose is not finite, has a zero quaternion, lies outside the
-    /// bounds, lies in a keep-out zone, or (planar bounds) rotates about
-    /// another axis than the plane's normal.
+    /// The start pose is not finite, has a zero (or too small) quaternion,
+    /// lies outside the bounds, lies in a keep-out zone, or (planar bounds)
+    /// rotates about another axis than the plane's normal.
     Start = 14,
     /// The goal pose, for the same reasons as `START`.
     Goal = 15,

@@ -156,11 +156,18 @@ impl<R: Real> Quat<R> {
 
     /// The unit quaternion along `self`, or `None` when `self` is zero, not
     /// finite, or so small or large that its norm under- or overflows.
+    ///
+    /// "Underflows" includes partly: a squared norm below `MIN_POSITIVE /
+    /// EPSILON` (a norm below about `1e-146` in `f64`, `3e-16` in `f32`) can
+    /// hold squares that lost bits as subnormals, and the quotient would then
+    /// be off unit by far more than rounding (fuzz finding 9: a norm of
+    /// `6e-162` gave `|q| = 1.019`). Above it each square is exact to `eps^2`
+    /// of the sum.
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
-        let n = self.norm();
-        if n > R::ZERO && n.is_finite() {
-            Some(self.scale(R::ONE / n))
+        let n2 = self.norm_squared();
+        if n2 >= R::MIN_POSITIVE / R::EPSILON && n2.is_finite() {
+            Some(self.scale(R::ONE / n2.sqrt()))
         } else {
             None
         }

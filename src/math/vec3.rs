@@ -111,12 +111,14 @@ impl<R: Real> Vec3<R> {
         self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
     }
 
-    /// The unit vector along `self`, or `None` for a zero or non-finite vector.
+    /// The unit vector along `self`, or `None` for a zero or non-finite
+    /// vector, or one whose norm under- or overflows, partly included (as
+    /// [`Quat::try_normalize`](crate::Quat::try_normalize)).
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
-        let n = self.norm();
-        if n > R::ZERO && n.is_finite() {
-            Some(self.scale(R::ONE / n))
+        let n2 = self.norm_squared();
+        if n2 >= R::MIN_POSITIVE / R::EPSILON && n2.is_finite() {
+            Some(self.scale(R::ONE / n2.sqrt()))
         } else {
             None
         }
