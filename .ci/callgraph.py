@@ -41,6 +41,25 @@ EXTERN = re.compile(r"<(\w+)@(?:GLIBC[^>]*|plt)>")
 # the `#[panic_handler]`), listed as panic paths.
 PANIC = re.compile(r"^core::(panicking::|option::.*fail|result::.*fail|slice::.*fail)")
 LOAD = re.compile(r"^0x[0-9a-f]+\(%rip\),(%\w+)\s+#.*" + EXTERN.pattern)
+# x86-64 sub-register names -> the 64-bit register they are part of
+_LEGACY = {"ax": "rax", "bx": "rbx", "cx": "rcx", "dx": "rdx", "si": "rsi",
+           "di": "rdi", "bp": "rbp", "sp": "rsp"}
+
+
+def place(operand):
+    """Where an operand lives: its 64-bit register (`%r14d` -> `%r14`), or
+    the memory operand's text (a stack slot such as `0x8(%rsp)`)."""
+    r = operand.strip()
+    if not r.startswith("%"):
+        return r or None
+    r = r[1:]
+    m = re.match(r"^(r(?:8|9|1[0-5]))[dwb]?$", r)
+    if m:
+        return "%" + m.group(1)
+    for k, v in _LEGACY.items():
+        if r in (v, "e" + k, k, k[0] + "l", k + "l", k[0] + "h"):
+            return "%" + v
+    return "%" + r
 
 
 def parse(path):
@@ -74,17 +93,25 @@ def build(funcs):
     for a, fn in funcs.items():
         pushes, subs, probe = 0, 0, 0
         r11_from_rsp = False
-        loaded = {}  # register -> libc symbol loaded from the GOT (debug builds)
+        # register or stack slot -> libc symbol loaded from the GOT, and
+        # its copies (`mov %r14,%rbp`; debug builds spill it: `mov
+        # %rax,(%rsp)` ... `mov (%rsp),%rax`); any other write forgets it
+        loaded = {}
         for (at, op, args) in fn["insns"]:
-            if op == "mov":
-                m = LOAD.match(args)
-                if m:
-                    loaded[m.group(1)] = m.group(2)
+            dst = place(args.rsplit(",", 1)[-1]) if "," in args else None
+            m = LOAD.match(args) if op == "mov" else None
+            src = place(args.split(",", 1)[0]) if op == "mov" and "," in args else None
+            if m:
+                loaded[place(m.group(1))] = m.group(2)
+            elif src in loaded and dst:
+                loaded[dst] = loaded[src]
+            elif dst in loaded:
+                del loaded[dst]
             if op.startswith("call") or op.startswith("j"):
                 if args.startswith("*"):
                     x = EXTERN.search(args)
-                    if not x and args[1:] in loaded:
-                        x = re.match(r"(\w+)", loaded[args[1:]])
+                    if not x and place(args[1:]) in loaded:
+                        x = re.match(r"(\w+)", loaded[place(args[1:])])
                     if x and x.group(1) in LIBC:
                         edges[a].add(("libc", x.group(1)))
                     elif op.startswith("call"):
