@@ -6,7 +6,7 @@
 //! offset 0          Inner<P>   magic, state, settings, the Planner value
 //! layout.nodes      max_nodes      x Node<R>     (the tree arena)
 //! layout.zones      max_keep_out   x Sphere<R>   (keep-out zones)
-//! layout.index      index_words    x u32         (NN index storage; 0 for Linear)
+//! layout.index      index_words    x u32         (NN index storage: the grid's links and heads)
 //! ```
 //! The `Planner` inside `Inner` borrows the arena and the zones of the same
 //! block. Rust cannot name that lifetime, so it is erased to `'static`; this
@@ -23,23 +23,25 @@
 //! start/goal in `READY` rebuilds the planner (the tree restarts from the
 //! seed). Every failing call changes nothing but the last-error field.
 //!
-//! # Switching the nearest-neighbour index
-//! Each precision names its index as `Precision::Index` (in `precision.rs`,
-//! now [`Linear`]); an index implements [`FfiIndex`]: how many `u32` words it
-//! needs for `max_nodes` (reserved at the end of the block and zeroed by
-//! init), whether it can serve a configuration, and how to make itself over
-//! those words. Moving to the grid index is an `impl FfiIndex for Grid`
-//! (storage `max_nodes + max(1, max_nodes / 2)` words: one link per node and
-//! at most `max_nodes / 2` cell heads, which `Grid::from_block` splits) plus
-//! the two `type Index` lines; the C API and its layout functions do not
-//! change, and the paths stay the same (the indexes share one tie rule).
+//! # The nearest-neighbour index
+//! Each precision names its index as `Precision::Index` (in `precision.rs`):
+//! the exact uniform grid, [`Grid`], which plans the same path bits as the
+//! linear scan (the indexes share one tie rule) several times faster on
+//! trees of thousands of nodes. An index implements [`FfiIndex`]: how many
+//! `u32` words it needs for `max_nodes` (reserved at the end of the block
+//! and zeroed by init), whether it can serve a configuration, and how to
+//! make itself over those words. The grid takes `max_nodes + max(1,
+//! max_nodes / 2)` words (one link per node and at most `max_nodes / 2`
+//! cell heads, which `Grid::from_block` splits): 6 bytes per node. Going
+//! back to [`Linear`] (0 words) is the two `type Index` lines; the C API
+//! and its layout functions do not change.
 
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use core::mem::{align_of, size_of};
 use core::ptr;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Linear, NearestIndex, Node, PathError, Planner,
-    Pose, Problem, Progress, Real, Rewire, Sphere, Steering,
+    Bounds, Config, ConfigError, GoalTolerance, Grid, Linear, NearestIndex, Node, PathError,
+    Planner, Pose, Problem, Progress, Real, Rewire, Sphere, Steering,
 };
 
 /// An index the C API can place in the caller's block.
@@ -67,6 +69,41 @@ impl<R: Real> FfiIndex<R> for Linear {
     }
     fn over(_: &'static mut [u32], _: &Config<R>, _: u32) -> Result<Self, ConfigError> {
         Ok(Linear)
+    }
+}
+
+/// The grid gets the most cells [`Grid::required_cells`] can ask for,
+/// `max(1, max_nodes / 2)` heads, so the block size depends on the
+/// capacities alone (a problem that needs fewer cells leaves the rest
+/// unused), plus one link per node.
+impl<R: Real> FfiIndex<R> for Grid<'static, R> {
+    fn storage_words(max_nodes: u32) -> Option<usize> {
+        let n = max_nodes as usize;
+        n.checked_add((n / 2).max(1))
+    }
+    /// What `Grid`'s reset refuses, for settings that passed the planner's
+    /// own checks (finite, ordered bounds; a positive `w_t`).
+    fn validate(bounds: &Bounds<R>, config: &Config<R>, max_nodes: u32) -> Result<(), ConfigError> {
+        let ordered = |lo: R, hi: R| lo.is_finite() && hi.is_finite() && lo <= hi;
+        let (lo, hi) = (bounds.min, bounds.max);
+        let ok = ordered(lo.x, hi.x)
+            && ordered(lo.y, hi.y)
+            && ordered(lo.z, hi.z)
+            && config.w_t > R::ZERO
+            && config.w_t.is_finite()
+            && max_nodes < u32::MAX;
+        if ok {
+            Ok(())
+        } else {
+            Err(ConfigError::IndexSetup)
+        }
+    }
+    fn over(
+        storage: &'static mut [u32],
+        config: &Config<R>,
+        max_nodes: u32,
+    ) -> Result<Self, ConfigError> {
+        Grid::from_block(config, max_nodes as usize, storage)
     }
 }
 

@@ -3,7 +3,7 @@
 
 use crate::engine::{Precision, RawConfig};
 use crate::types::*;
-use dqrrt::{Bounds, GoalTolerance, Linear, Pose, Progress, Quat, Sphere, Vec3};
+use dqrrt::{Bounds, GoalTolerance, Grid, Pose, Progress, Quat, Sphere, Vec3};
 
 /// Double precision (`dqrrt_*`).
 pub(crate) struct F64;
@@ -19,7 +19,7 @@ macro_rules! precision {
             type Tol = $tol;
             type Config = $cfg;
             type Progress = $progress;
-            type Index = Linear;
+            type Index = Grid<'static, $r>;
             const MAGIC: u64 = $magic;
 
             fn pose_in(c: &$pose) -> Pose<$r> {

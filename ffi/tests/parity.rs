@@ -1,7 +1,8 @@
 //! The C API plans exactly what the Rust API plans: for the default
 //! scenario (multi-obstacle-3d), the same seed gives the same path bits
-//! through `dqrrt_planner_*` as through `dqrrt::Planner` (linear index,
-//! `K = 64`), in both precisions and both steering modes, node path and
+//! through `dqrrt_planner_*` (which searches with the grid index) as
+//! through `dqrrt::Planner` with the linear index (`K = 64`), so the test
+//! also holds the two indexes to one answer, in both precisions and both steering modes, node path and
 //! dense path. The C API's path is then checked independently of the
 //! planner: it starts at the start, ends in the goal region, and its dense
 //! samples stay inside the bounds and outside every zone.

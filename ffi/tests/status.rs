@@ -48,19 +48,30 @@ fn size_grows_by_one_node_per_node<A: Api>() {
     assert!(A::size(max, 0) > 0, "the largest capacity is accepted");
     let a = A::align();
     assert!(a.is_power_of_two() && a >= 4, "{}: align {a}", A::NAME);
-    let node = A::size(101, 3) - A::size(100, 3);
     let zone = A::size(100, 4) - A::size(100, 3);
-    // 7 pose scalars + cost + one u64 of packed links
+    // 7 pose scalars + cost + one u64 of packed links, and the grid index's
+    // link (u32); the grid's cell heads (u32) are one per two nodes
     let scalar = std::mem::size_of::<A::R>();
-    let want_node = 8 * scalar + 8;
-    assert_eq!(node, want_node, "{}", A::NAME);
+    let want_node = 8 * scalar + 8 + 4;
+    let head = 4;
+    assert_eq!(A::size(101, 3) - A::size(100, 3), want_node, "{}", A::NAME);
+    assert_eq!(
+        A::size(102, 3) - A::size(101, 3),
+        want_node + head,
+        "{}",
+        A::NAME
+    );
     // the sphere, and its index in the zone order
     assert_eq!(zone, 4 * scalar + 2, "{}", A::NAME);
     // capacity is chosen at run time: a million nodes is just more memory
     assert_eq!(
         A::size(1_000_000, 3) - A::size(100, 3),
-        (1_000_000 - 100) * want_node
+        (1_000_000 - 100) * want_node + (500_000 - 50) * head
     );
+    // one node still gets a cell: one head for one node and for two
+    assert_eq!(A::size(2, 3) - A::size(1, 3), want_node);
+    assert_eq!(A::size(3, 3) - A::size(2, 3), want_node);
+    assert_eq!(A::size(4, 3) - A::size(3, 3), want_node + head);
 }
 
 fn init_checks_pointers_alignment_and_length<A: Api>() {
