@@ -81,7 +81,7 @@ use crate::math::vec3::Vec3;
 use crate::planner::{Config, Rewire};
 use crate::space::Bounds;
 use crate::tree::{Node, NodeId};
-use core::sync::atomic::{AtomicBool, Ordering};
+use core::cell::Cell;
 
 /// The "no node" link of the row lists.
 const NIL: u32 = u32::MAX;
@@ -396,8 +396,10 @@ pub struct Grid<'a, R> {
     /// the per-node norm ([`Scorer::for_unit_nodes`]).
     unit: bool,
     /// The last radius query filled its cap (a hint for the visiting order
-    /// only; it never changes an answer).
-    full_hint: AtomicBool,
+    /// only; it never changes an answer). A `Cell`, so a `Grid` is `Send`
+    /// but not `Sync`: an atomic would do, but LEON3 (SPARC V8) has no byte
+    /// atomics and would need `__atomic_load_1` from the firmware.
+    full_hint: Cell<bool>,
 }
 
 impl<'a, R: Real> Grid<'a, R> {
@@ -439,7 +441,7 @@ impl<'a, R: Real> Grid<'a, R> {
             len: 0,
             broken: false,
             unit: true,
-            full_hint: AtomicBool::new(false),
+            full_hint: Cell::new(false),
         }
     }
 
@@ -942,12 +944,12 @@ impl<R: Real> Grid<'_, R> {
         // when the last query filled its cap, this one likely will too: then
         // near cells first, so the shrinking `cap`-th distance prunes the rest;
         // otherwise memory order (the same answer either way)
-        if self.full_hint.load(Ordering::Relaxed) {
+        if self.full_hint.get() {
             self.rings(layout, probe, live, &mut v, false);
         } else {
             self.raster(layout, probe, live, &mut v);
         }
-        self.full_hint.store(v.out.len() >= cap, Ordering::Relaxed);
+        self.full_hint.set(v.out.len() >= cap);
     }
 }
 
