@@ -208,7 +208,11 @@ fi
 
 # ---------------------------------------------------------------------------
 # stack bound: stack TARGET PREC PREFIX ELF ROOT_STEP ROOT_PLAN RUN_NAME
-STACK_EXCL=(--exclude core::panicking:: --exclude __rustc::rust_begin_unwind)
+# compiler-builtins' ARM `__aeabi_uidivmod` is assembly (no .stack_sizes
+# entry): `push {lr}; sub sp, sp, #4; bl __udivmodsi4; ...`, 8 bytes of its
+# own (the callee is followed as usual); the grid index's cell arithmetic
+# divides on the R5F, which has no ARM-state divide instruction
+STACK_EXCL=(--exclude core::panicking:: --exclude __rustc::rust_begin_unwind --asm __aeabi_uidivmod=8)
 stack() {
     [ $HAVE_PY = 1 ] || return 0
     local log="$OUT/stack-$1-$2.log"

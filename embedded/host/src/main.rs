@@ -5,15 +5,33 @@
 //! dqrrt-host [--iterations N] [--seed S] [--precision f32|f64|both]
 //! ```
 //! Defaults: the scenario's own budget and seed, both precisions.
+//!
+//! The targets plan with the grid index; the host also plans with the
+//! linear scan and fails unless both give the same line (the same path and
+//! tree bits), so equal hashes on a target mean "the same as either index".
 
-use dqrrt::Node;
-use dqrrt_kernel::{NoProbe, Precision, plan, scenario::planner};
+use dqrrt::{Linear, Node, Planner};
+use dqrrt_kernel::{
+    GridWords, NoProbe, Precision, config, keep_out, outcome, plan, problem, scenario::planner,
+};
 use std::process::ExitCode;
 
 fn line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
     let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
-    let o = plan::<R, _>(&mut nodes, seed, iterations, &mut NoProbe)
+    let mut grid = Box::new(GridWords::new());
+    let o = plan::<R, _>(&mut nodes, &mut grid, seed, iterations, &mut NoProbe)
         .map_err(|e| format!("invalid problem: {e}"))?;
+    let zones = keep_out::<R>();
+    let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
+    let mut linear = Planner::<R, Linear>::new(problem(&zones), config(seed), &mut nodes, Linear)
+        .map_err(|e| format!("invalid problem (linear): {e}"))?;
+    let _ = linear.run(iterations);
+    let l = outcome(&linear, seed);
+    if l != o {
+        return Err(format!(
+            "the grid and the linear index disagree:\n  grid   {o}\n  linear {l}"
+        ));
+    }
     Ok(o.to_string())
 }
 

@@ -6,7 +6,7 @@
 //! how to read the stack pointer and where free RAM starts (the two
 //! arguments of [`stack_use_fn!`](crate::stack_use_fn)).
 
-use crate::{Outcome, Precision, Probe, plan, scenario::planner};
+use crate::{GridWords, Outcome, Precision, Probe, plan, scenario::planner};
 use core::fmt::Write;
 pub use dqrrt::Arena;
 use dqrrt::Node;
@@ -51,31 +51,46 @@ pub fn calibration_window() {
 }
 
 /// Plans the default scenario (its seed and iteration budget) over `nodes`
-/// inside the window; `None` when the problem is rejected.
-pub fn plan_default<R: Precision>(nodes: &mut [Node<R>]) -> Option<Outcome<R>> {
-    plan::<R, _>(nodes, planner::SEED, planner::MAX_ITERATIONS, &mut Markers).ok()
+/// and `grid` inside the window; `None` when the problem is rejected.
+pub fn plan_default<R: Precision>(
+    nodes: &mut [Node<R>],
+    grid: &mut GridWords,
+) -> Option<Outcome<R>> {
+    plan::<R, _>(
+        nodes,
+        grid,
+        planner::SEED,
+        planner::MAX_ITERATIONS,
+        &mut Markers,
+    )
+    .ok()
 }
 
-/// Defines a `static mut` node arena `$arena` for the default scenario in
-/// precision `$r` and `fn $name() -> Option<Outcome<$r>>`, which plans over
-/// it ([`plan_default`]). Never inlined: the stack analysis reports the
-/// function's bound next to the painted figure. Call `$name` once (it is the
-/// arena's only user).
+/// Defines a `static mut` node arena `$arena` and grid storage `$grid` for
+/// the default scenario in precision `$r` and `fn $name() ->
+/// Option<Outcome<$r>>`, which plans over them ([`plan_default`]). Never
+/// inlined: the stack analysis reports the function's bound next to the
+/// painted figure. Call `$name` once (it is the statics' only user).
 #[macro_export]
 macro_rules! plan_fn {
-    ($name:ident, $arena:ident, $r:ty) => {
+    ($name:ident, $arena:ident, $grid:ident, $r:ty) => {
         /// Node storage: only the planning function next to it touches it,
         /// once, with no interrupt enabled.
         static mut $arena: $crate::firmware::Arena<$r, { $crate::scenario::planner::MAX_NODES }> =
             $crate::firmware::Arena::new();
+        /// The grid index's storage: the same rule as the arena.
+        static mut $grid: $crate::GridWords = $crate::GridWords::new();
 
-        /// The default scenario over the static arena.
+        /// The default scenario over the static arena and grid.
         #[inline(never)]
         fn $name() -> Option<$crate::Outcome<$r>> {
             let arena = &raw mut $arena;
-            // SAFETY: the only reference ever made to the arena (this
-            // function is called once; no interrupt handler touches it).
-            $crate::firmware::plan_default(unsafe { (*arena).as_mut_slice() })
+            let grid = &raw mut $grid;
+            // SAFETY: the only references ever made to the two statics (this
+            // function is called once; no interrupt handler touches them).
+            $crate::firmware::plan_default(unsafe { (*arena).as_mut_slice() }, unsafe {
+                &mut *grid
+            })
         }
     };
 }

@@ -35,9 +35,19 @@ pub mod scenario;
 
 use core::fmt;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Linear, Node, NodeId, Planner, Pose, Problem,
-    Progress, Quat, Real, Rewire, Sphere, Steering, Vec3,
+    Bounds, Config, ConfigError, GoalTolerance, Grid, GridStorage, NearestIndex, Node, NodeId,
+    Planner, Pose, Problem, Progress, Quat, Real, Rewire, Sphere, Steering, Vec3,
 };
+
+/// The grid index's storage for the default scenario: one cell head per two
+/// node slots (what `Grid::required_cells` asks for at most) and one link
+/// per node, 6 bytes per node in either precision.
+pub type GridWords =
+    GridStorage<{ scenario::planner::MAX_NODES / 2 }, { scenario::planner::MAX_NODES }>;
+
+/// The planner every target runs: the exact grid index (the same plan, bit
+/// for bit, as the linear scan; the host program checks it).
+pub type GridPlanner<'a, R> = Planner<'a, R, Grid<'a, R>>;
 
 // ---------------------------------------------------------------------------
 // FNV-1a
@@ -211,19 +221,19 @@ pub trait Precision: Real {
     /// `"f32"` or `"f64"`.
     const NAME: &'static str;
     /// `planner.run(n)`, through [`run_f32`] or [`run_f64`].
-    fn run(p: &mut Planner<'_, Self>, n: u32) -> Progress<Self>;
+    fn run(p: &mut GridPlanner<'_, Self>, n: u32) -> Progress<Self>;
 }
 
 impl Precision for f32 {
     const NAME: &'static str = "f32";
-    fn run(p: &mut Planner<'_, Self>, n: u32) -> Progress<Self> {
+    fn run(p: &mut GridPlanner<'_, Self>, n: u32) -> Progress<Self> {
         run_f32(p, n)
     }
 }
 
 impl Precision for f64 {
     const NAME: &'static str = "f64";
-    fn run(p: &mut Planner<'_, Self>, n: u32) -> Progress<Self> {
+    fn run(p: &mut GridPlanner<'_, Self>, n: u32) -> Progress<Self> {
         run_f64(p, n)
     }
 }
@@ -231,13 +241,13 @@ impl Precision for f64 {
 /// `p.run(n)` in `f32`. Never inlined: its stack bound is "one planning
 /// step" (`run` only loops over the iteration).
 #[inline(never)]
-pub fn run_f32(p: &mut Planner<'_, f32>, n: u32) -> Progress<f32> {
+pub fn run_f32(p: &mut GridPlanner<'_, f32>, n: u32) -> Progress<f32> {
     p.run(n)
 }
 
 /// `p.run(n)` in `f64` (see [`run_f32`]).
 #[inline(never)]
-pub fn run_f64(p: &mut Planner<'_, f64>, n: u32) -> Progress<f64> {
+pub fn run_f64(p: &mut GridPlanner<'_, f64>, n: u32) -> Progress<f64> {
     p.run(n)
 }
 
@@ -289,18 +299,21 @@ impl<R: Real> fmt::Display for Outcome<R> {
     }
 }
 
-/// The planner for the default scenario over `nodes` and `keep_out` (from
-/// [`keep_out`]), with the linear index.
+/// The planner for the default scenario over `nodes`, `grid` and
+/// `keep_out` (from [`keep_out`]), with the grid index.
 pub fn build<'a, R: Real>(
     nodes: &'a mut [Node<R>],
+    grid: &'a mut GridWords,
     keep_out: &'a [Sphere<R>],
     seed: u64,
-) -> Result<Planner<'a, R>, ConfigError> {
-    Planner::new(problem(keep_out), config(seed), nodes, Linear)
+) -> Result<GridPlanner<'a, R>, ConfigError> {
+    let config = config(seed);
+    let index = grid.grid(&config);
+    Planner::new(problem(keep_out), config, nodes, index)
 }
 
-/// The outcome of a planner after its run.
-pub fn outcome<R: Precision>(p: &Planner<'_, R>, seed: u64) -> Outcome<R> {
+/// The outcome of a planner after its run (any index).
+pub fn outcome<R: Precision, I: NearestIndex<R>>(p: &Planner<'_, R, I>, seed: u64) -> Outcome<R> {
     let prog = p.progress();
     let nodes = p.nodes();
     let mut path = Fnv1a::new();
@@ -339,17 +352,18 @@ pub fn outcome<R: Precision>(p: &Planner<'_, R>, seed: u64) -> Outcome<R> {
     }
 }
 
-/// Plans the default scenario with `iterations` iterations over `nodes`,
-/// calling the probe around `planner.run(iterations)` (and nothing else in
-/// between), and reports.
+/// Plans the default scenario with `iterations` iterations over `nodes` and
+/// `grid`, calling the probe around `planner.run(iterations)` (and nothing
+/// else in between), and reports.
 pub fn plan<R: Precision, P: Probe>(
     nodes: &mut [Node<R>],
+    grid: &mut GridWords,
     seed: u64,
     iterations: u32,
     probe: &mut P,
 ) -> Result<Outcome<R>, ConfigError> {
     let zones = keep_out::<R>();
-    let mut planner = build(nodes, &zones, seed)?;
+    let mut planner = build(nodes, grid, &zones, seed)?;
     probe.before_run();
     let _ = R::run(&mut planner, iterations);
     probe.after_run();

@@ -114,7 +114,8 @@ fn constants_equal_the_scenario_file() {
 fn walked_path_hash_equals_the_hash_of_planner_path() {
     let mut nodes = vec![Node::<f64>::EMPTY; 2048];
     let zones = keep_out::<f64>();
-    let mut p = build(&mut nodes, &zones, 1).unwrap_or_else(|e| panic!("{e}"));
+    let mut grid = Box::new(GridWords::new());
+    let mut p = build(&mut nodes, &mut grid, &zones, 1).unwrap_or_else(|e| panic!("{e}"));
     // run until solved (bounded), so the path is not trivial
     let mut n = 0;
     while !p.progress().solved && n < 2000 {
@@ -138,7 +139,9 @@ fn walked_path_hash_equals_the_hash_of_planner_path() {
 fn the_same_seed_gives_the_same_line_and_another_seed_another() {
     let run = |seed| {
         let mut nodes = vec![Node::<f32>::EMPTY; 512];
-        plan::<f32, _>(&mut nodes, seed, 300, &mut NoProbe).unwrap_or_else(|e| panic!("{e}"))
+        let mut grid = Box::new(GridWords::new());
+        plan::<f32, _>(&mut nodes, &mut grid, seed, 300, &mut NoProbe)
+            .unwrap_or_else(|e| panic!("{e}"))
     };
     let (a, b, c) = (run(1), run(1), run(2));
     assert_eq!(a.to_string(), b.to_string());
@@ -152,7 +155,9 @@ fn the_same_seed_gives_the_same_line_and_another_seed_another() {
 #[test]
 fn unsolved_cost_prints_as_inf_with_its_bits() {
     let mut nodes = vec![Node::<f32>::EMPTY; 4];
-    let o = plan::<f32, _>(&mut nodes, 1, 1, &mut NoProbe).unwrap_or_else(|e| panic!("{e}"));
+    let mut grid = Box::new(GridWords::new());
+    let o =
+        plan::<f32, _>(&mut nodes, &mut grid, 1, 1, &mut NoProbe).unwrap_or_else(|e| panic!("{e}"));
     assert!(!o.solved);
     assert_eq!(o.path_poses, 0);
     let s = o.to_string();

@@ -24,8 +24,8 @@ use core::mem::size_of;
 use cortex_m as _; // its critical-section implementation
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprint, hprintln};
-use dqrrt::{Arena, Node, Planner};
-use dqrrt_kernel::firmware;
+use dqrrt::{Arena, Node};
+use dqrrt_kernel::{GridPlanner, GridWords, firmware};
 
 /// Random inputs of the square-root check (vsqrt against libm).
 const SQRT_CHECKS: u32 = 1_000_000;
@@ -43,9 +43,9 @@ unsafe extern "C" {
     static __sheap: u32;
 }
 
-dqrrt_kernel::plan_fn!(plan32, ARENA_F32, f32);
+dqrrt_kernel::plan_fn!(plan32, ARENA_F32, GRID_F32, f32);
 #[cfg(feature = "f64")]
-dqrrt_kernel::plan_fn!(plan64, ARENA_F64, f64);
+dqrrt_kernel::plan_fn!(plan64, ARENA_F64, GRID_F64, f64);
 
 /// The semihosting console as a `Write` (the kernel's report functions
 /// print through it).
@@ -77,13 +77,14 @@ fn main() -> ! {
         cfg!(feature = "micromath")
     );
     hprintln!(
-        "dqrrt-size node_f32={} planner_f32={} arena_f32_1024={} arena_f32_4096={} total_f32_1024={} total_f32_4096={}",
+        "dqrrt-size node_f32={} planner_f32={} arena_f32_4096={} grid_4096={} total_f32_4096={}",
         size_of::<Node<f32>>(),
-        size_of::<Planner<'static, f32>>(),
-        size_of::<Arena<f32, 1024>>(),
+        size_of::<GridPlanner<'static, f32>>(),
         size_of::<Arena<f32, 4096>>(),
-        size_of::<Planner<'static, f32>>() + size_of::<Arena<f32, 1024>>(),
-        size_of::<Planner<'static, f32>>() + size_of::<Arena<f32, 4096>>(),
+        size_of::<GridWords>(),
+        size_of::<GridPlanner<'static, f32>>()
+            + size_of::<Arena<f32, 4096>>()
+            + size_of::<GridWords>(),
     );
     #[cfg(feature = "defmt")]
     logger::exercise();

@@ -87,8 +87,8 @@ fn panic(i: &core::panic::PanicInfo) -> ! {
 
 dqrrt_kernel::stack_use_fn!("mov {}, sp", &raw const __bss_end as usize);
 
-dqrrt_kernel::plan_fn!(plan32, ARENA_F32, f32);
-dqrrt_kernel::plan_fn!(plan64, ARENA_F64, f64);
+dqrrt_kernel::plan_fn!(plan32, ARENA_F32, GRID_F32, f32);
+dqrrt_kernel::plan_fn!(plan64, ARENA_F64, GRID_F64, f64);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn rust_main() -> ! {
