@@ -389,7 +389,8 @@ const char *dqrrt_status_name(int32_t status);
 const char *dqrrt_config_field_name(int32_t field);
 
 /// Bytes of memory a double-precision planner with these capacities needs
-/// (header, `max_nodes` tree nodes, `max_keep_out` zones). Returns 0 when no
+/// (header, `max_nodes` tree nodes, the grid index's 6 bytes per node,
+/// `max_keep_out` zones). Returns 0 when no
 /// planner can have them (`max_nodes` 0 or above 2097151, or the size
 /// overflows `size_t`). Pure; the same on every call.
 size_t dqrrt_planner_size(uint32_t max_nodes, uint32_t max_keep_out);
@@ -585,8 +586,8 @@ dqrrt_status dqrrt_planner_last_error_field(const struct dqrrt_planner *p, dqrrt
 /// As `dqrrt_planner_add_keep_out`.
 dqrrt_status dqrrt_planner_deinit(struct dqrrt_planner *p);
 
-/// Float twin of `dqrrt_planner_size` (smaller nodes: 44 bytes instead
-/// of 80).
+/// Float twin of `dqrrt_planner_size` (smaller nodes: 46 bytes with the
+/// index instead of 78).
 size_t dqrrt_planner_size_f32(uint32_t max_nodes, uint32_t max_keep_out);
 
 /// Float twin of `dqrrt_planner_align`.

@@ -108,7 +108,8 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
 // Double precision
 
 /// Bytes of memory a double-precision planner with these capacities needs
-/// (header, `max_nodes` tree nodes, `max_keep_out` zones). Returns 0 when no
+/// (header, `max_nodes` tree nodes, the grid index's 6 bytes per node,
+/// `max_keep_out` zones). Returns 0 when no
 /// planner can have them (`max_nodes` 0 or above 2097151, or the size
 /// overflows `size_t`). Pure; the same on every call.
 #[unsafe(no_mangle)]

@@ -9,8 +9,8 @@ use crate::precision::F32;
 use crate::types::*;
 use core::ffi::c_void;
 
-/// Float twin of `dqrrt_planner_size` (smaller nodes: 44 bytes instead
-/// of 80).
+/// Float twin of `dqrrt_planner_size` (smaller nodes: 46 bytes with the
+/// index instead of 78).
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_size_f32(max_nodes: u32, max_keep_out: u32) -> usize {
     engine::block_size::<F32>(max_nodes, max_keep_out)
