@@ -74,6 +74,19 @@ fn size_grows_by_one_node_per_node<A: Api>() {
     assert_eq!(A::size(4, 3) - A::size(3, 3), want_node + head);
 }
 
+/// Room for `n` values of `T` one byte past an 8-aligned start (u64 words).
+fn words_for<T>(n: usize) -> Vec<u64> {
+    vec![0u64; (n * std::mem::size_of::<T>()).div_ceil(8) + 2]
+}
+
+/// A pointer one byte past the start of `words`: misaligned for every `T`
+/// with an alignment above 1, whatever address the allocator chose (a
+/// `Vec<u8>` may start anywhere, so one byte past it can be aligned; Miri
+/// found that).
+fn misaligned<T>(words: &mut [u64]) -> *mut T {
+    words.as_mut_ptr().cast::<u8>().wrapping_add(1).cast::<T>()
+}
+
 fn init_checks_pointers_alignment_and_length<A: Api>() {
     let c = A::config(&base_config());
     let need = A::size(300, 4);
@@ -91,8 +104,8 @@ fn init_checks_pointers_alignment_and_length<A: Api>() {
             );
         }
         // a misaligned config pointer
-        let mut raw = vec![0u8; std::mem::size_of::<A::Config>() + 16];
-        let at = raw.as_mut_ptr().add(1).cast::<A::Config>();
+        let mut raw = words_for::<A::Config>(1);
+        let at = misaligned::<A::Config>(&mut raw);
         at.write_unaligned(c);
         assert_eq!(A::init(b.ptr(0), need, at, &mut p), S::BadAlignment);
         // a misaligned out pointer
@@ -577,8 +590,8 @@ fn path_buffers_are_checked<A: Api>() {
         assert_eq!(n, need);
         assert!(short.iter().all(|x| *x == marker));
         // misaligned buffer
-        let mut raw = vec![0u8; (need + 1) * std::mem::size_of::<A::Pose>()];
-        let odd = raw.as_mut_ptr().add(1).cast::<A::Pose>();
+        let mut raw = words_for::<A::Pose>(need);
+        let odd = misaligned::<A::Pose>(&mut raw);
         assert_eq!(A::path(p, odd, need, &mut n), S::BadAlignment);
         // longer than needed: only `need` poses written
         let mut long = vec![marker; need + 3];
@@ -675,8 +688,8 @@ fn deinit_and_moved_memory_are_detected<A: Api>() {
 fn run_with_misaligned_progress_runs_nothing<A: Api>() {
     let mut b = Block::new(A::size(300, 4), 0);
     let p = ready::<A>(&mut b, &base_config());
-    let mut raw = vec![0u8; std::mem::size_of::<A::Progress>() + 16];
-    let odd = unsafe { raw.as_mut_ptr().add(1).cast::<A::Progress>() };
+    let mut raw = words_for::<A::Progress>(1);
+    let odd = misaligned::<A::Progress>(&mut raw);
     unsafe { assert_eq!(A::run(p, 10, odd), S::BadAlignment) };
     assert_eq!(A::parts(&progress::<A>(p)).0, 0, "no iteration ran");
     unsafe { assert_eq!(A::run(p, 10, null_mut()), S::Ok) };
