@@ -72,31 +72,17 @@ impl<R: Real> FfiIndex<R> for Linear {
     }
 }
 
-/// The grid gets the most cells [`Grid::required_cells`] can ask for,
-/// `max(1, max_nodes / 2)` heads, so the block size depends on the
-/// capacities alone (a problem that needs fewer cells leaves the rest
-/// unused), plus one link per node.
+/// The grid gets [`Grid::max_cells`] heads, the most any problem of that
+/// capacity asks for, so the block size depends on the capacities alone (a
+/// problem that needs fewer cells leaves the rest unused), plus one link per
+/// node.
 impl<R: Real> FfiIndex<R> for Grid<'static, R> {
     fn storage_words(max_nodes: u32) -> Option<usize> {
         let n = max_nodes as usize;
-        n.checked_add((n / 2).max(1))
+        n.checked_add(Grid::<R>::max_cells(n))
     }
-    /// What `Grid`'s reset refuses, for settings that passed the planner's
-    /// own checks (finite, ordered bounds; a positive `w_t`).
     fn validate(bounds: &Bounds<R>, config: &Config<R>, max_nodes: u32) -> Result<(), ConfigError> {
-        let ordered = |lo: R, hi: R| lo.is_finite() && hi.is_finite() && lo <= hi;
-        let (lo, hi) = (bounds.min, bounds.max);
-        let ok = ordered(lo.x, hi.x)
-            && ordered(lo.y, hi.y)
-            && ordered(lo.z, hi.z)
-            && config.w_t > R::ZERO
-            && config.w_t.is_finite()
-            && max_nodes < u32::MAX;
-        if ok {
-            Ok(())
-        } else {
-            Err(ConfigError::IndexSetup)
-        }
+        Grid::check(bounds, config, max_nodes as usize)
     }
     fn over(
         storage: &'static mut [u32],

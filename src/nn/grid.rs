@@ -417,8 +417,39 @@ impl<'a, R: Real> Grid<'a, R> {
     /// at most `capacity / 2` (at least 1). Fewer heads also work (the cells
     /// get larger); more are not used.
     pub fn required_cells(bounds: &Bounds<R>, config: &Config<R>, capacity: usize) -> usize {
-        let max = (capacity / CELLS_PER_NODE_DIV).max(1);
-        Layout::new(bounds, Self::preferred_edge(config), max).map_or(1, |l| l.cells)
+        Layout::new(
+            bounds,
+            Self::preferred_edge(config),
+            Self::max_cells(capacity),
+        )
+        .map_or(1, |l| l.cells)
+    }
+
+    /// The most cell heads [`required_cells`](Self::required_cells) asks
+    /// for, whatever the bounds: `max(1, capacity / 2)`. Storage of this many
+    /// heads plus `capacity` links fits every problem of that capacity.
+    pub fn max_cells(capacity: usize) -> usize {
+        (capacity / CELLS_PER_NODE_DIV).max(1)
+    }
+
+    /// `Ok` when a grid over [`max_cells`](Self::max_cells) heads and
+    /// `capacity` links can serve these bounds and settings: what
+    /// [`reset`](NearestIndex::reset) checks besides the storage's length, so
+    /// that a caller can refuse before it writes anything (the C API's init
+    /// does).
+    pub fn check(
+        bounds: &Bounds<R>,
+        config: &Config<R>,
+        capacity: usize,
+    ) -> Result<(), ConfigError> {
+        let edge = Self::preferred_edge(config);
+        check_setup(
+            bounds,
+            config.w_t,
+            edge,
+            Self::max_cells(capacity),
+            capacity,
+        )
     }
 
     /// `u32` words for [`from_block`](Self::from_block): the cells of
@@ -773,6 +804,23 @@ impl<R: Real, const K: usize, const UNIT: bool> Visitor<R>
     }
 }
 
+/// What a grid of `cells` heads needs of the bounds, the translation weight
+/// and the node capacity (the shared part of [`Grid::check`] and `reset`).
+fn check_setup<R: Real>(
+    bounds: &Bounds<R>,
+    w_t: R,
+    edge: R,
+    cells: usize,
+    capacity: usize,
+) -> Result<(), ConfigError> {
+    if capacity >= NIL as usize || !(w_t > R::ZERO && w_t.is_finite()) {
+        return Err(ConfigError::IndexSetup);
+    }
+    Layout::new(bounds, edge, cells)
+        .map(|_| ())
+        .ok_or(ConfigError::IndexSetup)
+}
+
 impl<R: Real> NearestIndex<R> for Grid<'_, R> {
     fn reset(
         &mut self,
@@ -784,14 +832,11 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         self.len = 0;
         self.broken = false;
         self.unit = true;
-        if capacity > self.next.len()
-            || capacity >= NIL as usize
-            || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
-        {
+        if capacity > self.next.len() {
             return Err(ConfigError::IndexSetup);
         }
         // validate against the full storage, then start coarse
-        Layout::new(bounds, self.edge, self.heads.len()).ok_or(ConfigError::IndexSetup)?;
+        check_setup(bounds, metric.w_t, self.edge, self.heads.len(), capacity)?;
         let layout = Layout::new(
             bounds,
             self.edge,
@@ -1332,6 +1377,52 @@ mod tests {
         );
         let mut block = [0u32; 4];
         assert!(Grid::from_block(&cfg(), 4, &mut block).is_err());
+    }
+
+    #[test]
+    fn check_says_what_reset_over_max_cells_storage_does() {
+        let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 100.0));
+        let planar = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 0.0));
+        let inverted = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, -1.0, 100.0));
+        let nan = Bounds::new(
+            Vec3::new(0.0, f64::NAN, 0.0),
+            Vec3::new(100.0, 100.0, 100.0),
+        );
+        let infinite = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(f64::INFINITY, 1.0, 1.0));
+        let with = |f: fn(&mut Config<f64>)| {
+            let mut c = cfg();
+            f(&mut c);
+            c
+        };
+        let cases = [
+            (b, cfg(), true),
+            (planar, cfg(), true),
+            (inverted, cfg(), false),
+            (nan, cfg(), false),
+            (b, with(|c| c.w_t = 0.0), false),
+            (b, with(|c| c.w_t = f64::INFINITY), false),
+            // cells of 1e-312 m in a 100 m box: the edge grows until they fit
+            (
+                b,
+                with(|c| {
+                    c.max_step = 1.4e-312;
+                    c.rewire = Rewire::Fixed(0.0);
+                }),
+                true,
+            ),
+            (infinite, cfg(), false),
+        ];
+        for (k, (bounds, config, ok)) in cases.iter().enumerate() {
+            for capacity in [1usize, 2, 300, 4096] {
+                let checked = Grid::check(bounds, config, capacity);
+                let mut heads = vec![0u32; Grid::<f64>::max_cells(capacity)];
+                let mut next = vec![0u32; capacity];
+                let mut g = Grid::new(config, &mut heads, &mut next);
+                let reset = g.reset(bounds, &config.metric(), capacity);
+                assert_eq!(checked, reset, "case {k}, capacity {capacity}");
+                assert_eq!(checked.is_ok(), *ok, "case {k}, capacity {capacity}");
+            }
+        }
     }
 
     #[test]
