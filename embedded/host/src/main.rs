@@ -10,9 +10,9 @@
 //! linear scan and fails unless both give the same line (the same path and
 //! tree bits), so equal hashes on a target mean "the same as either index".
 
-use dqrrt::{Linear, Node, Planner};
+use dqrrt::{Linear, Node};
 use dqrrt_kernel::{
-    GridWords, NoProbe, Precision, config, keep_out, outcome, plan, problem, scenario::planner,
+    GridWords, NoProbe, Precision, build_with, keep_out, outcome, plan, scenario::planner,
 };
 use std::process::ExitCode;
 
@@ -23,7 +23,7 @@ fn line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
         .map_err(|e| format!("invalid problem: {e}"))?;
     let zones = keep_out::<R>();
     let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
-    let mut linear = Planner::<R, Linear>::new(problem(&zones), config(seed), &mut nodes, Linear)
+    let mut linear = build_with(&mut nodes, Linear, &zones, seed)
         .map_err(|e| format!("invalid problem (linear): {e}"))?;
     let _ = linear.run(iterations);
     let l = outcome(&linear, seed);

@@ -307,9 +307,18 @@ pub fn build<'a, R: Real>(
     keep_out: &'a [Sphere<R>],
     seed: u64,
 ) -> Result<GridPlanner<'a, R>, ConfigError> {
-    let config = config(seed);
-    let index = grid.grid(&config);
-    Planner::new(problem(keep_out), config, nodes, index)
+    let index = grid.grid(&config::<R>(seed));
+    build_with(nodes, index, keep_out, seed)
+}
+
+/// [`build`] with any index (the host checks the grid against `Linear`).
+pub fn build_with<'a, R: Real, I: NearestIndex<R>>(
+    nodes: &'a mut [Node<R>],
+    index: I,
+    keep_out: &'a [Sphere<R>],
+    seed: u64,
+) -> Result<Planner<'a, R, I>, ConfigError> {
+    Planner::new(problem(keep_out), config(seed), nodes, index)
 }
 
 /// The outcome of a planner after its run (any index).
