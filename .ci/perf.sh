@@ -28,6 +28,7 @@ trap 'rm -f "$out"' EXIT
 cargo run --release --quiet --example bench -- --scenario multi-obstacle-3d,planar-2d --seeds 1-2 --iterations 300 >"$out"
 cargo run --release --quiet --example bench -- --scenario clutter-300 --seeds 1 --iterations 200 --precision f32 >>"$out"
 cargo run --release --quiet --example bench -- --scenario narrow-gap --seeds 1 --iterations 200 --no-shortcut --index grid >>"$out"
+cargo run --release --quiet --example bench -- --scenario planar-2d --seeds 1 --iterations 300 --index grid --steering screw --max-neighbours 256 >>"$out"
 cargo run --release --quiet --example bench -- --scaling --iterations 2000 --steering screw --index grid --seeds 1 >>"$out"
 
 if command -v python3 >/dev/null 2>&1; then
@@ -47,7 +48,14 @@ for line in open(sys.argv[1]):
         assert not missing, f"missing {missing} in {line}"
         assert r["iterations"] > 0 and r["nodes"] >= 1 and r["bytes"] > 0, line
         runs += 1
-assert runs == 2 * 2 * 2 * 2 + 4 + 2, runs
+        if r["max_neighbours"] == 256:
+            wide = r
+        elif (r["scenario"], r["seed"], r["steering"], r["index"], r.get("precision")) == \
+                ("planar-2d", 1, "screw", "grid", "f64"):
+            narrow = r
+assert runs == 2 * 2 * 2 * 2 + 4 + 2 + 1, runs
+# the wide run's planner is built with room for 256 neighbours, and says so
+assert wide["bytes"] > narrow["bytes"] and narrow["max_neighbours"] == 64, (wide, narrow)
 assert scal == 2 and summ == 3, (scal, summ)
 print(f"perf: {runs} run lines, {scal} scaling lines, {summ} summary lines: OK")
 EOF

@@ -4,14 +4,19 @@
 //! ```text
 //! cargo run --release --example bench -- [--scenario NAME|FILE]... [--seeds 1-10|1,2,5]
 //!     [--steering screw,decoupled] [--index linear,grid] [--iterations N]
-//!     [--precision f64|f32] [--scaling] [--no-shortcut]
+//!     [--precision f64|f32] [--scaling] [--no-shortcut] [--max-neighbours N]
 //! ```
 //! `--no-shortcut` runs plain RRT* (the planner's best-path shortcut off).
+//! `--max-neighbours N` (1 to 256, default 64, the library's default) caps
+//! the neighbours choose-parent and rewiring see; above 64 the planner is
+//! built with room for 256, more than any scenario's rewire radius holds, so
+//! the neighbour set is the whole radius set, as in OMPL's fixed-radius RRT*
+//! (which has no cap). `bytes` counts the planner as built.
 //! Defaults: every built-in scenario, seeds 1-10, both steerings, both
 //! indexes, each scenario's own `max_iterations`, f64.
 //!
 //! Each line has: `scenario`, `seed`, `steering`, `index`, `precision`,
-//! `iterations`, `wall_ms`, `us_per_iter`, `first_solution_iteration`,
+//! `shortcut`, `max_neighbours`, `iterations`, `wall_ms`, `us_per_iter`, `first_solution_iteration`,
 //! `first_solution_ms`, `solved`, `cost`, `nodes`, `bytes` (planner, node
 //! arena, index storage and, with 64 zones or more, the zone order) and
 //! `bytes_per_node` (`bytes / max_nodes`), plus
@@ -43,6 +48,7 @@ struct Args {
     f32: bool,
     scaling: bool,
     no_shortcut: bool,
+    max_neighbours: u32,
 }
 
 fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
@@ -79,6 +85,7 @@ fn parse_args() -> Result<Args, String> {
         f32: false,
         scaling: false,
         no_shortcut: false,
+        max_neighbours: 0,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -114,11 +121,20 @@ fn parse_args() -> Result<Args, String> {
             }
             "--scaling" => a.scaling = true,
             "--no-shortcut" => a.no_shortcut = true,
+            "--max-neighbours" => {
+                let n: u32 = value()?
+                    .parse()
+                    .map_err(|e| format!("--max-neighbours: {e}"))?;
+                if n == 0 || n as usize > runner::WIDE_K {
+                    return Err(format!("--max-neighbours must be 1 to {}", runner::WIDE_K));
+                }
+                a.max_neighbours = n;
+            }
             "-h" | "--help" => {
                 println!(
                     "usage: bench [--scenario NAME|FILE[,..]]... [--seeds 1-10|1,2,5] [--steering screw,decoupled]\n\
                      \x20            [--index linear,grid] [--iterations N] [--precision f64|f32] [--scaling]\n\
-                     \x20            [--no-shortcut]\n\
+                     \x20            [--no-shortcut] [--max-neighbours N]\n\
                      built-in scenarios: {}",
                     ALL.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
                 );
@@ -192,6 +208,7 @@ fn real_main() -> Result<(), String> {
                     let x = Extras {
                         checkpoint_every: if a.scaling { 1000 } else { 0 },
                         no_shortcut: a.no_shortcut,
+                        max_neighbours: a.max_neighbours,
                     };
                     let r = if a.f32 {
                         one::<f32>(s, o, index, x)?
@@ -205,6 +222,7 @@ fn real_main() -> Result<(), String> {
                         "index": index.name(),
                         "precision": precision,
                         "shortcut": !a.no_shortcut,
+                        "max_neighbours": if a.max_neighbours > 0 { a.max_neighbours } else { 64 },
                     });
                     if a.scaling {
                         scaling_lines(&base, &r, s.planner.max_nodes);

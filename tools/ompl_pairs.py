@@ -9,11 +9,14 @@ ratio OMPL / ours is computed per pair; medians and quartiles are printed,
 with the costs and the solved counts.
 
     cargo build --release --example bench
-    python3 tools/ompl_pairs.py OMPL_BENCH [--rounds 3] [--seeds 1-10] [SCENARIO ...]
+    python3 tools/ompl_pairs.py OMPL_BENCH [--rounds 3] [--seeds 1-10]
+        [--max-neighbours N] [SCENARIO ...]
 
 OMPL_BENCH is the anchor harness binary (it runs OMPL on the same scenario
 files; see docs/performance.md for how it is built and matched). Scenarios
 are names of files in scenarios/ (default: the six reference problems).
+--max-neighbours is passed to our bench (default: its own, 64); above 64
+our neighbour set is the whole radius set, like OMPL's (which has no cap).
 """
 import argparse
 import json
@@ -54,12 +57,14 @@ def main():
     ap.add_argument("ompl_bench")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--seeds", default="1-10")
+    ap.add_argument("--max-neighbours", type=int, default=None)
     ap.add_argument("scenarios", nargs="*", default=DEFAULT)
     # intermixed: scenarios may come after the options, as the usage shows
     a = ap.parse_intermixed_args()
     for name in a.scenarios:
         path = os.path.join(ROOT, "scenarios", name + ".json")
         extra = ["--yaw-only"] if name.startswith("planar") else []
+        ours = [] if a.max_neighbours is None else ["--max-neighbours", str(a.max_neighbours)]
         ratio = {"screw": [], "decoupled": []}
         us = {"ompl": [], "screw": [], "decoupled": []}
         cost = {"ompl": {}, "screw": {}, "decoupled": {}}
@@ -70,12 +75,13 @@ def main():
                            "--nbr", "fixed"] + extra)[0]
                 us["ompl"].append(o["us_per_iter"])
                 cost["ompl"][s], solved["ompl"][s] = o["cost"], o["solved"]
-                for r in lines([BENCH, "--scenario", name, "--seeds", str(s), "--index", "grid"]):
+                for r in lines([BENCH, "--scenario", name, "--seeds", str(s), "--index", "grid"] + ours):
                     k = r["steering"]
                     us[k].append(r["us_per_iter"])
                     ratio[k].append(o["us_per_iter"] / r["us_per_iter"])
                     cost[k][s], solved[k][s] = r["cost"], r["solved"]
-        row = {"scenario": name, "pairs": len(ratio["screw"])}
+        row = {"scenario": name, "pairs": len(ratio["screw"]),
+               "max_neighbours": a.max_neighbours or 64}
         for k in us:
             row[k + "_us"] = round(st.median(us[k]), 2)
             c = [v for v in cost[k].values() if v is not None]

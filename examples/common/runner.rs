@@ -77,7 +77,16 @@ pub struct Extras {
     pub checkpoint_every: u32,
     /// Plain RRT*: the best-path shortcut off.
     pub no_shortcut: bool,
+    /// `Config::max_neighbours`: 0 keeps the scenario default (64, the
+    /// library's); up to 64 runs a `Planner` of capacity 64, up to
+    /// [`WIDE_K`] one of capacity [`WIDE_K`].
+    pub max_neighbours: u32,
 }
+
+/// The wider neighbour capacity a run may ask for: more than any scenario's
+/// radius holds, so the neighbour set is the whole radius set, as in OMPL's
+/// fixed-radius RRT* (which has no cap).
+pub const WIDE_K: usize = 256;
 
 /// Options of a run.
 #[derive(Clone, Copy, Debug)]
@@ -95,7 +104,7 @@ pub fn run<R: Real, I: NearestIndex<R>>(
     o: RunOptions,
     index: I,
 ) -> Result<RunResult<R>, String> {
-    run_impl(s, o, index, 0, Extras::default())
+    run_impl::<R, I, 64>(s, o, index, 0, Extras::default())
 }
 
 /// Runs the scenario with the index `kind` (the grid's storage sized by
@@ -106,8 +115,13 @@ pub fn run_with<R: Real>(
     kind: IndexKind,
     x: Extras,
 ) -> Result<RunResult<R>, String> {
+    if x.max_neighbours as usize > WIDE_K {
+        return Err(format!("max_neighbours above {WIDE_K}"));
+    }
+    let wide = x.max_neighbours > 64;
     match kind {
-        IndexKind::Linear => run_impl(s, o, Linear, 0, x),
+        IndexKind::Linear if wide => run_impl::<R, _, WIDE_K>(s, o, Linear, 0, x),
+        IndexKind::Linear => run_impl::<R, _, 64>(s, o, Linear, 0, x),
         IndexKind::Grid => {
             let config = s.config::<R>(o.steering, o.seed);
             let (bounds, ..) = s.parts::<R>();
@@ -115,12 +129,17 @@ pub fn run_with<R: Real>(
             let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
             let mut next = vec![0u32; cap];
             let extra = (heads.len() + next.len()) * core::mem::size_of::<u32>();
-            run_impl(s, o, Grid::new(&config, &mut heads, &mut next), extra, x)
+            let grid = Grid::new(&config, &mut heads, &mut next);
+            if wide {
+                run_impl::<R, _, WIDE_K>(s, o, grid, extra, x)
+            } else {
+                run_impl::<R, _, 64>(s, o, grid, extra, x)
+            }
         }
     }
 }
 
-fn run_impl<R: Real, I: NearestIndex<R>>(
+fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
     s: &Scenario,
     o: RunOptions,
     index: I,
@@ -138,8 +157,11 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
     };
     let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
     let mut zone_order = vec![0u16; zones.len()];
-    let config = s.config::<R>(o.steering, o.seed);
-    let mut planner: Planner<'_, R, I> = Planner::new(problem, config, &mut nodes, index)
+    let mut config = s.config::<R>(o.steering, o.seed);
+    if x.max_neighbours > 0 {
+        config.max_neighbours = x.max_neighbours;
+    }
+    let mut planner: Planner<'_, R, I, K> = Planner::new(problem, config, &mut nodes, index)
         .map_err(|e| format!("invalid problem: {e}"))?;
     // many zones: each iteration reads only a slab of them (same plan)
     let order_bytes = if planner.order_zones(&mut zone_order) {
@@ -184,7 +206,7 @@ fn run_impl<R: Real, I: NearestIndex<R>>(
         path = vec![Pose::IDENTITY; n];
         planner.path(&mut path).map_err(|e| e.to_string())?;
     }
-    let bytes = core::mem::size_of::<Planner<'_, R, I>>()
+    let bytes = core::mem::size_of::<Planner<'_, R, I, K>>()
         + s.planner.max_nodes * core::mem::size_of::<Node<R>>()
         + index_bytes
         + order_bytes;
