@@ -731,12 +731,16 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             if i >= n {
                 break;
             }
-            let mut m = i;
-            for j in i + 1..n {
-                if let (Some(a), Some(b)) = (self.via.get(j), self.via.get(m))
-                    && (a.cost < b.cost || (a.cost == b.cost && a.id < b.id))
-                {
+            let Some(&first) = self.via.get(i) else {
+                break;
+            };
+            // the best so far in registers, not re-read through `m`: the
+            // scan is then a chain of selects, not of loads
+            let (mut m, mut best) = (i, first);
+            for (j, a) in self.via.iter().enumerate().skip(i + 1) {
+                if a.cost < best.cost || (a.cost == best.cost && a.id < best.id) {
                     m = j;
+                    best = *a;
                 }
             }
             // swap without an index that could panic: `m >= i` by construction
