@@ -222,7 +222,11 @@ fn real_main() -> Result<(), String> {
                         "index": index.name(),
                         "precision": precision,
                         "shortcut": !a.no_shortcut,
-                        "max_neighbours": if a.max_neighbours > 0 { a.max_neighbours } else { 64 },
+                        "max_neighbours": if a.max_neighbours > 0 {
+                            a.max_neighbours
+                        } else {
+                            s.config::<f64>(steering, seed).max_neighbours
+                        },
                     });
                     if a.scaling {
                         scaling_lines(&base, &r, s.planner.max_nodes);

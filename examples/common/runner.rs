@@ -77,11 +77,14 @@ pub struct Extras {
     pub checkpoint_every: u32,
     /// Plain RRT*: the best-path shortcut off.
     pub no_shortcut: bool,
-    /// `Config::max_neighbours`: 0 keeps the scenario default (64, the
-    /// library's); up to 64 runs a `Planner` of capacity 64, up to
-    /// [`WIDE_K`] one of capacity [`WIDE_K`].
+    /// `Config::max_neighbours`: 0 keeps the scenario default (the
+    /// library's, 64); up to [`NARROW_K`] runs a `Planner` of that
+    /// capacity, up to [`WIDE_K`] one of capacity [`WIDE_K`].
     pub max_neighbours: u32,
 }
+
+/// The neighbour capacity of a default run: `Planner`'s default `K`.
+pub const NARROW_K: usize = 64;
 
 /// The wider neighbour capacity a run may ask for: more than any scenario's
 /// radius holds, so the neighbour set is the whole radius set, as in OMPL's
@@ -104,7 +107,7 @@ pub fn run<R: Real, I: NearestIndex<R>>(
     o: RunOptions,
     index: I,
 ) -> Result<RunResult<R>, String> {
-    run_impl::<R, I, 64>(s, o, index, 0, Extras::default())
+    run_impl::<R, I, NARROW_K>(s, o, index, 0, Extras::default())
 }
 
 /// Runs the scenario with the index `kind` (the grid's storage sized by
@@ -118,10 +121,10 @@ pub fn run_with<R: Real>(
     if x.max_neighbours as usize > WIDE_K {
         return Err(format!("max_neighbours above {WIDE_K}"));
     }
-    let wide = x.max_neighbours > 64;
+    let wide = x.max_neighbours as usize > NARROW_K;
     match kind {
         IndexKind::Linear if wide => run_impl::<R, _, WIDE_K>(s, o, Linear, 0, x),
-        IndexKind::Linear => run_impl::<R, _, 64>(s, o, Linear, 0, x),
+        IndexKind::Linear => run_impl::<R, _, NARROW_K>(s, o, Linear, 0, x),
         IndexKind::Grid => {
             let config = s.config::<R>(o.steering, o.seed);
             let (bounds, ..) = s.parts::<R>();
@@ -133,7 +136,7 @@ pub fn run_with<R: Real>(
             if wide {
                 run_impl::<R, _, WIDE_K>(s, o, grid, extra, x)
             } else {
-                run_impl::<R, _, 64>(s, o, grid, extra, x)
+                run_impl::<R, _, NARROW_K>(s, o, grid, extra, x)
             }
         }
     }
