@@ -107,7 +107,8 @@ enum dqrrt_config_field
   /// `w_r` is negative or not finite.
   DQRRT_CONFIG_FIELD_W_R = 7,
   /// `edge_resolution` is not positive and finite, or so fine that an
-  /// edge across the bounds needs more than about 4e9 checks.
+  /// edge across the bounds needs more than about 4e9 checks, or below
+  /// 64 epsilon times the bounds' largest coordinate (their rounding).
   DQRRT_CONFIG_FIELD_EDGE_RESOLUTION = 8,
   /// `rewire` is not a `dqrrt_rewire` value.
   DQRRT_CONFIG_FIELD_REWIRE = 9,

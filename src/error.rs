@@ -57,7 +57,9 @@ pub enum ConfigError {
     /// `max_neighbours` is 0 or larger than the planner's scratch capacity.
     NeighbourCapInvalid,
     /// An edge would need more collision checks than `u32` counts (the bounds
-    /// are too large for the edge resolution).
+    /// are too large for the edge resolution), or the resolution is below
+    /// `64 eps` times the bounds' largest coordinate (so far from the origin
+    /// that the coordinates' rounding is not far below it).
     ResolutionTooFine,
     /// The nearest-neighbour index could not be set up for these bounds or
     /// this capacity (e.g. its storage is too small).

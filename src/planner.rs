@@ -936,6 +936,16 @@ fn validate<R: Real>(
     if !diag.is_finite() || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(4.0e9)) {
         return Err(E::ResolutionTooFine);
     }
+    // a coordinate is only known to its rounding, and the computed motion of
+    // an edge wobbles by a few roundings of its coordinates (up to about
+    // 7 eps |t| for a screw edge): a resolution near that checks noise, so
+    // it must be at least 64 eps times the bounds' largest coordinate
+    let far = [b.min, b.max].iter().fold(R::ZERO, |m, v| {
+        m.max(v.x.abs()).max(v.y.abs()).max(v.z.abs())
+    });
+    if !(c.edge_resolution >= far * R::EPSILON * R::from_f64(64.0)) {
+        return Err(E::ResolutionTooFine);
+    }
     let t = &p.goal_tolerance;
     if !(t.translation >= R::ZERO
         && t.translation.is_finite()

@@ -12,8 +12,8 @@ mod problem;
 
 use dqrrt::nn::Grid;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Linear, Node, Planner, Pose, Problem, Quat, Rewire,
-    Steering, Vec3,
+    Bounds, Config, ConfigError, GoalTolerance, Linear, NearestIndex, Node, Planner, Pose, Problem,
+    Quat, Rewire, Steering, Vec3,
 };
 
 /// `fuzz/regressions/planner/near-cost-uses-sample-distance` (minimised by
@@ -451,4 +451,201 @@ fn rotations_with_subnormal_squares_are_refused_not_mis_normalised() {
     case::<f64>(4.4e-162, 1e-145);
     // f32: squares subnormal below ~1.1e-19; the threshold is a norm of ~3e-16
     case::<f32>(1e-21, 1e-15);
+}
+
+/// `fuzz/regressions/planner/point-box-far-from-origin-f32` (minimised):
+/// f32, decoupled, no zones, a point box at -6.97e9 m on every axis (start
+/// and goal there, rotations differ), `edge_resolution` 0.5625. Broke "any
+/// returned path passes the independent re-check": at that magnitude an f32
+/// coordinate rounds to 512 m, so the computed motion of an edge wobbles by
+/// hundreds of metres (the re-check saw samples 887 m apart on an edge of
+/// length 0): a resolution of half a metre cannot be honoured there.
+/// `Planner::new` now refuses an `edge_resolution` below `64 eps` times the
+/// largest coordinate of the bounds (`ResolutionTooFine`).
+const POINT_BOX_FAR: &[u8] =
+    include_bytes!("../fuzz/regressions/planner/point-box-far-from-origin-f32");
+
+#[test]
+fn planner_fuzz_input_point_box_far_from_origin() {
+    problem::FuzzProblem::decode(POINT_BOX_FAR).exercise();
+}
+
+/// The same bug, written out, in both precisions: a resolution below the
+/// rounding of the bounds' coordinates (`64 eps max |coordinate|`) is
+/// refused, one above it is accepted, wherever the box is and whatever its
+/// size.
+#[test]
+fn resolution_below_the_coordinates_rounding_is_refused() {
+    fn case<R: dqrrt::Real>() {
+        let r = R::from_f64;
+        let eps = R::EPSILON.to_f64();
+        let problem = |at: f64, size: f64| Problem {
+            bounds: Bounds::new(
+                Vec3::new(r(at), r(-at), r(at)),
+                Vec3::new(r(at + size), r(-at + size), r(at + size)),
+            ),
+            start: Pose {
+                translation: Vec3::new(r(at), r(-at), r(at)),
+                rotation: Quat::IDENTITY,
+            },
+            goal: Pose {
+                translation: Vec3::new(r(at), r(-at), r(at)),
+                rotation: Quat::IDENTITY,
+            },
+            goal_tolerance: GoalTolerance {
+                translation: r(1.0),
+                rotation: r(0.05),
+            },
+            keep_out: &[],
+        };
+        let config = |res: f64| Config {
+            max_step: r(8.0),
+            goal_bias: r(0.05),
+            w_t: r(1.0),
+            w_r: r(10.0),
+            edge_resolution: r(res),
+            rewire: Rewire::Fixed(r(20.0)),
+            max_neighbours: 16,
+            seed: 1,
+            steering: Steering::Screw,
+        };
+        let new = |at: f64, size: f64, res: f64| {
+            Planner::<R, Linear, 16>::new(
+                problem(at, size),
+                config(res),
+                &mut [Node::<R>::EMPTY; 8],
+                Linear,
+            )
+            .err()
+        };
+        for at in [-6.97e9f64, 1e5, 3e3] {
+            // a point box, and one small enough that an edge's check count
+            // stays far below the `u32` limit at either resolution
+            for size in [0.0, 1e3 * 64.0 * eps * at.abs()] {
+                // the bounds' largest coordinate
+                let m = [at, at + size, -at, -at + size]
+                    .iter()
+                    .fold(0.0f64, |m, c: &f64| m.max(c.abs()));
+                let limit = 64.0 * eps * m;
+                assert_eq!(
+                    new(at, size, limit * 0.5),
+                    Some(ConfigError::ResolutionTooFine),
+                    "box at {at:e}, size {size}, resolution {:e}",
+                    limit * 0.5
+                );
+                assert_eq!(
+                    new(at, size, limit * 2.0),
+                    None,
+                    "box at {at:e}, size {size}, resolution {:e}",
+                    limit * 2.0
+                );
+            }
+        }
+    }
+    case::<f32>();
+    case::<f64>();
+}
+
+/// `fuzz/regressions/planner/grid-edge-times-weight-overflows` (minimised):
+/// f64, decoupled, no zones, a 2 m line box along z, start and goal the
+/// same pose, `w_t` = `f64::MAX`, rewire radius 0. Broke "the grid index
+/// gives the linear scan's tree": the cell edge (1.24 m) times `w_t`
+/// overflows to infinity, whose inverse, 0, passed the grid's "finite
+/// inverse" test, so the ring search's budgets were 0 or NaN and a nearest
+/// query whose only nodes were at the finite distance `f64::MAX` found
+/// none (the linear scan found node 0); the iteration then added no node.
+/// The grid now also scans when the inverse of `edge * w_t` is not a
+/// normal number.
+const GRID_EDGE_WEIGHT_OVERFLOW: &[u8] =
+    include_bytes!("../fuzz/regressions/planner/grid-edge-times-weight-overflows");
+
+#[test]
+fn planner_fuzz_input_grid_edge_times_weight_overflows() {
+    problem::FuzzProblem::decode(GRID_EDGE_WEIGHT_OVERFLOW).exercise();
+}
+
+/// The same bug, written out, in both precisions: for translation weights
+/// up to the largest finite one (cell edge times weight finite, overflowing,
+/// or with a subnormal inverse), the grid's nearest and radius queries (the
+/// radius infinite too) give the linear scan's answers: the same nearest,
+/// the same neighbours with the same exact distances.
+#[test]
+fn grid_agrees_with_linear_for_the_largest_translation_weights() {
+    fn case<R: dqrrt::Real>() {
+        let r = R::from_f64;
+        let max = R::MAX.to_f64();
+        // a line box of 8 m, 4 cells of 2 m: `2 m * MAX` overflows
+        let bounds = Bounds::new(
+            Vec3::new(r(1.0), r(1.0), r(-4.0)),
+            Vec3::new(r(1.0), r(1.0), r(4.0)),
+        );
+        let at = |z: f64, q: Quat<R>| Pose {
+            translation: Vec3::new(r(1.0), r(1.0), r(z)),
+            rotation: q,
+        };
+        let h = r(0.5);
+        let root = at(4.0, Quat::new(h, h, h, h));
+        let turned = at(1.0, Quat::new(r(0.6), r(0.8), R::ZERO, R::ZERO));
+        let nodes = [
+            Node::new(root, R::ZERO),
+            Node::new(root, R::ZERO),
+            Node::new(turned, R::ONE),
+        ];
+        for w_t in [max, max / 1.5, max / 4.0, max / 1e3] {
+            let config = Config {
+                max_step: r(1.0),
+                goal_bias: r(0.05),
+                w_t: r(w_t),
+                w_r: r(3.0),
+                edge_resolution: r(1.0),
+                rewire: Rewire::Fixed(R::ZERO),
+                max_neighbours: 8,
+                seed: 1,
+                steering: Steering::Decoupled,
+            };
+            let metric = dqrrt::Metric {
+                w_t: r(w_t),
+                w_r: r(3.0),
+            };
+            let mut words = vec![0u32; Grid::required_words(&bounds, &config, 8)];
+            let mut g = Grid::from_block(&config, 8, &mut words).expect("required_words");
+            g.reset(&bounds, &metric, 8).expect("reset");
+            for (i, n) in nodes.iter().enumerate() {
+                g.insert(i as u32, n.pose());
+            }
+            if w_t == max {
+                let edge = g.edge().expect("a layout");
+                assert!(
+                    !(edge * r(w_t)).is_finite(),
+                    "edge {edge:?}: the case is not covered"
+                );
+            }
+            for z in [4.0, 2.0, 0.0, -2.0, -4.0] {
+                let q = at(z, Quat::new(r(0.6), R::ZERO, r(0.8), R::ZERO));
+                assert_eq!(
+                    g.nearest(&nodes, &metric, &q),
+                    Linear.nearest(&nodes, &metric, &q),
+                    "nearest to z = {z}, w_t {w_t:e}"
+                );
+                for radius in [R::ZERO, R::ONE, r(max), R::INFINITY] {
+                    let mut a = dqrrt::Neighbours::<R, 8>::new(8);
+                    let mut b = dqrrt::Neighbours::<R, 8>::new(8);
+                    Linear.within(&nodes, &metric, &q, radius, &mut a);
+                    g.within(&nodes, &metric, &q, radius, &mut b);
+                    // exact distances (the two may defer with different
+                    // lower bounds), then compared as sets
+                    a.finish(&nodes, &metric, &q);
+                    b.finish(&nodes, &metric, &q);
+                    let key = |n: &dqrrt::Neighbour<R>| (n.id, n.distance.to_bits_u64());
+                    let mut a: Vec<_> = a.as_slice().iter().map(key).collect();
+                    let mut b: Vec<_> = b.as_slice().iter().map(key).collect();
+                    a.sort_unstable();
+                    b.sort_unstable();
+                    assert_eq!(b, a, "within {radius:?} of z = {z}, w_t {w_t:e}");
+                }
+            }
+        }
+    }
+    case::<f64>();
+    case::<f32>();
 }

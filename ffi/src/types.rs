@@ -86,7 +86,8 @@ pub enum dqrrt_config_field {
     /// `w_r` is negative or not finite.
     W_R = 7,
     /// `edge_resolution` is not positive and finite, or so fine that an
-    /// edge across the bounds needs more than about 4e9 checks.
+    /// edge across the bounds needs more than about 4e9 checks, or below
+    /// 64 epsilon times the bounds' largest coordinate (their rounding).
     EdgeResolution = 8,
     /// `rewire` is not a `dqrrt_rewire` value.
     Rewire = 9,

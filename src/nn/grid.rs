@@ -529,12 +529,14 @@ impl<'a, R: Real> Grid<'a, R> {
         // a tiny tree in many cells: a ring search would visit about
         // `cells / live` empty cells per node it finds, a scan `live` nodes
         let live = live as u64;
-        // the cell bounds are relative ones: `edge * w_t` must be a normal
-        // number with a finite inverse (a subnormal weight is scanned)
+        // the cell bounds are relative ones: `edge * w_t` and its inverse
+        // must both be normal numbers (a subnormal weight is scanned, and so
+        // is a huge one whose product overflows: an infinite `edge * w_t`
+        // has the inverse 0, which would make every cell's budget 0 or NaN)
         let ew = l.edge * metric.w_t;
         if self.broken
             || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
-            || !(ew >= R::MIN_POSITIVE && (R::ONE / ew).is_finite())
+            || !(ew >= R::MIN_POSITIVE && R::ONE / ew >= R::MIN_POSITIVE)
             || live * live * 2 < l.cells as u64
         {
             return None;
