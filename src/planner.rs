@@ -728,9 +728,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         // each round either resolves a deferred distance or moves on: at most
         // 2n rounds
         for _ in 0..2 * n + 1 {
-            if i >= n {
-                break;
-            }
+            // past the last candidate: none has a free edge
             let Some(&first) = self.via.get(i) else {
                 break;
             };
@@ -747,9 +745,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             if let Some([first, .., last]) = self.via.get_mut(i..=m) {
                 core::mem::swap(first, last);
             }
-            let Some(&c) = self.via.get(i) else {
-                break;
-            };
+            let c = best;
             let from = *self.tree.get(c.id).pose();
             if !self.nbrs.is_exact(c.slot as usize) {
                 let d = self.metric.distance(&from, pose);

@@ -80,8 +80,8 @@ def main():
                     us[k].append(r["us_per_iter"])
                     ratio[k].append(o["us_per_iter"] / r["us_per_iter"])
                     cost[k][s], solved[k][s] = r["cost"], r["solved"]
-        row = {"scenario": name, "pairs": len(ratio["screw"]),
-               "max_neighbours": a.max_neighbours or 64}
+                    cap = r["max_neighbours"]  # what our bench ran with
+        row = {"scenario": name, "pairs": len(ratio["screw"]), "max_neighbours": cap}
         for k in us:
             row[k + "_us"] = round(st.median(us[k]), 2)
             c = [v for v in cost[k].values() if v is not None]

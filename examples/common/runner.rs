@@ -118,9 +118,7 @@ pub fn run_with<R: Real>(
     kind: IndexKind,
     x: Extras,
 ) -> Result<RunResult<R>, String> {
-    if x.max_neighbours as usize > WIDE_K {
-        return Err(format!("max_neighbours above {WIDE_K}"));
-    }
+    // above WIDE_K, `Planner::new` refuses the cap (NeighbourCapInvalid)
     let wide = x.max_neighbours as usize > NARROW_K;
     match kind {
         IndexKind::Linear if wide => run_impl::<R, _, WIDE_K>(s, o, Linear, 0, x),
