@@ -9,8 +9,8 @@ mod scenario;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use dqrrt::nn::Grid;
 use dqrrt::{
-    Linear, Metric, MotionCheck, NearestIndex, Node, Planner, Pose, Problem, Quat, Rng, Steering,
-    UnitDualQuat, Vec3,
+    EdgeQuery, Limits, Linear, Metric, NearestIndex, Node, Planner, Pose, Problem, Quat, Rng,
+    Scope, SphereWorld, Steering, UnitDualQuat, Vec3, World,
 };
 use scenario::Scenario;
 use std::hint::black_box;
@@ -57,10 +57,23 @@ fn edge(c: &mut Criterion) {
     let s = Scenario::default_scenario();
     let zones = s.spheres::<f64>();
     let (bounds, ..) = s.parts::<f64>();
-    let check = MotionCheck {
+    let limits = Limits {
         resolution: 0.5,
         bounds,
         planar_tol: 1e-12,
+    };
+    let world = SphereWorld::new(&zones);
+    let check = |steering, from: &Pose<f64>, to: &Pose<f64>| {
+        world.edge_free(
+            &limits,
+            &EdgeQuery {
+                steering,
+                from,
+                to,
+                from_checked: true,
+                scope: Scope::Anywhere,
+            },
+        )
     };
     // an 8 m edge grazing the first sphere (points are computed), and one in
     // open space (the broad phase decides alone)
@@ -99,10 +112,10 @@ fn edge(c: &mut Criterion) {
         ("decoupled", Steering::Decoupled),
     ] {
         c.bench_function(&format!("edge_check_near_sphere_{name}"), |bn| {
-            bn.iter(|| check.check_edge(&zones, None, st, black_box(&a), black_box(&b), false))
+            bn.iter(|| check(st, black_box(&a), black_box(&b)))
         });
         c.bench_function(&format!("edge_check_open_{name}"), |bn| {
-            bn.iter(|| check.check_edge(&zones, None, st, black_box(&far), black_box(&far2), false))
+            bn.iter(|| check(st, black_box(&far), black_box(&far2)))
         });
     }
 }

@@ -22,7 +22,7 @@ mod runner;
 mod scenario;
 
 use dqrrt::metrics::{PathMetrics, path_metrics};
-use dqrrt::{Edge, KeepOut, Pose, Rng, Steering, Vec3};
+use dqrrt::{Edge, Pose, Rng, SphereWorld, Steering, Vec3};
 use plot::{CostTraces, Scene};
 use runner::{RunOptions, RunResult, run_linear};
 use scenario::{Scenario, steering_name};
@@ -401,7 +401,7 @@ fn real_main() -> Result<ExitCode, String> {
     let iterations = args.iterations.unwrap_or(sc.planner.max_iterations);
     let picture_seed = args.picture_seed.unwrap_or(args.first_seed);
     let zones = sc.spheres::<f64>();
-    let world = KeepOut::new(&zones);
+    let world = SphereWorld::new(&zones);
     let metric = sc.config::<f64>(Steering::Screw, 0).metric();
     let mut rows = Vec::new();
     for i in 0..u64::from(args.seeds) {

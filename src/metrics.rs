@@ -14,15 +14,15 @@
 //!
 //! # Work
 //! `O(n)` edge set-ups, plus `ceil(L_i / spacing)` clearance evaluations per
-//! edge of translation length `L_i` (each one [`Validity::clearance`] call).
+//! edge of translation length `L_i` (each one [`World::clearance`] call).
 
-use crate::collision::Validity;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::quat::Quat;
 use crate::math::real::Real;
 use crate::math::vec3::Vec3;
 use crate::space::{Edge, Steering};
+use crate::world::World;
 use core::fmt;
 
 /// Why [`path_metrics`] refused a path.
@@ -197,16 +197,16 @@ fn line_distance<R: Real>(p1: Vec3<R>, d1: Vec3<R>, p2: Vec3<R>, d2: Vec3<R>) ->
 ///
 /// ```
 /// use dqrrt::metrics::path_metrics;
-/// use dqrrt::{KeepOut, Metric, Pose, Quat, Sphere, Steering, Vec3};
+/// use dqrrt::{Metric, Pose, Quat, Sphere, SphereWorld, Steering, Vec3};
 /// let p = |x: f64, y: f64| Pose { translation: Vec3::new(x, y, 0.0), rotation: Quat::IDENTITY };
 /// let zones = [Sphere { center: Vec3::new(5.0, 5.0, 0.0), radius: 1.0 }];
 /// let path = [p(0.0, 0.0), p(10.0, 0.0), p(10.0, 10.0)];
-/// let m = path_metrics(&path, Steering::Decoupled, &Metric::new(1.0, 10.0), &KeepOut::new(&zones), 0.1).unwrap();
+/// let m = path_metrics(&path, Steering::Decoupled, &Metric::new(1.0, 10.0), &SphereWorld::new(&zones), 0.1).unwrap();
 /// assert!((m.translation_length - 20.0).abs() < 1e-12);
 /// assert!((m.linear_turn_max - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
 /// assert!((m.min_clearance - 4.0).abs() < 1e-12);
 /// ```
-pub fn path_metrics<R: Real, V: Validity<R>>(
+pub fn path_metrics<R: Real, V: World<R>>(
     path: &[Pose<R>],
     steering: Steering,
     metric: &Metric<R>,
@@ -244,7 +244,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
         screw_axis_angle_mean: R::ZERO,
         screw_axis_distance_mean: R::ZERO,
         screw_axis_pairs: 0,
-        min_clearance: world.clearance(first),
+        min_clearance: world.clearance(first).translation,
         clearance_samples: 1,
     };
     let mut inner_sum = R::ZERO;
@@ -284,7 +284,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
             if k == n {
                 end = p;
             }
-            m.min_clearance = m.min_clearance.min(world.clearance(&p));
+            m.min_clearance = m.min_clearance.min(world.clearance(&p).translation);
         }
         m.clearance_samples = m.clearance_samples.saturating_add(n);
 
@@ -327,7 +327,7 @@ pub fn path_metrics<R: Real, V: Validity<R>>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collision::{KeepOut, Sphere};
+    use crate::world::{Sphere, SphereWorld};
     use core::f64::consts::{FRAC_PI_2, PI};
 
     fn pose(t: [f64; 3], axis: [f64; 3], angle: f64) -> Pose<f64> {
@@ -352,7 +352,7 @@ mod tests {
             path,
             s,
             &Metric::new(1.0, 10.0),
-            &KeepOut::new(&zones),
+            &SphereWorld::new(&zones),
             0.01,
         ) {
             Ok(m) => m,
@@ -378,7 +378,7 @@ mod tests {
     #[test]
     fn rejects_bad_input() {
         let zones: [Sphere<f64>; 0] = [];
-        let w = KeepOut::new(&zones);
+        let w = SphereWorld::new(&zones);
         let mt = Metric::new(1.0, 1.0);
         assert_eq!(
             path_metrics(&[], Steering::Screw, &mt, &w, 0.1),
@@ -681,7 +681,7 @@ mod tests {
             center: Vec3::new(5.0, 3.0, 0.0),
             radius: 1.0,
         }];
-        let w = KeepOut::new(&zones);
+        let w = SphereWorld::new(&zones);
         let path = [pose([0.0; 3], Z, 0.0), pose([10.0, 0.0, 0.0], Z, 0.0)];
         for spacing in [0.1, 0.3, 3.0] {
             let r = path_metrics(
@@ -730,7 +730,7 @@ mod tests {
             &p32,
             Steering::Screw,
             &Metric::new(1.0, 10.0),
-            &KeepOut::new(&z32),
+            &SphereWorld::new(&z32),
             0.01,
         );
         let Ok(m32) = r else { panic!("{r:?}") };

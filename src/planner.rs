@@ -64,16 +64,16 @@
 //! non-negative number never decreases), so the test fails. The shortcut
 //! hangs a node on its own grandparent, which is never in its subtree.
 
-use crate::collision::{KeepOut, MotionCheck, NearZones, Sphere, Validity, ZoneOrder};
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
-use crate::math::quat::Quat;
 use crate::math::real::Real;
+use crate::math::slack::{self, planar_tolerance};
 use crate::nn::{Linear, NearestIndex, Neighbour, Neighbours};
 use crate::rng::Rng;
 use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
 use crate::tree::{Node, NodeId, Tree};
+use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
 
 /// How the neighbourhood radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -138,7 +138,7 @@ impl<R: Real> Config<R> {
 }
 
 /// A planning problem. The keep-out zones are borrowed for the planner's
-/// lifetime.
+/// lifetime; they make the planner's default world ([`SphereWorld`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Problem<'a, R> {
     /// Translation sampling box (an axis with `min == max` is fixed).
@@ -169,23 +169,29 @@ pub struct Progress<R> {
     pub full: bool,
 }
 
-/// A bound on the fixed-axis wobble of planar screw motions.
-fn planar_tolerance<R: Real>(b: &Bounds<R>) -> R {
-    let scale = R::ONE + b.diagonal();
-    scale * R::EPSILON * R::from_f64(64.0)
-}
-
 /// The RRT* planner.
 ///
 /// `I` is the nearest-neighbour index ([`Linear`] or
 /// the grid index); `K` the neighbour scratch capacity (a
-/// `[Neighbour; K]` inside the planner, so visible in `size_of`).
-pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64> {
+/// `[Neighbour; K]` inside the planner, so visible in `size_of`); `W` the
+/// world that decides which poses and edges are allowed ([`SphereWorld`],
+/// made from the problem's keep-out zones by [`new`](Self::new); any other
+/// through [`with_world`](Self::with_world)).
+pub struct Planner<
+    'a,
+    R: Real,
+    I: NearestIndex<R> = Linear,
+    const K: usize = 64,
+    W: World<R> = SphereWorld<'a, R>,
+> {
     problem: Problem<'a, R>,
     config: Config<R>,
     metric: Metric<R>,
-    check: MotionCheck<R>,
+    limits: Limits<R>,
+    world: W,
     planar_normal: Option<crate::math::vec3::Vec3<R>>,
+    /// The root does not clear the constraints by the margin (it need only
+    /// be valid): its edges' first pieces get the clearance-sum test.
     root_tight: bool,
     tree: Tree<'a, R>,
     index: I,
@@ -196,11 +202,6 @@ pub struct Planner<'a, R: Real, I: NearestIndex<R> = Linear, const K: usize = 64
     nbrs: Neighbours<R, K>,
     /// Choose-parent scratch.
     via: heapless::Vec<Via<R>, K>,
-    /// The zones that can matter for this iteration's edges.
-    zones: NearZones<ZONES>,
-    /// The keep-out zones in order along one axis, for gathering them
-    /// (none until [`Self::order_zones`]).
-    zone_order: ZoneOrder<'a, R>,
     /// The shortcut step's state.
     sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
@@ -242,11 +243,10 @@ impl<R: Real> Shortcut<R> {
     }
 }
 
-/// Zones remembered per iteration (more than this: all are tested).
-const ZONES: usize = 64;
-
 impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
-    /// Validates everything and makes a planner whose tree holds the start.
+    /// Validates everything ([`validate_capacity`], [`Problem::validate`])
+    /// and makes a planner whose tree holds the start, in the world of the
+    /// problem's keep-out spheres.
     ///
     /// `nodes` is the arena (its length is the capacity); `index` is reset
     /// here. On error nothing is built and the storage is untouched.
@@ -254,9 +254,58 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         problem: Problem<'a, R>,
         config: Config<R>,
         nodes: &'a mut [Node<R>],
-        mut index: I,
+        index: I,
     ) -> Result<Self, ConfigError> {
-        validate(&problem, &config, nodes.len(), K)?;
+        validate_capacity(nodes.len())?;
+        problem.validate(&config, K)?;
+        Self::build(
+            problem,
+            config,
+            nodes,
+            index,
+            SphereWorld::new(problem.keep_out),
+        )
+    }
+
+    /// Keeps the keep-out zones' indices in `storage` in order along one
+    /// axis ([`SphereWorld::order_zones`]), so that each iteration reads only
+    /// the zones in a slab around its new pose. Plans are the same bits
+    /// either way. `false`, with nothing changed, when the zones are too
+    /// few or too many or `storage` is short.
+    pub fn order_zones(&mut self, storage: &'a mut [u16]) -> bool {
+        self.world.order_zones(storage)
+    }
+}
+
+impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R, I, K, W> {
+    /// [`new`](Planner::new) with `world` deciding which poses and edges
+    /// are allowed ([`Problem::validate_in`]). The world holds every
+    /// constraint, so `problem.keep_out` must be empty
+    /// ([`ConfigError::KeepOutInvalid`] otherwise); a world that adds to the
+    /// spheres wraps a [`SphereWorld`].
+    pub fn with_world(
+        problem: Problem<'a, R>,
+        config: Config<R>,
+        nodes: &'a mut [Node<R>],
+        index: I,
+        world: W,
+    ) -> Result<Self, ConfigError> {
+        validate_capacity(nodes.len())?;
+        problem.validate_in(&config, K, &world)?;
+        if !problem.keep_out.is_empty() {
+            return Err(ConfigError::KeepOutInvalid);
+        }
+        Self::build(problem, config, nodes, index, world)
+    }
+
+    /// The planner of a validated problem.
+    fn build(
+        problem: Problem<'a, R>,
+        config: Config<R>,
+        nodes: &'a mut [Node<R>],
+        mut index: I,
+        world: W,
+    ) -> Result<Self, ConfigError> {
         let problem = Problem {
             start: Pose::try_new(problem.start.translation, problem.start.rotation)
                 .ok_or(ConfigError::StartInvalid)?,
@@ -266,20 +315,16 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         };
         let metric = config.metric();
         index.reset(&problem.bounds, &metric, nodes.len())?;
-        let check = MotionCheck {
-            resolution: config.edge_resolution,
-            bounds: problem.bounds,
-            planar_tol: planar_tolerance(&problem.bounds),
-        };
-        let world = KeepOut::new(problem.keep_out);
-        let root_tight = !world.is_clear(&problem.start, config.edge_resolution * R::HALF);
+        let limits = Limits::new(problem.bounds, config.edge_resolution);
+        let root_tight = !world.pose_free(&limits, &problem.start, Scope::Anywhere);
         let tree = Tree::with_root(nodes, problem.start).ok_or(ConfigError::ZeroCapacity)?;
         index.insert(0, &problem.start);
         let mut p = Self {
             problem,
             config,
             metric,
-            check,
+            limits,
+            world,
             planar_normal: problem.bounds.planar_normal(),
             root_tight,
             tree,
@@ -290,8 +335,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
             first_solution_iteration: None,
             nbrs: Neighbours::new(config.max_neighbours as usize),
             via: heapless::Vec::new(),
-            zones: NearZones::new(),
-            zone_order: ZoneOrder::NONE,
             sc: Shortcut::new(),
             shortcut_on: true,
         };
@@ -299,22 +342,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         Ok(p)
     }
 
-    /// Keeps the keep-out zones' indices in `storage` (one `u16` per zone),
-    /// in order along the axis their centres spread most on, so that each
-    /// iteration reads only the zones in a slab around its new pose instead
-    /// of all of them (clutter-300, 300 zones: 13 % fewer instructions per
-    /// iteration). Plans are the same bits either way. Returns `false` and
-    /// leaves everything as it was for fewer than [`ZoneOrder::MIN_ZONES`]
-    /// zones (reading them all is as cheap), more than 65,536, or a
-    /// `storage` shorter than the zone count.
-    pub fn order_zones(&mut self, storage: &'a mut [u16]) -> bool {
-        match ZoneOrder::new(self.problem.keep_out, storage) {
-            Some(o) => {
-                self.zone_order = o;
-                true
-            }
-            None => false,
-        }
+    /// The world the planner checks poses and edges in.
+    pub fn world(&self) -> &W {
+        &self.world
     }
 
     /// Forgets the tree (keeping the problem and configuration) and restarts
@@ -493,50 +523,19 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
     }
 
-    fn world(&self) -> KeepOut<'a, R> {
-        KeepOut::new(self.problem.keep_out)
-    }
-
-    /// Is the edge `from -> to` free (the motion check of the module docs)?
-    /// One end is this iteration's pose, so only [`Self::zones`] can matter.
+    /// Is the edge `from -> to` free? One end is this iteration's pose, so
+    /// the edge lies in the world's prepared region.
     fn edge_free(&self, from: NodeId, from_pose: &Pose<R>, to: &Pose<R>) -> bool {
-        self.check.check_edge(
-            self.problem.keep_out,
-            self.zones.as_slice(),
-            self.config.steering,
-            from_pose,
-            to,
-            from == 0 && self.root_tight,
+        self.world.edge_free(
+            &self.limits,
+            &EdgeQuery {
+                steering: self.config.steering,
+                from: from_pose,
+                to,
+                from_checked: !(from == 0 && self.root_tight),
+                scope: Scope::Prepared,
+            },
         )
-    }
-
-    /// Gathers the zones that an edge with one end at `x` and the other end
-    /// within translation `reach` of it can meet: every point of such an edge
-    /// is within `reach (1/2 + pi/4)` of `x` (see [`MotionCheck::check_edge`]).
-    fn gather_zones(&mut self, x: &Pose<R>, reach: R) {
-        let r = reach * (R::HALF + R::FRAC_PI_2 * R::HALF);
-        self.zones.gather_ordered(
-            self.problem.keep_out,
-            &self.zone_order,
-            x.translation,
-            r,
-            self.config.edge_resolution * R::HALF,
-        );
-    }
-
-    /// `true` when `p` clears the gathered zones by the margin (`p` is the
-    /// center they were gathered around).
-    fn zones_clear(&self, p: &Pose<R>) -> bool {
-        let world = self.world();
-        match self.zones.as_slice() {
-            None => world.is_clear(p, self.config.edge_resolution * R::HALF),
-            Some(idx) => idx.iter().all(|&i| {
-                self.problem.keep_out.get(i as usize).is_none_or(|s| {
-                    let r = s.radius + self.config.edge_resolution * R::HALF;
-                    (p.translation - s.center).norm_squared() > r * r
-                })
-            }),
-        }
     }
 
     fn consider_goal(&mut self, id: NodeId) {
@@ -608,13 +607,15 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         let (xp, ppp) = (*self.tree.get(x).pose(), *self.tree.get(pp).pose());
         let c = self.tree.get(pp).cost() + self.metric.distance(&ppp, &xp);
         if c < self.tree.get(x).cost()
-            && self.check.check_edge(
-                self.problem.keep_out,
-                None,
-                self.config.steering,
-                &ppp,
-                &xp,
-                pp == 0 && self.root_tight,
+            && self.world.edge_free(
+                &self.limits,
+                &EdgeQuery {
+                    steering: self.config.steering,
+                    from: &ppp,
+                    to: &xp,
+                    from_checked: !(pp == 0 && self.root_tight),
+                    scope: Scope::Anywhere,
+                },
             )
         {
             self.tree.reparent(x, pp, c);
@@ -664,13 +665,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         // every edge of this iteration ends at `new` and starts at a neighbour
         // (translation term <= radius) or at `near`
         let reach = (radius / self.metric.w_t).max(near_pose.translation.distance(new.translation));
-        self.gather_zones(&new, reach);
-        if !self
-            .check
-            .bounds
-            .contains(new.translation, self.check.planar_tol)
-            || !self.zones_clear(&new)
-        {
+        self.world.prepare(&self.limits, &new, reach);
+        if !self.world.pose_free(&self.limits, &new, Scope::Prepared) {
             return;
         }
         self.nbrs.reset(self.config.max_neighbours as usize);
@@ -849,7 +845,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize> Planner<'a, R, I, K> {
         }
         let pose = *self.tree.get(x).pose();
         let radius = self.radius();
-        self.gather_zones(&pose, radius / self.metric.w_t);
+        self.world
+            .prepare(&self.limits, &pose, radius / self.metric.w_t);
         self.nbrs.reset(self.config.max_neighbours as usize);
         self.index.within(
             self.tree.nodes(),
@@ -879,106 +876,143 @@ fn positive<R: Real>(x: R) -> bool {
     x > R::ZERO && x.is_finite()
 }
 
-fn validate<R: Real>(
-    p: &Problem<'_, R>,
-    c: &Config<R>,
-    capacity: usize,
-    k: usize,
-) -> Result<(), ConfigError> {
-    use ConfigError as E;
+/// Checks a node capacity: at least the start, at most
+/// [`MAX_NODES`](crate::tree::MAX_NODES).
+pub fn validate_capacity(capacity: usize) -> Result<(), ConfigError> {
     if capacity == 0 {
-        return Err(E::ZeroCapacity);
+        return Err(ConfigError::ZeroCapacity);
     }
     if capacity > crate::tree::MAX_NODES {
-        return Err(E::CapacityTooLarge);
-    }
-    if !(positive(c.max_step)) {
-        return Err(E::MaxStepInvalid);
-    }
-    if !(c.goal_bias >= R::ZERO && c.goal_bias <= R::ONE) {
-        return Err(E::GoalBiasInvalid);
-    }
-    if !positive(c.w_t) {
-        return Err(E::TranslationWeightInvalid);
-    }
-    if !(c.w_r >= R::ZERO && c.w_r.is_finite()) {
-        return Err(E::RotationWeightInvalid);
-    }
-    if !positive(c.edge_resolution) {
-        return Err(E::EdgeResolutionInvalid);
-    }
-    let r = match c.rewire {
-        Rewire::Fixed(r) => r,
-        Rewire::Shrinking { gamma } => gamma,
-    };
-    if !(r >= R::ZERO && r.is_finite()) {
-        return Err(E::RewireRadiusInvalid);
-    }
-    if c.max_neighbours == 0 || c.max_neighbours as usize > k {
-        return Err(E::NeighbourCapInvalid);
-    }
-    let b = &p.bounds;
-    if !(b.min.is_finite() && b.max.is_finite()) {
-        return Err(E::BoundsNotFinite);
-    }
-    if !(b.min.x <= b.max.x && b.min.y <= b.max.y && b.min.z <= b.max.z) {
-        return Err(E::BoundsInverted);
-    }
-    // the longest possible edge (a helix is at most pi/2 its chord) must be
-    // countable in u32 checks, and the diagonal itself finite; a fixed axis
-    // admits poses `planar_tolerance` off the plane on either side, so the
-    // box the poses can span is that much wider on each of the three axes
-    let diag = b.diagonal() + planar_tolerance(b) * R::from_f64(6.0);
-    if !diag.is_finite() || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(4.0e9)) {
-        return Err(E::ResolutionTooFine);
-    }
-    // a coordinate is only known to its rounding, and the computed motion of
-    // an edge wobbles by a few roundings of its coordinates (up to about
-    // 7 eps |t| for a screw edge): a resolution near that checks noise, so
-    // it must be at least 64 eps times the bounds' largest coordinate
-    let far = [b.min, b.max].iter().fold(R::ZERO, |m, v| {
-        m.max(v.x.abs()).max(v.y.abs()).max(v.z.abs())
-    });
-    if !(c.edge_resolution >= far * R::EPSILON * R::from_f64(64.0)) {
-        return Err(E::ResolutionTooFine);
-    }
-    let t = &p.goal_tolerance;
-    if !(t.translation >= R::ZERO
-        && t.translation.is_finite()
-        && t.rotation >= R::ZERO
-        && t.rotation.is_finite())
-    {
-        return Err(E::GoalToleranceInvalid);
-    }
-    if !p.keep_out.iter().all(Sphere::is_valid) {
-        return Err(E::KeepOutInvalid);
-    }
-    let start = Pose::try_new(p.start.translation, p.start.rotation).ok_or(E::StartInvalid)?;
-    let goal = Pose::try_new(p.goal.translation, p.goal.rotation).ok_or(E::GoalInvalid)?;
-    let tol = planar_tolerance(b);
-    if !b.contains(start.translation, tol) {
-        return Err(E::StartOutOfBounds);
-    }
-    if !b.contains(goal.translation, tol) {
-        return Err(E::GoalOutOfBounds);
-    }
-    let world = KeepOut::new(p.keep_out);
-    if !world.is_clear(&start, R::ZERO) {
-        return Err(E::StartInCollision);
-    }
-    if !world.is_clear(&goal, R::ZERO) {
-        return Err(E::GoalInCollision);
-    }
-    if let Some(n) = b.planar_normal() {
-        let off = |q: Quat<R>| {
-            // the rotation axis must be +-n: the vector part's component off n
-            let v = q.vector();
-            (v - n.scale(v.dot(n))).norm()
-        };
-        let lim = R::from_f64(1e-6);
-        if off(start.rotation) > lim || off(goal.rotation) > lim {
-            return Err(E::NotPlanar);
-        }
+        return Err(ConfigError::CapacityTooLarge);
     }
     Ok(())
+}
+
+impl<R: Real> Config<R> {
+    /// The translation (m) within which the planner's neighbour queries look:
+    /// `max(rewire radius, max_step) / w_t` (the shrinking radius never
+    /// exceeds `max_step`). The grid index is laid out for it
+    /// ([`Grid::new`](crate::nn::Grid::new)).
+    pub fn neighbour_reach(&self) -> R {
+        let r = match self.rewire {
+            Rewire::Fixed(r) => r,
+            Rewire::Shrinking { .. } => self.max_step,
+        };
+        r.max(self.max_step) / self.w_t
+    }
+
+    /// Checks the settings, the bounds they plan in, and the neighbour cap
+    /// against a planner's scratch capacity `k` (its `K`), in that order;
+    /// the first wrong input is the error. Builds nothing.
+    pub fn validate(&self, bounds: &Bounds<R>, k: usize) -> Result<(), ConfigError> {
+        use ConfigError as E;
+        let c = self;
+        if !(positive(c.max_step)) {
+            return Err(E::MaxStepInvalid);
+        }
+        if !(c.goal_bias >= R::ZERO && c.goal_bias <= R::ONE) {
+            return Err(E::GoalBiasInvalid);
+        }
+        if !positive(c.w_t) {
+            return Err(E::TranslationWeightInvalid);
+        }
+        if !(c.w_r >= R::ZERO && c.w_r.is_finite()) {
+            return Err(E::RotationWeightInvalid);
+        }
+        if !positive(c.edge_resolution) {
+            return Err(E::EdgeResolutionInvalid);
+        }
+        let r = match c.rewire {
+            Rewire::Fixed(r) => r,
+            Rewire::Shrinking { gamma } => gamma,
+        };
+        if !(r >= R::ZERO && r.is_finite()) {
+            return Err(E::RewireRadiusInvalid);
+        }
+        if c.max_neighbours == 0 || c.max_neighbours as usize > k {
+            return Err(E::NeighbourCapInvalid);
+        }
+        let b = bounds;
+        if !(b.min.is_finite() && b.max.is_finite()) {
+            return Err(E::BoundsNotFinite);
+        }
+        if !(b.min.x <= b.max.x && b.min.y <= b.max.y && b.min.z <= b.max.z) {
+            return Err(E::BoundsInverted);
+        }
+        // the longest possible edge (a helix is at most pi/2 its chord) must be
+        // countable in u32 checks, and the diagonal itself finite; a fixed axis
+        // admits poses `planar_tolerance` off the plane on either side, so the
+        // box the poses can span is that much wider on each of the three axes
+        let diag = b.diagonal() + planar_tolerance(b) * R::from_f64(6.0);
+        if !diag.is_finite()
+            || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(slack::MAX_EDGE_CHECKS))
+        {
+            return Err(E::ResolutionTooFine);
+        }
+        // a coordinate is only known to its rounding, and the computed motion of
+        // an edge wobbles by a few roundings of its coordinates (up to about
+        // 7 eps |t| for a screw edge): a resolution near that checks noise, so
+        // it must be at least `slack::rel` times the bounds' largest coordinate
+        let far = [b.min, b.max].iter().fold(R::ZERO, |m, v| {
+            m.max(v.x.abs()).max(v.y.abs()).max(v.z.abs())
+        });
+        if !(c.edge_resolution >= far * slack::rel::<R>()) {
+            return Err(E::ResolutionTooFine);
+        }
+        Ok(())
+    }
+}
+
+impl<R: Real> Problem<'_, R> {
+    /// Checks the configuration ([`Config::validate`], with the planner's
+    /// scratch capacity `k`), then the problem against it with its keep-out
+    /// spheres as the world: what [`Planner::new`] checks besides the node
+    /// capacity, in the same order. Builds nothing.
+    pub fn validate(&self, config: &Config<R>, k: usize) -> Result<(), ConfigError> {
+        self.validate_in(config, k, &SphereWorld::new(self.keep_out))
+    }
+
+    /// [`validate`](Self::validate) with `world` holding the constraints
+    /// (what [`Planner::with_world`] checks): `keep_out` must then be empty,
+    /// since the world, not the problem, holds every constraint.
+    pub fn validate_in<W: World<R>>(
+        &self,
+        config: &Config<R>,
+        k: usize,
+        world: &W,
+    ) -> Result<(), ConfigError> {
+        use ConfigError as E;
+        config.validate(&self.bounds, k)?;
+        let b = &self.bounds;
+        let t = &self.goal_tolerance;
+        if !(t.translation >= R::ZERO
+            && t.translation.is_finite()
+            && t.rotation >= R::ZERO
+            && t.rotation.is_finite())
+        {
+            return Err(E::GoalToleranceInvalid);
+        }
+        world.validate()?;
+        let start =
+            Pose::try_new(self.start.translation, self.start.rotation).ok_or(E::StartInvalid)?;
+        let goal =
+            Pose::try_new(self.goal.translation, self.goal.rotation).ok_or(E::GoalInvalid)?;
+        let tol = planar_tolerance(b);
+        if !b.contains(start.translation, tol) {
+            return Err(E::StartOutOfBounds);
+        }
+        if !b.contains(goal.translation, tol) {
+            return Err(E::GoalOutOfBounds);
+        }
+        if !world.is_valid(&start) {
+            return Err(E::StartInCollision);
+        }
+        if !world.is_valid(&goal) {
+            return Err(E::GoalInCollision);
+        }
+        if !b.admits_rotation(&start.rotation) || !b.admits_rotation(&goal.rotation) {
+            return Err(E::NotPlanar);
+        }
+        Ok(())
+    }
 }

@@ -61,6 +61,18 @@ impl<R: Real> Bounds<R> {
             && ok(p.z, self.min.z, self.max.z)
     }
 
+    /// `true` unless the box is planar and `q` turns about another axis than
+    /// its normal: the vector part's component off the normal is at most
+    /// [`slack::NOT_PLANAR`](crate::math::slack::NOT_PLANAR). `q` is a
+    /// normalised rotation.
+    pub fn admits_rotation(&self, q: &Quat<R>) -> bool {
+        let Some(n) = self.planar_normal() else {
+            return true;
+        };
+        let v = q.vector();
+        !((v - n.scale(v.dot(n))).norm() > R::from_f64(crate::math::slack::NOT_PLANAR))
+    }
+
     /// The length of the box's diagonal.
     pub fn diagonal(&self) -> R {
         self.min.distance(self.max)

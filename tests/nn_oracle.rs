@@ -426,7 +426,7 @@ fn ordering_the_zones_changes_no_bit_of_the_plan() {
     }
     for (name, text) in ALL {
         let s = Scenario::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"));
-        if s.keep_out.len() < dqrrt::collision::ZoneOrder::<f64>::MIN_ZONES {
+        if s.keep_out.len() < dqrrt::world::ZoneOrder::<f64>::MIN_ZONES {
             continue;
         }
         let iterations = if name == "scale-50k" { 3000 } else { 1500 };

@@ -375,7 +375,7 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     if zones.is_empty() {
         return;
     }
-    let min = dqrrt::collision::ZoneOrder::<R>::MIN_ZONES;
+    let min = dqrrt::world::ZoneOrder::<R>::MIN_ZONES;
     let many: Vec<Sphere<R>> = zones
         .iter()
         .cycle()

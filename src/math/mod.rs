@@ -8,4 +8,5 @@ pub mod dual_quat;
 pub mod metric;
 pub mod quat;
 pub mod real;
+pub mod slack;
 pub mod vec3;
