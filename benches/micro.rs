@@ -135,9 +135,9 @@ fn scale_tree() -> (Scenario, Vec<Node<f64>>) {
     let config = s.config::<f64>(Steering::Screw, 1);
     let cap = s.planner.max_nodes;
     let mut nodes = vec![Node::EMPTY; cap];
-    let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
+    let mut heads = vec![0u32; Grid::required_cells(&bounds, config.neighbour_reach(), cap)];
     let mut next = vec![0u32; cap];
-    let grid = Grid::new(&config, &mut heads, &mut next);
+    let grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
     let mut p: Planner<'_, f64, Grid<'_, f64>> =
         Planner::new(problem, config, &mut nodes, grid).unwrap_or_else(|e| panic!("{e}"));
     while (p.progress().nodes as usize) < cap && p.progress().iterations < 200_000 {
@@ -158,9 +158,13 @@ fn nearest(c: &mut Criterion) {
     let mut g = c.benchmark_group("nearest");
     for n in [1_000usize, 10_000, 50_000] {
         let nodes = &tree[..n.min(tree.len())];
-        let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, s.planner.max_nodes)];
+        let mut heads =
+            vec![
+                0u32;
+                Grid::required_cells(&bounds, config.neighbour_reach(), s.planner.max_nodes)
+            ];
         let mut next = vec![0u32; nodes.len()];
-        let mut grid = Grid::new(&config, &mut heads, &mut next);
+        let mut grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
         if grid.reset(&bounds, &metric, nodes.len()).is_err() {
             panic!("grid storage");
         }

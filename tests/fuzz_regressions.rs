@@ -210,8 +210,9 @@ fn grid_accepts_what_linear_accepts_for_a_huge_translation_weight() {
         panic!("the linear planner rejected a valid configuration");
     };
     let mut nodes = [Node::<f64>::EMPTY; 32];
-    let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, 32)];
-    let grid = Grid::from_block(&config, 32, &mut words).expect("required_words is enough");
+    let mut words = vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), 32)];
+    let grid = Grid::from_block(config.neighbour_reach(), 32, &mut words)
+        .expect("required_words is enough");
     let got = Planner::<f64, Grid<'_, f64>, 16>::new(problem, config, &mut nodes, grid);
     let Ok(mut g) = got else {
         panic!(
@@ -277,8 +278,10 @@ fn grid_agrees_with_linear_for_the_smallest_normal_weights() {
         let mut lin = Planner::<f64, Linear, 16>::new(problem, config, &mut linear_nodes, Linear)
             .expect("a valid configuration");
         let mut nodes = [Node::<f64>::EMPTY; 64];
-        let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, 64)];
-        let grid = Grid::from_block(&config, 64, &mut words).expect("required_words is enough");
+        let mut words =
+            vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), 64)];
+        let grid = Grid::from_block(config.neighbour_reach(), 64, &mut words)
+            .expect("required_words is enough");
         let mut g = Planner::<f64, Grid<'_, f64>, 16>::new(problem, config, &mut nodes, grid)
             .expect("the grid takes what the linear index takes");
         lin.run(200);
@@ -607,8 +610,9 @@ fn grid_agrees_with_linear_for_the_largest_translation_weights() {
                 w_t: r(w_t),
                 w_r: r(3.0),
             };
-            let mut words = vec![0u32; Grid::required_words(&bounds, &config, 8)];
-            let mut g = Grid::from_block(&config, 8, &mut words).expect("required_words");
+            let mut words = vec![0u32; Grid::required_words(&bounds, config.neighbour_reach(), 8)];
+            let mut g =
+                Grid::from_block(config.neighbour_reach(), 8, &mut words).expect("required_words");
             g.reset(&bounds, &metric, 8).expect("reset");
             for (i, n) in nodes.iter().enumerate() {
                 g.insert(i as u32, n.pose());

@@ -189,7 +189,7 @@ fn check_cloud_scaled<R: Real>(
         .collect();
     let mut heads = vec![0u32; heads_len];
     let mut next = vec![0u32; nodes.len()];
-    let mut grid = Grid::new(&config, &mut heads, &mut next);
+    let mut grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
     prop_assert!(grid.reset(&bounds, &metric, nodes.len()).is_ok());
     for (i, n) in nodes.iter().enumerate() {
         grid.insert(i as u32, n.pose());
@@ -275,9 +275,9 @@ fn grow<R: Real>(s: &Scenario, steering: Steering, iterations: u32) -> Vec<Node<
     let config = s.config::<R>(steering, 3);
     let cap = s.planner.max_nodes;
     let mut nodes = vec![Node::<R>::EMPTY; cap];
-    let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
+    let mut heads = vec![0u32; Grid::required_cells(&bounds, config.neighbour_reach(), cap)];
     let mut next = vec![0u32; cap];
-    let grid = Grid::new(&config, &mut heads, &mut next);
+    let grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
     let mut p: Planner<'_, R, Grid<'_, R>> = Planner::new(problem, config, &mut nodes, grid)
         .unwrap_or_else(|e| panic!("{}: {e}", s.name));
     p.run(iterations);
@@ -293,9 +293,10 @@ fn grid_equals_linear_on_trees_grown_from_the_scenarios() {
         let (bounds, ..) = s.parts::<f64>();
         let config = s.config::<f64>(Steering::Screw, 3);
         let metric = config.metric();
-        let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, nodes.len())];
+        let mut heads =
+            vec![0u32; Grid::required_cells(&bounds, config.neighbour_reach(), nodes.len())];
         let mut next = vec![0u32; nodes.len()];
-        let mut grid = Grid::new(&config, &mut heads, &mut next);
+        let mut grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
         assert!(grid.reset(&bounds, &metric, nodes.len()).is_ok());
         for (i, n) in nodes.iter().enumerate() {
             grid.insert(i as u32, n.pose());
@@ -384,11 +385,16 @@ fn same_seed_gives_the_same_path_bits_with_either_index() {
             let cap = s.planner.max_nodes;
             let config = s.config::<f64>(steering, 11);
             let (bounds, ..) = s.parts::<f64>();
-            let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
+            let mut heads =
+                vec![0u32; Grid::required_cells(&bounds, config.neighbour_reach(), cap)];
             let mut next = vec![0u32; cap];
             let lin = run_bits::<f64, _>(&s, steering, Linear, 700);
-            let grd =
-                run_bits::<f64, _>(&s, steering, Grid::new(&config, &mut heads, &mut next), 700);
+            let grd = run_bits::<f64, _>(
+                &s,
+                steering,
+                Grid::new(config.neighbour_reach(), &mut heads, &mut next),
+                700,
+            );
             assert_eq!(lin, grd, "{name} {steering:?}");
             assert!(
                 lin.len() > 2 || lin[1] == f64::INFINITY.to_bits(),
@@ -404,20 +410,20 @@ fn ordering_the_zones_changes_no_bit_of_the_plan() {
         let cap = s.planner.max_nodes;
         let config = s.config::<R>(steering, 11);
         let (bounds, ..) = s.parts::<R>();
-        let cells = Grid::required_cells(&bounds, &config, cap);
+        let cells = Grid::required_cells(&bounds, config.neighbour_reach(), cap);
         let (mut h1, mut n1) = (vec![0u32; cells], vec![0u32; cap]);
         let (mut h2, mut n2) = (vec![0u32; cells], vec![0u32; cap]);
         let plain = run_bits_with::<R, _>(
             s,
             steering,
-            Grid::new(&config, &mut h1, &mut n1),
+            Grid::new(config.neighbour_reach(), &mut h1, &mut n1),
             iterations,
             false,
         );
         let ordered = run_bits_with::<R, _>(
             s,
             steering,
-            Grid::new(&config, &mut h2, &mut n2),
+            Grid::new(config.neighbour_reach(), &mut h2, &mut n2),
             iterations,
             true,
         );

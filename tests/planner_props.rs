@@ -345,8 +345,9 @@ fn grid_agrees<R: Real>(c: &Case) -> Result<(), TestCaseError> {
     let mut n1 = vec![Node::<R>::EMPTY; c.capacity];
     let mut p1 = b.planner(&mut n1);
     let mut n2 = vec![Node::<R>::EMPTY; c.capacity];
-    let mut words = vec![0u32; Grid::required_words(&b.bounds, &b.config, c.capacity)];
-    let grid = Grid::from_block(&b.config, c.capacity, &mut words)
+    let mut words =
+        vec![0u32; Grid::required_words(&b.bounds, b.config.neighbour_reach(), c.capacity)];
+    let grid = Grid::from_block(b.config.neighbour_reach(), c.capacity, &mut words)
         .map_err(|e| TestCaseError::fail(format!("grid storage: {e:?}")))?;
     let mut p2 = Planner::<R, Grid<'_, R>, K>::new(b.problem(), b.config, &mut n2, grid)
         .map_err(|e| TestCaseError::fail(format!("rejected with the grid: {e:?}")))?;

@@ -29,7 +29,7 @@ macro_rules! grid_wrappers {
             nodes: &'a mut [Node<$r>],
             words: &'a mut [u32],
         ) -> Result<G<'a, $r>, ConfigError> {
-            let grid = Grid::from_block(&config, nodes.len(), words)?;
+            let grid = Grid::from_block(config.neighbour_reach(), nodes.len(), words)?;
             Planner::new(problem, config, nodes, grid)
         }
 
@@ -202,7 +202,7 @@ macro_rules! drive_grid {
         let cfg = black_box(config::<$r>(Steering::Screw));
         let pr = problem(&zones);
         let mut nodes = vec![Node::<$r>::EMPTY; 300];
-        let mut words = vec![0u32; Grid::required_words(&pr.bounds, &cfg, 300)];
+        let mut words = vec![0u32; Grid::required_words(&pr.bounds, cfg.neighbour_reach(), 300)];
         let mut p = $new(pr, cfg, &mut nodes, &mut words).expect("accepted");
         let mut solved = false;
         for _ in 0..600 {

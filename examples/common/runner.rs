@@ -127,10 +127,11 @@ pub fn run_with<R: Real>(
             let config = s.config::<R>(o.steering, o.seed);
             let (bounds, ..) = s.parts::<R>();
             let cap = s.planner.max_nodes;
-            let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
+            let mut heads =
+                vec![0u32; Grid::required_cells(&bounds, config.neighbour_reach(), cap)];
             let mut next = vec![0u32; cap];
             let extra = (heads.len() + next.len()) * core::mem::size_of::<u32>();
-            let grid = Grid::new(&config, &mut heads, &mut next);
+            let grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
             if wide {
                 run_impl::<R, _, WIDE_K>(s, o, grid, extra, x)
             } else {

@@ -82,14 +82,19 @@ impl<R: Real> FfiIndex<R> for Grid<'static, R> {
         n.checked_add(Grid::<R>::max_cells(n))
     }
     fn validate(bounds: &Bounds<R>, config: &Config<R>, max_nodes: u32) -> Result<(), ConfigError> {
-        Grid::check(bounds, config, max_nodes as usize)
+        Grid::check(
+            bounds,
+            &config.metric(),
+            config.neighbour_reach(),
+            max_nodes as usize,
+        )
     }
     fn over(
         storage: &'static mut [u32],
         config: &Config<R>,
         max_nodes: u32,
     ) -> Result<Self, ConfigError> {
-        Grid::from_block(config, max_nodes as usize, storage)
+        Grid::from_block(config.neighbour_reach(), max_nodes as usize, storage)
     }
 }
 

@@ -360,8 +360,9 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     replay(&mut planner, &costs, &snapshot, "after a reset");
     // the grid index gives the same tree, bit for bit
     let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
-    let mut words = vec![0u32; Grid::required_words(&problem.bounds, &config, p.capacity)];
-    let grid = match Grid::from_block(&config, p.capacity, &mut words) {
+    let mut words =
+        vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), p.capacity)];
+    let grid = match Grid::from_block(config.neighbour_reach(), p.capacity, &mut words) {
         Ok(g) => g,
         Err(e) => panic!("grid storage of required_words refused: {e:?}"),
     };

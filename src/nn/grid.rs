@@ -78,7 +78,6 @@ use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::real::Real;
 use crate::math::vec3::Vec3;
-use crate::planner::{Config, Rewire};
 use crate::space::Bounds;
 use crate::tree::{Node, NodeId};
 use core::cell::Cell;
@@ -403,23 +402,20 @@ pub struct Grid<'a, R> {
 }
 
 impl<'a, R: Real> Grid<'a, R> {
-    /// The cube edge the configuration asks for (see the module docs).
-    pub fn preferred_edge(config: &Config<R>) -> R {
-        let r = match config.rewire {
-            Rewire::Fixed(r) => r,
-            Rewire::Shrinking { .. } => config.max_step,
-        };
-        r.max(config.max_step) / config.w_t / R::from_f64(3.0)
+    /// The cube edge for queries of translation reach `reach` (m): a third
+    /// of it (see the module docs).
+    pub fn preferred_edge(reach: R) -> R {
+        reach / R::from_f64(3.0)
     }
 
-    /// Cell heads to give [`new`](Self::new) for these bounds, this
-    /// configuration and node capacity: the count at the preferred edge, but
-    /// at most `capacity / 2` (at least 1). Fewer heads also work (the cells
-    /// get larger); more are not used.
-    pub fn required_cells(bounds: &Bounds<R>, config: &Config<R>, capacity: usize) -> usize {
+    /// Cell heads to give [`new`](Self::new) for these bounds, this query
+    /// reach and node capacity: the count at the preferred edge, but at most
+    /// `capacity / 2` (at least 1). Fewer heads also work (the cells get
+    /// larger); more are not used.
+    pub fn required_cells(bounds: &Bounds<R>, reach: R, capacity: usize) -> usize {
         Layout::new(
             bounds,
-            Self::preferred_edge(config),
+            Self::preferred_edge(reach),
             Self::max_cells(capacity),
         )
         .map_or(1, |l| l.cells)
@@ -433,19 +429,20 @@ impl<'a, R: Real> Grid<'a, R> {
     }
 
     /// `Ok` when a grid over [`max_cells`](Self::max_cells) heads and
-    /// `capacity` links can serve these bounds and settings: what
-    /// [`reset`](NearestIndex::reset) checks besides the storage's length, so
-    /// that a caller can refuse before it writes anything (the C API's init
-    /// does).
+    /// `capacity` links can serve these bounds, this metric and this query
+    /// reach: what [`reset`](NearestIndex::reset) checks besides the
+    /// storage's length, so that a caller can refuse before it writes
+    /// anything (the C API's init does).
     pub fn check(
         bounds: &Bounds<R>,
-        config: &Config<R>,
+        metric: &Metric<R>,
+        reach: R,
         capacity: usize,
     ) -> Result<(), ConfigError> {
-        let edge = Self::preferred_edge(config);
+        let edge = Self::preferred_edge(reach);
         check_setup(
             bounds,
-            config.w_t,
+            metric.w_t,
             edge,
             Self::max_cells(capacity),
             capacity,
@@ -454,18 +451,21 @@ impl<'a, R: Real> Grid<'a, R> {
 
     /// `u32` words for [`from_block`](Self::from_block): the cells of
     /// [`required_cells`](Self::required_cells) plus one link per node.
-    pub fn required_words(bounds: &Bounds<R>, config: &Config<R>, capacity: usize) -> usize {
-        Self::required_cells(bounds, config, capacity).saturating_add(capacity)
+    pub fn required_words(bounds: &Bounds<R>, reach: R, capacity: usize) -> usize {
+        Self::required_cells(bounds, reach, capacity).saturating_add(capacity)
     }
 
     /// A grid over `heads` (one per cell; any length `>= 1`) and `next` (one
-    /// per node slot: at least the planner's capacity). The layout is made in
-    /// [`reset`](NearestIndex::reset), which reports storage that is too small.
-    pub fn new(config: &Config<R>, heads: &'a mut [u32], next: &'a mut [u32]) -> Self {
+    /// per node slot: at least the planner's capacity), for queries of
+    /// translation reach `reach` (m; the planner's is
+    /// [`Config::neighbour_reach`](crate::Config::neighbour_reach)). The
+    /// layout is made in [`reset`](NearestIndex::reset), which reports
+    /// storage that is too small.
+    pub fn new(reach: R, heads: &'a mut [u32], next: &'a mut [u32]) -> Self {
         Self {
             heads,
             next,
-            edge: Self::preferred_edge(config),
+            edge: Self::preferred_edge(reach),
             layout: None,
             bounds: None,
             grow_at: 0,
@@ -480,7 +480,7 @@ impl<'a, R: Real> Grid<'a, R> {
     /// the node links, the rest the cell heads. `Err(IndexSetup)` when the
     /// block has no room for one head plus the links.
     pub fn from_block(
-        config: &Config<R>,
+        reach: R,
         capacity: usize,
         block: &'a mut [u32],
     ) -> Result<Self, ConfigError> {
@@ -492,7 +492,7 @@ impl<'a, R: Real> Grid<'a, R> {
         let (heads, next) = block
             .split_at_mut_checked(cut)
             .ok_or(ConfigError::IndexSetup)?;
-        Ok(Self::new(config, heads, next))
+        Ok(Self::new(reach, heads, next))
     }
 
     /// The cell edge in use (after a successful reset; it shrinks as the
@@ -1018,9 +1018,10 @@ impl<const CELLS: usize, const NODES: usize> GridStorage<CELLS, NODES> {
         }
     }
 
-    /// A grid over this storage for `config`.
-    pub fn grid<R: Real>(&mut self, config: &Config<R>) -> Grid<'_, R> {
-        Grid::new(config, &mut self.heads, &mut self.next)
+    /// A grid over this storage for queries of translation reach `reach`
+    /// ([`Grid::new`]).
+    pub fn grid<R: Real>(&mut self, reach: R) -> Grid<'_, R> {
+        Grid::new(reach, &mut self.heads, &mut self.next)
     }
 }
 
@@ -1038,8 +1039,12 @@ mod tests {
     use crate::rng::Rng;
     use crate::tree::Tree;
 
-    fn cfg() -> Config<f64> {
-        Config::scenario_defaults()
+    /// The scenario files' query reach (`max(rewire radius 20, max_step 8) / w_t`).
+    const REACH: f64 = 20.0;
+
+    /// The scenario files' metric.
+    fn metric() -> Metric<f64> {
+        Metric::new(1.0, 10.0)
     }
 
     /// Nodes at random poses in `b` (plus a few outside it and a few duplicates).
@@ -1079,12 +1084,11 @@ mod tests {
     /// A grid over a 600-node cloud in `b`, grown as the planner grows it,
     /// answers as the scan does.
     fn check_agree(b: Bounds<f64>, planar: bool, heads_len: usize) {
-        let config = cfg();
         let nodes = cloud(600, &b, 9, planar);
         let mut heads = vec![0u32; heads_len];
         let mut next = vec![0u32; nodes.len()];
-        let mut g = Grid::new(&config, &mut heads, &mut next);
-        assert_eq!(g.reset(&b, &config.metric(), nodes.len()), Ok(()));
+        let mut g = Grid::new(REACH, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric(), nodes.len()), Ok(()));
         for (i, n) in nodes.iter().enumerate() {
             g.insert(i as NodeId, n.pose());
             g.grow(&nodes);
@@ -1115,9 +1119,9 @@ mod tests {
         }
         let mut heads = [0u32; 4096];
         let mut next = [0u32; 8];
-        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
+        let mut g = Grid::new(REACH, &mut heads, &mut next);
         let b = Bounds::new(o, Vec3::new(20.0, 30.0, 100.0));
-        assert_eq!(g.reset(&b, &cfg().metric(), 8), Ok(()));
+        assert_eq!(g.reset(&b, &metric(), 8), Ok(()));
         assert_eq!(g.layout.map(|l| l.axes), Some([2, 0, 1]));
         let d = g.dims().unwrap_or_default();
         assert!(d[2] > d[1] && d[1] > d[0], "{d:?} in x, y, z order");
@@ -1140,7 +1144,7 @@ mod tests {
         queries: usize,
         radii: &[(f64, usize)],
     ) {
-        let metric = cfg().metric();
+        let metric = metric();
         let mut rng = Rng::new(seed);
         let n = nodes.len();
         for t in 0..queries {
@@ -1183,8 +1187,8 @@ mod tests {
             let nodes = cloud(1500, &b, 21, planar);
             let mut heads = vec![0u32; 2048];
             let mut next = vec![0u32; nodes.len()];
-            let mut g = Grid::new(&cfg(), &mut heads, &mut next);
-            assert_eq!(g.reset(&b, &cfg().metric(), nodes.len()), Ok(()));
+            let mut g = Grid::new(REACH, &mut heads, &mut next);
+            assert_eq!(g.reset(&b, &metric(), nodes.len()), Ok(()));
             let cells = |g: &Grid<'_, f64>| g.dims().map_or(0, |d| d.iter().product::<u32>());
             let mut seen = vec![cells(&g)];
             for (i, n) in nodes.iter().enumerate() {
@@ -1237,8 +1241,8 @@ mod tests {
             let nodes = cloud(700, &b, 31, planar);
             let mut heads = vec![0u32; heads_len];
             let mut next = vec![0u32; nodes.len()];
-            let mut g = Grid::new(&cfg(), &mut heads, &mut next);
-            assert_eq!(g.reset(&b, &cfg().metric(), nodes.len()), Ok(()));
+            let mut g = Grid::new(REACH, &mut heads, &mut next);
+            assert_eq!(g.reset(&b, &metric(), nodes.len()), Ok(()));
             let mut layouts = 0;
             for (i, n) in nodes.iter().enumerate() {
                 g.insert(i as NodeId, n.pose());
@@ -1291,14 +1295,10 @@ mod tests {
             Vec3::new(R::ZERO, R::ZERO, R::ZERO),
             Vec3::new(R::ZERO, R::ZERO, s),
         );
-        let mut config = Config::<R>::scenario_defaults();
         // cells of s / 60: a translation term of a few cells is far below
         // the rotation term (`w_r = s`, half angles of about 0.1-1.5)
-        config.max_step = s / R::from_f64(20.0);
-        config.rewire = Rewire::Fixed(config.max_step);
-        config.w_t = R::ONE;
-        config.w_r = s;
-        let metric = config.metric();
+        let reach = s / R::from_f64(20.0);
+        let metric = Metric::new(R::ONE, s);
         let mut rng = Rng::new(11);
         let n = 300;
         let poses: Vec<Pose<R>> = (0..n)
@@ -1318,7 +1318,7 @@ mod tests {
         }
         let mut heads = vec![0u32; 4096];
         let mut next = vec![0u32; n];
-        let mut g = Grid::new(&config, &mut heads, &mut next);
+        let mut g = Grid::new(reach, &mut heads, &mut next);
         assert_eq!(g.reset(&b, &metric, n), Ok(()));
         for (i, nd) in slots.iter().enumerate() {
             g.insert(i as NodeId, nd.pose());
@@ -1356,8 +1356,8 @@ mod tests {
         let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(100.0, 100.0, 0.0));
         let mut heads = [0u32; 4096];
         let mut next = [0u32; 8];
-        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
-        assert_eq!(g.reset(&b, &cfg().metric(), 8), Ok(()));
+        let mut g = Grid::new(REACH, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric(), 8), Ok(()));
         assert_eq!(g.dims().map(|d| d[2]), Some(1));
     }
 
@@ -1366,19 +1366,13 @@ mod tests {
         let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 1.0, 1.0));
         let mut heads = [0u32; 0];
         let mut next = [0u32; 4];
-        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
-        assert_eq!(
-            g.reset(&b, &cfg().metric(), 4),
-            Err(ConfigError::IndexSetup)
-        );
+        let mut g = Grid::new(REACH, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric(), 4), Err(ConfigError::IndexSetup));
         let mut heads = [0u32; 4];
-        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
-        assert_eq!(
-            g.reset(&b, &cfg().metric(), 5),
-            Err(ConfigError::IndexSetup)
-        );
+        let mut g = Grid::new(REACH, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric(), 5), Err(ConfigError::IndexSetup));
         let mut block = [0u32; 4];
-        assert!(Grid::from_block(&cfg(), 4, &mut block).is_err());
+        assert!(Grid::from_block(REACH, 4, &mut block).is_err());
     }
 
     #[test]
@@ -1391,36 +1385,25 @@ mod tests {
             Vec3::new(100.0, 100.0, 100.0),
         );
         let infinite = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(f64::INFINITY, 1.0, 1.0));
-        let with = |f: fn(&mut Config<f64>)| {
-            let mut c = cfg();
-            f(&mut c);
-            c
-        };
+        let m = metric();
         let cases = [
-            (b, cfg(), true),
-            (planar, cfg(), true),
-            (inverted, cfg(), false),
-            (nan, cfg(), false),
-            (b, with(|c| c.w_t = 0.0), false),
-            (b, with(|c| c.w_t = f64::INFINITY), false),
+            (b, m, REACH, true),
+            (planar, m, REACH, true),
+            (inverted, m, REACH, false),
+            (nan, m, REACH, false),
+            (b, Metric::new(0.0, 10.0), REACH, false),
+            (b, Metric::new(f64::INFINITY, 10.0), REACH, false),
             // cells of 1e-312 m in a 100 m box: the edge grows until they fit
-            (
-                b,
-                with(|c| {
-                    c.max_step = 1.4e-312;
-                    c.rewire = Rewire::Fixed(0.0);
-                }),
-                true,
-            ),
-            (infinite, cfg(), false),
+            (b, m, 1.4e-312, true),
+            (infinite, m, REACH, false),
         ];
-        for (k, (bounds, config, ok)) in cases.iter().enumerate() {
+        for (k, (bounds, metric, reach, ok)) in cases.iter().enumerate() {
             for capacity in [1usize, 2, 300, 4096] {
-                let checked = Grid::check(bounds, config, capacity);
+                let checked = Grid::check(bounds, metric, *reach, capacity);
                 let mut heads = vec![0u32; Grid::<f64>::max_cells(capacity)];
                 let mut next = vec![0u32; capacity];
-                let mut g = Grid::new(config, &mut heads, &mut next);
-                let reset = g.reset(bounds, &config.metric(), capacity);
+                let mut g = Grid::new(*reach, &mut heads, &mut next);
+                let reset = g.reset(bounds, metric, capacity);
                 assert_eq!(checked, reset, "case {k}, capacity {capacity}");
                 assert_eq!(checked.is_ok(), *ok, "case {k}, capacity {capacity}");
             }
@@ -1430,11 +1413,11 @@ mod tests {
     #[test]
     fn required_cells_respects_the_per_node_cap() {
         let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1000.0, 1000.0, 1000.0));
-        let c = Grid::required_cells(&b, &cfg(), 50_000);
+        let c = Grid::required_cells(&b, REACH, 50_000);
         assert!(c <= 25_000 && c > 1000, "{c}");
-        let mut block = vec![0u32; Grid::required_words(&b, &cfg(), 50_000)];
-        let mut g = Grid::from_block(&cfg(), 50_000, &mut block).unwrap_or_else(|_| unreachable!());
-        assert_eq!(g.reset(&b, &cfg().metric(), 50_000), Ok(()));
+        let mut block = vec![0u32; Grid::required_words(&b, REACH, 50_000)];
+        let mut g = Grid::from_block(REACH, 50_000, &mut block).unwrap_or_else(|_| unreachable!());
+        assert_eq!(g.reset(&b, &metric(), 50_000), Ok(()));
         let cells = |g: &Grid<'_, f64>| {
             g.dims()
                 .map(|d| d[0] as usize * d[1] as usize * d[2] as usize)
@@ -1455,8 +1438,8 @@ mod tests {
         let nodes = cloud(50, &b, 3, false);
         let mut heads = [0u32; 64];
         let mut next = [0u32; 50];
-        let mut g = Grid::new(&cfg(), &mut heads, &mut next);
-        assert_eq!(g.reset(&b, &cfg().metric(), 50), Ok(()));
+        let mut g = Grid::new(REACH, &mut heads, &mut next);
+        assert_eq!(g.reset(&b, &metric(), 50), Ok(()));
         for i in (0..50u32).rev() {
             g.insert(i, nodes[i as usize].pose());
         }
@@ -1465,8 +1448,8 @@ mod tests {
             rotation: Quat::IDENTITY,
         };
         assert_eq!(
-            g.nearest(&nodes, &cfg().metric(), &q),
-            Linear.nearest(&nodes, &cfg().metric(), &q)
+            g.nearest(&nodes, &metric(), &q),
+            Linear.nearest(&nodes, &metric(), &q)
         );
     }
 }

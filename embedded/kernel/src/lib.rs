@@ -307,7 +307,7 @@ pub fn build<'a, R: Real>(
     keep_out: &'a [Sphere<R>],
     seed: u64,
 ) -> Result<GridPlanner<'a, R>, ConfigError> {
-    let index = grid.grid(&config::<R>(seed));
+    let index = grid.grid(config::<R>(seed).neighbour_reach());
     build_with(nodes, index, keep_out, seed)
 }
 
