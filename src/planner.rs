@@ -69,7 +69,7 @@ use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::real::Real;
 use crate::math::slack::{self, planar_tolerance};
-use crate::nn::{Linear, NearestIndex, Neighbour, Neighbours};
+use crate::nn::{Linear, NearestIndex, Neighbour, Neighbours, Query};
 use crate::rng::Rng;
 use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
 use crate::tree::{Node, NodeId, Tree};
@@ -200,8 +200,6 @@ pub struct Planner<
     best: Option<NodeId>,
     first_solution_iteration: Option<u32>,
     nbrs: Neighbours<R, K>,
-    /// Choose-parent scratch.
-    via: heapless::Vec<Via<R>, K>,
     /// The shortcut step's state.
     sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
@@ -210,13 +208,32 @@ pub struct Planner<
 
 const NONE_ID: NodeId = NodeId::MAX;
 
-/// A choose-parent candidate: the node, its entry in the neighbour list and
-/// the cost through it (a lower bound while its distance is deferred).
-#[derive(Clone, Copy, Debug)]
-struct Via<R> {
-    id: NodeId,
-    slot: u32,
-    cost: R,
+/// The edges of this iteration that end at `to`, checked in the world's
+/// prepared region: borrows only what the check needs, so that it can run
+/// while the neighbour list is borrowed.
+struct EdgeTo<'e, R, W> {
+    world: &'e W,
+    limits: &'e Limits<R>,
+    steering: Steering,
+    root_tight: bool,
+    to: &'e Pose<R>,
+}
+
+impl<R: Real, W: World<R>> EdgeTo<'_, R, W> {
+    /// Is the edge from node `from` (at `from_pose`) free?
+    #[inline]
+    fn from(&self, from: NodeId, from_pose: &Pose<R>) -> bool {
+        self.world.edge_free(
+            self.limits,
+            &EdgeQuery {
+                steering: self.steering,
+                from: from_pose,
+                to: self.to,
+                from_checked: !(from == 0 && self.root_tight),
+                scope: Scope::Prepared,
+            },
+        )
+    }
 }
 
 /// Where the best-path shortcut is: one pass walks the path from the goal
@@ -334,7 +351,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             best: None,
             first_solution_iteration: None,
             nbrs: Neighbours::new(config.max_neighbours as usize),
-            via: heapless::Vec::new(),
             sc: Shortcut::new(),
             shortcut_on: true,
         };
@@ -526,16 +542,14 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// Is the edge `from -> to` free? One end is this iteration's pose, so
     /// the edge lies in the world's prepared region.
     fn edge_free(&self, from: NodeId, from_pose: &Pose<R>, to: &Pose<R>) -> bool {
-        self.world.edge_free(
-            &self.limits,
-            &EdgeQuery {
-                steering: self.config.steering,
-                from: from_pose,
-                to,
-                from_checked: !(from == 0 && self.root_tight),
-                scope: Scope::Prepared,
-            },
-        )
+        EdgeTo {
+            world: &self.world,
+            limits: &self.limits,
+            steering: self.config.steering,
+            root_tight: self.root_tight,
+            to,
+        }
+        .from(from, from_pose)
     }
 
     fn consider_goal(&mut self, id: NodeId) {
@@ -618,9 +632,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
                 },
             )
         {
-            self.tree.reparent(x, pp, c);
-            self.consider_goal(x);
-            self.propagate(x);
+            self.reparent(x, pp, c);
             self.sc.progress = true;
         } else {
             self.sc.cursor = p;
@@ -692,78 +704,29 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// The candidates (the neighbours, plus `near` when missing) in order
     /// of the cost they give `pose` (ties: lower id): the first with a free
     /// edge. Exact distances are computed only for the candidates that come
-    /// up (see [`Neighbours`]): a deferred one is ordered by its lower
-    /// bound, and when it comes up first its exact cost is computed and the
-    /// choice made again, so the result is the one exact costs give.
+    /// up ([`Neighbours::cheapest_first`]), so the result is the one exact
+    /// costs give.
     fn choose_parent(&mut self, pose: &Pose<R>, near: Option<Neighbour<R>>) -> Option<(NodeId, R)> {
-        if let Some(n) = near
-            && !self.nbrs.as_slice().iter().any(|x| x.id == n.id)
-        {
-            // the nearest is always a candidate, even past the cap or radius;
-            // `n.distance` is to the sample, so measure the edge to `pose`
-            let d = self.metric.distance(self.tree.get(n.id).pose(), pose);
-            if !self.nbrs.push_unsorted(n.id, d) {
-                // full to capacity: it takes the farthest one's place
-                self.resolve_neighbours(pose);
-                self.nbrs.replace_farthest(n.id, d);
-            }
+        let query = Query {
+            nodes: self.tree.nodes(),
+            metric: &self.metric,
+            pose,
+        };
+        if let Some(n) = near {
+            // the nearest is always a candidate, even past the cap or radius
+            self.nbrs.include(&query, n.id);
         }
-        // total cost via each candidate (a lower bound for a deferred one)
-        self.via.clear();
-        for (slot, c) in self.nbrs.as_slice().iter().enumerate() {
-            let _ = self.via.push(Via {
-                id: c.id,
-                slot: slot as u32,
-                cost: self.tree.get(c.id).cost() + c.distance,
-            });
-        }
-        // in (cost, id) order, picking the next smallest each time: the first
-        // free edge usually comes first, so this is O(K), not a full sort
-        let n = self.via.len();
-        let mut i = 0;
-        // each round either resolves a deferred distance or moves on: at most
-        // 2n rounds
-        for _ in 0..2 * n + 1 {
-            // past the last candidate: none has a free edge
-            let Some(&first) = self.via.get(i) else {
-                break;
-            };
-            // the best so far in registers, not re-read through `m`: the
-            // scan is then a chain of selects, not of loads
-            let (mut m, mut best) = (i, first);
-            for (j, a) in self.via.iter().enumerate().skip(i + 1) {
-                if a.cost < best.cost || (a.cost == best.cost && a.id < best.id) {
-                    m = j;
-                    best = *a;
-                }
-            }
-            // swap without an index that could panic: `m >= i` by construction
-            if let Some([first, .., last]) = self.via.get_mut(i..=m) {
-                core::mem::swap(first, last);
-            }
-            let c = best;
-            let from = *self.tree.get(c.id).pose();
-            if !self.nbrs.is_exact(c.slot as usize) {
-                let d = self.metric.distance(&from, pose);
-                self.nbrs.set_exact(c.slot as usize, d);
-                if let Some(v) = self.via.get_mut(i) {
-                    v.cost = self.tree.get(c.id).cost() + d;
-                }
-                continue;
-            }
-            if self.edge_free(c.id, &from, pose) {
-                return Some((c.id, c.cost));
-            }
-            i += 1;
-        }
-        None
-    }
-
-    /// Makes every neighbour's distance (to `pose`, the query) exact.
-    fn resolve_neighbours(&mut self, pose: &Pose<R>) {
-        let (tree, metric) = (&self.tree, &self.metric);
+        let tree = &self.tree;
+        let edges = EdgeTo {
+            world: &self.world,
+            limits: &self.limits,
+            steering: self.config.steering,
+            root_tight: self.root_tight,
+            to: pose,
+        };
         self.nbrs
-            .resolve(|id| (id < tree.len()).then(|| metric.distance(tree.get(id).pose(), pose)));
+            .cheapest_first(query, |id| tree.get(id).cost())
+            .find(|&(id, _)| edges.from(id, tree.get(id).pose()))
     }
 
     /// Moves every neighbour that `id` makes cheaper under `id`.
@@ -773,45 +736,42 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// In (distance, id) order, each neighbour that is cheaper through `id`
     /// than its cost at that moment moves when its edge is free. Costs only
     /// fall while rewiring, so a neighbour not cheaper through `id` before
-    /// the first move never is: the pass first keeps those that are (exact
-    /// distances only for those a lower bound cannot rule out), then moves
-    /// them in that order.
+    /// the first move never is: the list first keeps those that are
+    /// ([`Neighbours::keep_improving`]), then they move in that order.
     fn rewire_through(&mut self, id: NodeId) {
         let pose = *self.tree.get(id).pose();
         let base = self.tree.get(id).cost();
-        let (tree, metric) = (&self.tree, &self.metric);
-        for i in 0..self.nbrs.len() {
-            let (Some(&c), exact) = (self.nbrs.as_slice().get(i), self.nbrs.is_exact(i)) else {
-                break;
-            };
-            if c.id == id || exact || !(base + c.distance < tree.get(c.id).cost()) {
-                continue;
-            }
-            // the distance is from the neighbour to `id` (node first)
-            self.nbrs
-                .set_exact(i, metric.distance(tree.get(c.id).pose(), &pose));
-        }
+        let tree = &self.tree;
+        let query = Query {
+            nodes: tree.nodes(),
+            metric: &self.metric,
+            pose: &pose,
+        };
         self.nbrs
-            .retain(|c, exact| exact && c.id != id && base + c.distance < tree.get(c.id).cost());
-        self.nbrs.sort_by_distance();
+            .keep_improving(&query, id, base, |c| tree.get(c).cost());
         for i in 0..self.nbrs.len() {
             let Some(&c) = self.nbrs.as_slice().get(i) else {
                 break;
             };
-            let old = self.tree.get(c.id).cost();
             // `c.distance` is the metric from `c` to `id` (symmetric to the bit)
             let new_cost = base + c.distance;
-            if !(new_cost < old) {
+            if !(new_cost < self.tree.get(c.id).cost()) {
                 continue;
             }
             let to = *self.tree.get(c.id).pose();
-            if !self.edge_free(id, &pose, &to) {
-                continue;
+            if self.edge_free(id, &pose, &to) {
+                self.reparent(c.id, id, new_cost);
             }
-            self.tree.reparent(c.id, id, new_cost);
-            self.consider_goal(c.id);
-            self.propagate(c.id);
         }
+    }
+
+    /// Hangs `x` on `parent` at cost `cost` (lower than its own) and keeps
+    /// the best node current: `x` and its subtree are cheaper now, and any
+    /// of them may be the best path's end.
+    fn reparent(&mut self, x: NodeId, parent: NodeId, cost: R) {
+        self.tree.reparent(x, parent, cost);
+        self.consider_goal(x);
+        self.propagate(x);
     }
 
     /// After `top`'s cost fell: recompute its subtree and watch the goal.
@@ -864,9 +824,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             && cost < old
             && Some(p) != self.tree.get(x).parent()
         {
-            self.tree.reparent(x, p, cost);
-            self.consider_goal(x);
-            self.propagate(x);
+            self.reparent(x, p, cost);
         }
         self.rewire_through(x);
     }
