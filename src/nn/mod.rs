@@ -90,6 +90,7 @@ pub trait NearestIndex<R: Real> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::quat::Quat;
     use crate::math::vec3::Vec3;
     use crate::rng::Rng;
 

@@ -174,7 +174,7 @@ impl<'m, R: Real, const UNIT: bool> Scorer<'m, R, UNIT> {
                 // a subnormal square has lost the relative precision the
                 // factor below relies on, and an infinite one would call
                 // every node far: then no translation shortcut
-                let w2 = metric.w_t * metric.w_t * (R::ONE - R::EPSILON * R::from_f64(16.0));
+                let w2 = metric.w_t * metric.w_t * (R::ONE - slack::rel_square::<R>());
                 if w2 >= R::MIN_POSITIVE && w2.is_finite() {
                     w2
                 } else {
@@ -259,7 +259,7 @@ impl<'m, R: Real, const UNIT: bool> Scorer<'m, R, UNIT> {
                 n1 * self.qn2 * (R::ONE + eps * R::from_f64(32.0))
             };
             if n >= R::HALF && n <= R::TWO {
-                let cos_lo = (c - eps * R::from_f64(64.0))
+                let cos_lo = (c - slack::rel::<R>())
                     * (R::TWO - n).min(R::ONE)
                     * (R::ONE - eps * R::from_f64(4.0));
                 let chord = (R::TWO * (R::ONE - cos_lo)).max(R::ZERO).sqrt()

@@ -71,22 +71,22 @@
 //! every cell once; a tree of fewer than `sqrt(cells / 2)` nodes is scanned
 //! linearly instead (same answer, fewer empty cells).
 
+mod layout;
+mod search;
+
 use super::linear::{scan_nearest, scan_within};
-use super::{Collector, NearestIndex, Neighbour, Neighbours, Scorer, is_unit};
+use super::{NearestIndex, Neighbour, Neighbours, Scorer, is_unit};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::real::Real;
-use crate::math::vec3::Vec3;
 use crate::space::Bounds;
 use crate::tree::{Node, NodeId};
 use core::cell::Cell;
+use layout::{Layout, Probe};
 
 /// The "no node" link of the row lists.
 const NIL: u32 = u32::MAX;
-
-/// Largest cell count along one axis (keeps cell coordinates exact in `f32`).
-const MAX_AXIS: u32 = 1 << 20;
 
 /// Cells per node slot asked for by [`Grid::required_cells`]: `1/2`.
 const CELLS_PER_NODE_DIV: usize = 2;
@@ -99,276 +99,6 @@ const SEGMENT: u32 = 64;
 /// Cells of a new grid (see the module docs, "Growth"); the first re-layout
 /// comes at twice this many nodes.
 const FIRST_CELLS: u32 = 64;
-
-/// The cell layout for one set of bounds.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Layout<R> {
-    /// The bounds' minimum, along the grid's axes.
-    origin: [R; 3],
-    edge: R,
-    inv_edge: R,
-    /// Cells along the grid's axes, the first one (the rows' axis) the
-    /// longest.
-    dims: [u32; 3],
-    /// The world axis (0 = x) of each grid axis: the rows run along the
-    /// axis with the most cells, so a row's run covers as many cells as
-    /// possible (module docs, "Storage"); ties keep the world order.
-    axes: [u8; 3],
-    cells: usize,
-}
-
-impl<R: Real> Layout<R> {
-    /// The layout with the smallest edge `>= edge` (25 % steps) whose cell
-    /// count is at most `max_cells`; `None` for bad bounds or no storage.
-    fn new(bounds: &Bounds<R>, edge: R, max_cells: usize) -> Option<Self> {
-        let (lo, hi) = (bounds.min, bounds.max);
-        if !(lo.is_finite() && hi.is_finite()) || max_cells == 0 {
-            return None;
-        }
-        let ext = hi - lo;
-        if !(ext.x >= R::ZERO && ext.y >= R::ZERO && ext.z >= R::ZERO) {
-            return None;
-        }
-        let longest = ext.x.max(ext.y).max(ext.z);
-        let mut e = if edge > R::ZERO && edge.is_finite() {
-            edge
-        } else {
-            longest
-        };
-        if longest > R::ZERO {
-            // no axis may need MAX_AXIS cells or more, whatever edge was asked
-            e = e.max(longest / R::from_u32(MAX_AXIS - 1));
-        }
-        if !(e > R::ZERO) || !(R::ONE / e).is_finite() {
-            // a single point, or an edge whose inverse overflows: one cell
-            // per axis (extents below 1) or cells of the longest extent
-            e = longest.max(R::ONE);
-        }
-        let step = R::from_f64(1.25);
-        // every axis count starts below MAX_AXIS = 2^20, and each round
-        // shrinks them by 1/1.25: at most 63 rounds reach one cell per axis
-        for _ in 0..1000 {
-            let axis = |x: R| -> Option<u32> {
-                if x > R::ZERO {
-                    let n = (x / e).ceil();
-                    if n >= R::from_u32(MAX_AXIS) || !n.is_finite() {
-                        None
-                    } else {
-                        Some(n.to_u32_saturating().max(1))
-                    }
-                } else {
-                    Some(1)
-                }
-            };
-            if let (Some(nx), Some(ny), Some(nz)) = (axis(ext.x), axis(ext.y), axis(ext.z)) {
-                let cells = (nx as u64) * (ny as u64) * (nz as u64);
-                if cells <= max_cells as u64 {
-                    let inv = R::ONE / e;
-                    if !(inv > R::ZERO && inv.is_finite()) {
-                        return None;
-                    }
-                    let n = [nx, ny, nz];
-                    // the longest first, then the others in world order
-                    let first = if nx >= ny && nx >= nz {
-                        0
-                    } else if ny >= nz {
-                        1
-                    } else {
-                        2
-                    };
-                    let axes: [u8; 3] = match first {
-                        0 => [0, 1, 2],
-                        1 => [1, 0, 2],
-                        _ => [2, 0, 1],
-                    };
-                    return Some(Self {
-                        origin: axes.map(|a| lo.axis(a.into())),
-                        edge: e,
-                        inv_edge: inv,
-                        dims: axes.map(|a| n.get(usize::from(a)).copied().unwrap_or(1)),
-                        axes,
-                        cells: cells as usize,
-                    });
-                }
-            }
-            e *= step;
-            if !e.is_finite() {
-                return None;
-            }
-        }
-        None
-    }
-
-    /// Continuous cell coordinates of a point along the grid's axes (not
-    /// clamped).
-    #[inline]
-    fn coords(&self, p: Vec3<R>) -> [R; 3] {
-        let w = p.to_array();
-        let at = |i: usize| {
-            let a = self.axes.get(i).map_or(i, |&a| usize::from(a));
-            let (x, o) = (w.get(a).copied(), self.origin.get(i).copied());
-            (x.unwrap_or(R::ZERO) - o.unwrap_or(R::ZERO)) * self.inv_edge
-        };
-        [at(0), at(1), at(2)]
-    }
-
-    /// The cell index along an axis for a coordinate (clamped; NaN gives 0).
-    #[inline]
-    fn axis_cell(u: R, n: u32) -> u32 {
-        // truncation toward zero is floor for u >= 0; negatives and NaN give 0
-        u.to_u32_saturating().min(n - 1)
-    }
-
-    #[inline]
-    fn cell_of(&self, p: Vec3<R>) -> usize {
-        let u = self.coords(p);
-        let [nx, ny, nz] = self.dims;
-        let (i, j, k) = (
-            Self::axis_cell(u[0], nx),
-            Self::axis_cell(u[1], ny),
-            Self::axis_cell(u[2], nz),
-        );
-        self.flat(i, j, k)
-    }
-
-    #[inline]
-    fn flat(&self, i: u32, j: u32, k: u32) -> usize {
-        let [nx, ny, _] = self.dims;
-        i as usize + nx as usize * (j as usize + ny as usize * k as usize)
-    }
-}
-
-/// How far (cell units) the computed translation term can fall below `w_t`
-/// times the true distance beyond the relative slack, through underflow.
-///
-/// With `u` the smallest subnormal (an upper bound of the absolute error of
-/// any operation whose result underflows), the metric's computed `|dt|^2`
-/// is at least `d^2 (1 - 5 eps) - 2 sqrt(3) u d - 6 u` for a true distance
-/// `d`, so (by `sqrt(a - b) >= sqrt(a) - sqrt(b)` and `sqrt(u d) <= eps d +
-/// u / eps`, with `u / eps` far below `sqrt(u)`) its computed square root
-/// is at least `d (1 - 6 eps) - 3 sqrt(u)`, and the computed term `w_t
-/// sqrt(..)` at least `w_t d (1 - 7 eps) - 3 w_t sqrt(u) - u`. The relative
-/// part is within the `16 eps` of `Probe::inv_ew`; so a cell farther than
-/// `limit` by that bound plus `(3 sqrt(u) + u / w_t) / edge` cells (here
-/// with room: 4 and 2) holds no node whose computed distance is within
-/// `limit`. About `1e-22` cells in `f32` for a 1 m edge: it only matters
-/// for cells of about `1e-19` m and less (`1e-150` m in `f64`), where
-/// squares of coordinate differences underflow.
-fn underflow_reach<R: Real>(inv_edge: R, w_t: R) -> R {
-    let u = R::MIN_POSITIVE * R::EPSILON;
-    let up = R::ONE + R::EPSILON * R::from_f64(16.0);
-    let cells = (R::from_f64(4.0) * u.sqrt() * up + R::TWO * u / w_t) * inv_edge * up;
-    // an infinite or NaN floor (a huge inverse edge) only widens the search
-    if cells >= R::ZERO { cells } else { R::INFINITY }
-}
-
-/// One query's view of the grid: its cell coordinates, its cell, the rounding
-/// slack per axis, and the scale from cell units to metric units.
-struct Probe<R> {
-    u: [R; 3],
-    /// `u` clamped to the grid, `[0, dims]` (NaN stays NaN): the gap to an
-    /// end cell, which reaches to infinity, is then 0 from outside too, and
-    /// to the others no larger than from `u` (still a lower bound).
-    uc: [R; 3],
-    cell: [u32; 3],
-    slack: [R; 3],
-    /// `1 / (edge * w_t)`, rounded up by `16 eps`: a metric distance times
-    /// this is at least the gap, in cell units, that the translation term of
-    /// a point that far can cross. ([`Grid::searchable`] makes sure that
-    /// `edge * w_t` is a normal number, so relative bounds hold.)
-    inv_ew: R,
-}
-
-impl<R: Real> Probe<R> {
-    fn new(layout: &Layout<R>, metric: &Metric<R>, p: Vec3<R>) -> Self {
-        let u = layout.coords(p);
-        let d = layout.dims;
-        let four_eps = R::EPSILON * R::from_f64(4.0);
-        // each gap is shrunk by `f` too: with `g_a` the gaps, `g_a - f` the
-        // shrunk ones (where positive), `|g - f| > reach` gives `|g| > reach
-        // + f` (`sum (s_a + f)^2 >= (|s| + f)^2` for `s_a >= 0`), the room
-        // `underflow_reach` asks for
-        let f = underflow_reach(layout.inv_edge, metric.w_t);
-        let slack = |a: usize| four_eps * (u[a].abs() + R::from_u32(d[a]) + R::ONE) + f;
-        let ew = layout.edge * metric.w_t;
-        let uc = |a: usize| u[a].max(R::ZERO).min(R::from_u32(d[a]));
-        Self {
-            u,
-            uc: [uc(0), uc(1), uc(2)],
-            cell: [
-                Layout::axis_cell(u[0], d[0]),
-                Layout::axis_cell(u[1], d[1]),
-                Layout::axis_cell(u[2], d[2]),
-            ],
-            slack: [slack(0), slack(1), slack(2)],
-            inv_ew: R::ONE / ew * (R::ONE + R::EPSILON * R::from_f64(16.0)),
-        }
-    }
-
-    /// Gap (cell units, shrunk by the slack, `>= 0`) from the query to cell
-    /// `i` of axis `a`; the end cells reach to infinity.
-    #[inline]
-    fn gap(&self, a: usize, i: u32) -> R {
-        // from the clamped coordinate: no branch on the end cells (which
-        // side the query is on is a coin flip per row), and a NaN gives 0
-        let u = self.uc[a];
-        let lo = R::from_u32(i);
-        let g = R::ZERO.max(lo - u).max(u - (lo + R::ONE));
-        // (`max` keeps its receiver on a NaN, here 0)
-        R::ZERO.max(g - self.slack[a])
-    }
-
-    /// `true` when every point across a gap of `g2` (squared, cell units) is
-    /// farther than `limit` in the translation term alone.
-    #[inline]
-    fn beyond(&self, g2: R, limit: R) -> bool {
-        g2 > self.budget(limit)
-    }
-
-    /// The cells `[lo, hi]` along axis `a` (clamped to `[0, n)`) that can
-    /// hold a point whose gap on this axis is at most `sqrt(g2_left)` (cell
-    /// units): a superset of those that `gap` keeps.
-    #[inline]
-    fn span(&self, a: usize, n: u32, g2_left: R) -> (u32, u32) {
-        let w =
-            g2_left.max(R::ZERO).sqrt() * (R::ONE + R::EPSILON * R::from_f64(16.0)) + self.slack[a];
-        let u = self.u[a];
-        // truncation is floor here: negatives clamp to cell 0 anyway
-        (Layout::axis_cell(u - w, n), Layout::axis_cell(u + w, n))
-    }
-
-    /// `limit` as a squared gap in cell units (infinite for an infinite limit).
-    #[inline]
-    fn budget(&self, limit: R) -> R {
-        // the reach first, then its square: `limit^2` alone would underflow
-        // for small limits long before the reach does
-        let reach = limit * self.inv_ew;
-        reach * reach * (R::ONE + R::EPSILON * R::from_f64(4.0))
-    }
-
-    /// Lower bound (cell units) of the gap to every cell of ring `k >= 1`
-    /// (Chebyshev distance `k` from the query's cell), or `None` when the ring
-    /// has no cell inside the grid.
-    fn ring_gap(&self, k: u32, dims: [u32; 3]) -> Option<R> {
-        let mut best: Option<R> = None;
-        for ((&c, &n), &u) in self.cell.iter().zip(dims.iter()).zip(self.u.iter()) {
-            // the cell at +k: its lower face is at c + k
-            if let Some(ci) = c.checked_add(k)
-                && ci < n
-            {
-                let g = R::from_u32(ci) - u;
-                best = Some(best.map_or(g, |b| b.min(g)));
-            }
-            // the cell at -k: its upper face is at c - k + 1
-            if k <= c {
-                let g = u - R::from_u32(c - k + 1);
-                best = Some(best.map_or(g, |b| b.min(g)));
-            }
-        }
-        let smax = self.slack[0].max(self.slack[1]).max(self.slack[2]);
-        best.map(|g| (g - smax).max(R::ZERO))
-    }
-}
 
 /// The exact grid index (see the module docs). Borrowed storage; made by
 /// [`Grid::new`], [`Grid::from_block`] or [`GridStorage::grid`], then handed
@@ -522,28 +252,6 @@ impl<'a, R: Real> Grid<'a, R> {
         (self.layout.map_or(0, |l| l.cells) + self.next.len()) * core::mem::size_of::<u32>()
     }
 
-    /// The layout to search with, or `None` to scan linearly.
-    #[inline]
-    fn searchable(&self, metric: &Metric<R>, live: usize) -> Option<&Layout<R>> {
-        let l = self.layout.as_ref()?;
-        // a tiny tree in many cells: a ring search would visit about
-        // `cells / live` empty cells per node it finds, a scan `live` nodes
-        let live = live as u64;
-        // the cell bounds are relative ones: `edge * w_t` and its inverse
-        // must both be normal numbers (a subnormal weight is scanned, and so
-        // is a huge one whose product overflows: an infinite `edge * w_t`
-        // has the inverse 0, which would make every cell's budget 0 or NaN)
-        let ew = l.edge * metric.w_t;
-        if self.broken
-            || !(metric.w_t > R::ZERO && metric.w_t.is_finite())
-            || !(ew >= R::MIN_POSITIVE && R::ONE / ew >= R::MIN_POSITIVE)
-            || live * live * 2 < l.cells as u64
-        {
-            return None;
-        }
-        Some(l)
-    }
-
     /// Links node `id` into `cell` of `layout`, at the front of the cell's
     /// part of its row's list (module docs, "Storage"); `false` when either
     /// is out of the storage or the list is not as it should be. Walks back
@@ -592,217 +300,6 @@ impl<'a, R: Real> Grid<'a, R> {
             t = *nx;
         }
         false
-    }
-
-    /// Offers every live node of the cells `a..=b` of the row starting at
-    /// cell `row` to `v`: one walk per segment, from the head of its first
-    /// cell to the head after its last (the end of the list after a
-    /// segment's last cell).
-    #[inline(always)]
-    fn scan_run<V: Visitor<R>>(
-        &self,
-        layout: &Layout<R>,
-        live: &[Node<R>],
-        row: usize,
-        a: u32,
-        b: u32,
-        v: &mut V,
-    ) {
-        let d0 = layout.dims[0];
-        let mut a = a;
-        // `a` moves past a segment each round: at most `d0 / SEGMENT + 1`
-        while a <= b && a < d0 {
-            let end = (a - a % SEGMENT + SEGMENT).min(d0);
-            let last = b.min(end - 1);
-            let mut id = self.heads.get(row + a as usize).copied().unwrap_or(NIL);
-            let stop = if last + 1 < end {
-                self.heads
-                    .get(row + last as usize + 1)
-                    .copied()
-                    .unwrap_or(NIL)
-            } else {
-                NIL
-            };
-            // a list visits each live node at most once: the count only
-            // guards against a broken one
-            for _ in 0..live.len() {
-                if id == stop {
-                    break;
-                }
-                let Some(n) = live.get(id as usize) else {
-                    break;
-                };
-                v.node(id, n.pose());
-                id = self.next.get(id as usize).copied().unwrap_or(NIL);
-            }
-            a = last + 1;
-        }
-    }
-
-    /// Visits the cells in rings of Chebyshev distance `k = 0, 1, ...`
-    /// around the query's cell, each cell only when its gap is within
-    /// `v.limit()` (re-read as it shrinks), stopping when a whole ring is
-    /// beyond it. Near cells come first, so a shrinking limit (the best
-    /// distance, or the `cap`-th one) prunes the far ones. Returns `false`
-    /// when `sparse_ok` is set and the rings would visit more cells than
-    /// there are nodes (the caller then scans the nodes instead).
-    #[inline(always)]
-    fn rings<V: Visitor<R>>(
-        &self,
-        layout: &Layout<R>,
-        probe: &Probe<R>,
-        live: &[Node<R>],
-        v: &mut V,
-        sparse_ok: bool,
-    ) -> bool {
-        let dims = layout.dims;
-        let [cx, cy, cz] = probe.cell;
-        self.scan_run(layout, live, layout.flat(0, cy, cz), cx, cx, v);
-        let max_k = dims[0].max(dims[1]).max(dims[2]);
-        for k in 1..=max_k {
-            let Some(rg) = probe.ring_gap(k, dims) else {
-                break;
-            };
-            if probe.beyond(rg * rg, v.limit()) {
-                break;
-            }
-            let around = |c: u32, n: u32| (c.saturating_sub(k), (c + k).min(n - 1));
-            let (z0, z1) = around(cz, dims[2]);
-            let (y0, y1) = around(cy, dims[1]);
-            let (x0, x1) = around(cx, dims[0]);
-            if sparse_ok {
-                // a sparse tree: when the cells left to look at outnumber the
-                // nodes (an empty cell costs about a third of a scanned node),
-                // a scan of every node is cheaper, and gives the same answer
-                let span = |a: u32, b: u32| u64::from(b - a + 1);
-                if span(x0, x1) * span(y0, y1) * span(z0, z1) > 3 * live.len() as u64 {
-                    return false;
-                }
-            }
-            for z in z0..=z1 {
-                let gz = probe.gap(2, z);
-                let ez = z.abs_diff(cz) == k;
-                let left_z = probe.budget(v.limit()) - gz * gz;
-                if left_z < R::ZERO {
-                    continue;
-                }
-                let (ya, yb) = probe.span(1, dims[1], left_z);
-                for y in y0.max(ya)..=y1.min(yb) {
-                    let gy = probe.gap(1, y);
-                    let left = probe.budget(v.limit()) - (gz * gz + gy * gy);
-                    if left < R::ZERO {
-                        continue;
-                    }
-                    let row = layout.flat(0, y, z);
-                    let (a, b) = probe.span(0, dims[0], left);
-                    // a face of the ring: the part of the row within reach;
-                    // inside the ring's faces: only the row's two ends, each
-                    // when in the grid and within reach (selects, not
-                    // branches: which kind of row comes next is a coin flip)
-                    let face = ez | (y.abs_diff(cy) == k);
-                    let left_ok = (k <= cx) & (cx.wrapping_sub(k) >= a);
-                    let right_ok = (cx + k < dims[0]) & (cx + k <= b);
-                    let (l1, r1) = if face {
-                        (a.max(x0), b.min(x1))
-                    } else if left_ok {
-                        (cx - k, cx - k)
-                    } else {
-                        (1, 0)
-                    };
-                    let (l2, r2) = if !face & right_ok {
-                        (cx + k, cx + k)
-                    } else {
-                        (1, 0)
-                    };
-                    self.scan_run(layout, live, row, l1, r1, v);
-                    self.scan_run(layout, live, row, l2, r2, v);
-                }
-            }
-        }
-        true
-    }
-}
-
-impl<R: Real> Grid<'_, R> {
-    /// Visits the cells of the box around the radius in memory order, each
-    /// row and cell only when its gap is within `v.limit()`: cheaper per cell
-    /// than [`rings`](Self::rings) when the limit stays at the radius.
-    #[inline(always)]
-    fn raster<V: Visitor<R>>(
-        &self,
-        layout: &Layout<R>,
-        probe: &Probe<R>,
-        live: &[Node<R>],
-        v: &mut V,
-    ) {
-        let dims = layout.dims;
-        let (z0, z1) = probe.span(2, dims[2], probe.budget(v.limit()));
-        for z in z0..=z1 {
-            let gz = probe.gap(2, z);
-            let left_z = probe.budget(v.limit()) - gz * gz;
-            if left_z < R::ZERO {
-                continue;
-            }
-            let (y0, y1) = probe.span(1, dims[1], left_z);
-            for y in y0..=y1 {
-                let gy = probe.gap(1, y);
-                let left = probe.budget(v.limit()) - (gz * gz + gy * gy);
-                if left < R::ZERO {
-                    continue;
-                }
-                let (x0, x1) = probe.span(0, dims[0], left);
-                let row = layout.flat(0, y, z);
-                self.scan_run(layout, live, row, x0, x1, v);
-            }
-        }
-    }
-}
-
-/// What a query does with the nodes the rings offer it.
-trait Visitor<R> {
-    /// Nodes farther than this (in the metric) are of no use.
-    fn limit(&self) -> R;
-    /// One node.
-    fn node(&mut self, id: NodeId, pose: &Pose<R>);
-}
-
-/// The nearest query: the `(distance, id)` minimum.
-struct NearestVisitor<'s, 'm, R, const UNIT: bool> {
-    scorer: &'s Scorer<'m, R, UNIT>,
-    best: Option<Neighbour<R>>,
-}
-
-impl<R: Real, const UNIT: bool> Visitor<R> for NearestVisitor<'_, '_, R, UNIT> {
-    #[inline(always)]
-    fn limit(&self) -> R {
-        self.best.map_or(R::INFINITY, |b| b.distance)
-    }
-
-    #[inline(always)]
-    fn node(&mut self, id: NodeId, pose: &Pose<R>) {
-        if let Some(d) = self.scorer.score(pose, self.limit()) {
-            let better = match self.best {
-                None => d < R::INFINITY,
-                Some(b) => d < b.distance || (d == b.distance && id < b.id),
-            };
-            if better {
-                self.best = Some(Neighbour { id, distance: d });
-            }
-        }
-    }
-}
-
-impl<R: Real, const K: usize, const UNIT: bool> Visitor<R>
-    for Collector<'_, '_, '_, '_, R, K, UNIT>
-{
-    #[inline(always)]
-    fn limit(&self) -> R {
-        self.limit
-    }
-
-    #[inline(always)]
-    fn node(&mut self, id: NodeId, pose: &Pose<R>) {
-        Collector::node(self, id, pose);
     }
 }
 
@@ -951,55 +448,6 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
     }
 }
 
-impl<R: Real> Grid<'_, R> {
-    /// The nearest query with one kind of scorer: `None` when the rings
-    /// gave up on a sparse tree (the caller scans instead).
-    #[inline(always)]
-    fn nearest_with<const UNIT: bool>(
-        &self,
-        layout: &Layout<R>,
-        probe: &Probe<R>,
-        live: &[Node<R>],
-        scorer: &Scorer<'_, R, UNIT>,
-    ) -> Option<Option<Neighbour<R>>> {
-        let mut v = NearestVisitor { scorer, best: None };
-        self.rings(layout, probe, live, &mut v, true)
-            .then_some(v.best)
-    }
-
-    /// The radius query with one kind of scorer.
-    #[inline(always)]
-    fn within_with<const K: usize, const UNIT: bool>(
-        &self,
-        layout: &Layout<R>,
-        probe: &Probe<R>,
-        live: &[Node<R>],
-        scorer: &Scorer<'_, R, UNIT>,
-        radius: R,
-        out: &mut Neighbours<R, K>,
-    ) {
-        let limit = radius.min(out.worst());
-        let cap = out.cap;
-        let mut v = Collector {
-            scorer,
-            out,
-            nodes: live,
-            radius,
-            limit,
-            far2: R::INFINITY,
-        };
-        // when the last query filled its cap, this one likely will too: then
-        // near cells first, so the shrinking `cap`-th distance prunes the rest;
-        // otherwise memory order (the same answer either way)
-        if self.full_hint.get() {
-            self.rings(layout, probe, live, &mut v, false);
-        } else {
-            self.raster(layout, probe, live, &mut v);
-        }
-        self.full_hint.set(v.out.len() >= cap);
-    }
-}
-
 /// Grid storage with its sizes in the type, for a `static` or a stack
 /// planner: `CELLS` heads and `NODES` links (the planner's capacity).
 #[derive(Clone, Debug)]
@@ -1033,8 +481,10 @@ impl<const CELLS: usize, const NODES: usize> Default for GridStorage<CELLS, NODE
 
 #[cfg(test)]
 mod tests {
+    use super::search::Visitor;
     use super::*;
     use crate::math::quat::Quat;
+    use crate::math::vec3::Vec3;
     use crate::nn::Linear;
     use crate::rng::Rng;
     use crate::tree::Tree;
