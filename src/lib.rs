@@ -1,7 +1,67 @@
-#![doc = include_str!("../README.md")]
+//! Collision-free six-degree-of-freedom pose paths for spacecraft rendezvous
+//! and docking: RRT* over SE(3) with poses as unit dual quaternions, edges by
+//! screw linear interpolation (ScLERP) or, as the baseline, a straight line
+//! and SLERP. Built to run inside flight software, so every call works in
+//! caller memory, does a bounded amount of work and cannot panic.
+//!
+//! # Architecture
+//! Start at [`Planner::step`]: it is one RRT* iteration, and the
+//! [`planner`] module around it says what each step costs and why rewiring
+//! never makes a cycle. The modules form a stack, from the bottom; each
+//! builds on those below it:
+//!
+//! - [`math`]: the sealed [`Real`] trait over `f32` and `f64` (all
+//!   transcendental functions from `libm`), [`Vec3`], [`Quat`],
+//!   [`UnitDualQuat`] and [`Pose`] with log, exp and ScLERP, and the
+//!   [`Metric`];
+//! - [`rng`]: the seeded xorshift stream and the uniform box and rotation
+//!   samplers;
+//! - [`space`]: bounds, goal region, sampling, and steering along screw or
+//!   decoupled edges ([`Steering`]);
+//! - [`tree`]: the fixed-capacity node arena with index links ([`Arena`]);
+//! - [`nn`]: nearest-neighbour indexes over node ids, the exact uniform grid
+//!   [`Grid`] over caller storage ([`GridStorage`]) and the brute-force
+//!   [`Linear`], which is also the tests' oracle;
+//! - [`world`]: the constraints behind one trait, [`World`] (prepare an
+//!   iteration, pose validity, edge freedom, clearance), the keep-out
+//!   spheres [`SphereWorld`], and the edge check with its margin argument;
+//! - [`planner`]: [`Config`], [`Problem`] and [`Planner`], which builds a
+//!   [`SphereWorld`] and takes any other world through
+//!   [`Planner::with_world`].
+//!
+//! Beside the stack, [`error`] holds the small `Copy` errors every layer
+//! returns, and [`metrics`] measures finished paths.
+//!
+//! # Guarantees
+//! - **No heap**: nodes, index and zone order live in caller memory
+//!   ([`Arena`], [`GridStorage`] or plain slices); the repository's `nostd/`
+//!   links the library into a binary with no allocator.
+//! - **Deterministic to the bit**: the same problem, configuration and seed
+//!   give the same path on x86_64, Cortex-M4F, big-endian Cortex-R5F and
+//!   LEON3 (`docs/embedded.md` says what that takes).
+//! - **Bounded work per call**: [`Planner::step`] runs one iteration and
+//!   [`Planner::run`] a given number, with no clock and no callback (the
+//!   bound is in [`planner`](crate::planner#worst-case-work-of-one-iteration)).
+//! - **No panics**: bad input is a [`ConfigError`] naming the field, and
+//!   nothing is half-built (`docs/robustness.md` has one test per input class
+//!   and the fuzz targets).
+//! - **No recursion**: CI checks the call graph of the machine code
+//!   (`.ci/no_recursion.sh`), which also bounds the stack of one step.
+//! - **C API**: the `dqrrt-ffi` crate and its cbindgen header
+//!   `include/dqrrt.h`; the contract is `ffi/README.md`.
+//!
+//! The repository's `README.md` has the set-up commands, a Rust and a C
+//! example and the layout; `docs/` has the measurements and the arguments.
 #![cfg_attr(not(test), no_std)]
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
+
+// The README is no longer the crate doc, but its Rust example must still
+// compile and run: rustdoc tests it as this item's doc, which exists only
+// under `cargo test --doc`.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 pub mod collision;
 pub mod error;
