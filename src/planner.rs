@@ -54,7 +54,7 @@
 //! rounds of `O(K)` each; the shortcut adds one
 //! edge check (its chord is at most the bounds' diagonal) and one more
 //! propagation of at most `n` nodes. Most of that bound is never spent:
-//! see the broad phase of [`MotionCheck::check_edge`].
+//! see the sphere world's broad phase ([`world`](crate::world)).
 //! Nothing else loops; nothing allocates; nothing recurses.
 //!
 //! # Why rewiring never makes a cycle
