@@ -39,7 +39,9 @@ pub enum ConfigError {
     /// A goal tolerance is negative, NaN or infinite.
     GoalToleranceInvalid,
     /// A keep-out zone has a non-finite center, or a radius that is not a
-    /// positive finite number.
+    /// positive finite number; or zones were given beside a custom world
+    /// ([`Planner::with_world`](crate::Planner::with_world)), or that
+    /// world's own inputs are invalid.
     KeepOutInvalid,
     /// `max_step` is not a positive finite number.
     MaxStepInvalid,
@@ -85,7 +87,9 @@ impl fmt::Display for ConfigError {
             Self::GoalInCollision => "goal is inside a keep-out zone",
             Self::NotPlanar => "planar problem with an out-of-plane rotation",
             Self::GoalToleranceInvalid => "goal tolerance is negative or not finite",
-            Self::KeepOutInvalid => "keep-out zone is not finite or its radius is not positive",
+            Self::KeepOutInvalid => {
+                "keep-out zone is not finite or its radius is not positive (or zones beside a custom world)"
+            }
             Self::MaxStepInvalid => "max_step is not positive and finite",
             Self::GoalBiasInvalid => "goal_bias is not in [0, 1]",
             Self::TranslationWeightInvalid => "w_t is not positive and finite",

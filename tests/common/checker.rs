@@ -1,7 +1,6 @@
 //! An independent path checker for the planner's output, in `f64`.
 //!
-//! It does **not** use the planner's edge check (`MotionCheck`, `KeepOut`,
-//! the `collision` module) nor the crate's interpolation, log/exp or metric.
+//! It does **not** use the planner's edge check (the `world` module) nor the crate's interpolation, log/exp or metric.
 //! Every edge is re-built here from the definitions, on `[f64; 3]` /
 //! `[f64; 4]` arrays:
 //! - `Screw`: `a (a^-1 b)^s` with `b` negated first when `q_a . q_b < 0`.
@@ -24,7 +23,7 @@
 //!
 //! Checks (see [`check_path`]): every edge re-sampled at arc-length spacing
 //! at most `edge_resolution / 10`, both ends included; clearance `> 0` from
-//! every sphere at every sample; inside the bounds (a planar axis within a
+//! every sphere and every half-space at every sample; inside the bounds (a planar axis within a
 //! rounding tolerance of its value; other axes exact at the nodes, and
 //! between them within `edge_resolution / 2` for screw edges (a helix may
 //! bulge out between the planner's samples, which are at most
@@ -261,6 +260,10 @@ pub struct Spec {
     pub tol_translation: f64,
     pub tol_rotation: f64,
     pub spheres: Vec<(V3, f64)>,
+    /// Half-spaces `(n, d)` that every pose must keep strictly inside,
+    /// `n . t < d` (none from [`Spec::new`]: a test with another world adds
+    /// its own).
+    pub half_spaces: Vec<(V3, f64)>,
     pub w_t: f64,
     pub w_r: f64,
     pub edge_resolution: f64,
@@ -288,6 +291,7 @@ impl Spec {
                 .iter()
                 .map(|s| (v(s.center), s.radius.to_f64()))
                 .collect(),
+            half_spaces: Vec::new(),
             w_t: c.w_t.to_f64(),
             w_r: c.w_r.to_f64(),
             edge_resolution: c.edge_resolution.to_f64(),
@@ -487,6 +491,15 @@ pub fn check_path<R: Real>(
                     ));
                 }
             }
+            for (hi, (n, d)) in spec.half_spaces.iter().enumerate() {
+                let cl = (d - dot(*n, x)) / norm(*n);
+                rep.min_clearance = rep.min_clearance.min(cl);
+                if !(cl > 0.0) {
+                    return Err(format!(
+                        "edge {e} at s = {s}: {x:?} is outside half-space {hi} (clearance {cl})"
+                    ));
+                }
+            }
             for (ax, &xv) in x.iter().enumerate() {
                 let (lo, hi) = (spec.bounds_min[ax], spec.bounds_max[ax]);
                 if lo == hi {
@@ -509,7 +522,7 @@ pub fn check_path<R: Real>(
             }
         }
     }
-    if spec.spheres.is_empty() {
+    if spec.spheres.is_empty() && spec.half_spaces.is_empty() {
         rep.min_clearance = f64::INFINITY;
     }
     rep.cost = cost;
