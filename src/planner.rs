@@ -36,8 +36,9 @@
 //! step of RRT*-Smart (Nasir et al. 2013) done inside the tree, so costs stay
 //! the sums of edge costs and the path is still a tree path. It costs one
 //! edge check per iteration, uses no random numbers, and makes the paths of
-//! the scenario files 10-20 % cheaper at the same iteration count (plain
-//! RRT* leaves long zig-zags of randomly rotated nodes on the path).
+//! the scenario files markedly cheaper at the same iteration count (plain
+//! RRT* leaves long zig-zags of randomly rotated nodes on the path;
+//! docs/performance.md has the figures).
 //! [`Planner::set_path_shortcut`] turns it off (plain RRT*).
 //!
 //! # Worst-case work of one iteration

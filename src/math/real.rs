@@ -304,11 +304,9 @@ impl_real!(
 );
 
 // Square roots. On 32-bit ARM hard-float targets libm's `sqrtf`/`sqrt` have
-// no fast path (a bit-by-bit integer algorithm: about 50 instructions for
-// `f32`, more for `f64`), while the FPU has `vsqrt`. Measured on the default
-// scenario (4000 iterations, instructions per iteration): Cortex-M4F f32
-// 399,853 -> 223,985; Cortex-R5F f32 322,826 -> 144,753, f64 457,274 ->
-// 133,577; every hash unchanged (docs/embedded.md). The bits cannot differ:
+// no fast path (a bit-by-bit integer algorithm), while the FPU has `vsqrt`:
+// what that saves is in docs/embedded.md, "Hardware square root on ARM".
+// The bits cannot differ:
 // IEEE 754 requires a correctly rounded square root and libm's is correctly
 // rounded too, so every input that is not NaN gives the same result (a NaN
 // result may differ in its payload only; the planner never looks at NaN

@@ -105,10 +105,9 @@ fn swap_pair<T>(v: &mut [T], i: usize, j: usize) {
 
 /// Restores the max-heap below `i` (by (distance, id)).
 ///
-/// The zone order's `heap_sort` (src/collision.rs) has its own sift: one
-/// generic sift for both made the same plans but cost 1.7 % more
-/// instructions per run on Cortex-M4F and Cortex-R5F in `f32` (exact QEMU
-/// counts), and 0.3-2.3 % more on the host when kept out of line.
+/// The zone order's `heap_sort` (src/world/zones.rs) has its own sift: one
+/// generic sift for both was measured slower on the flight targets
+/// (docs/performance-journal.md, item 16).
 fn sift_down<R: Real>(v: &mut [Neighbour<R>], mut i: usize) {
     let n = v.len();
     // each round moves one level down: at most log2(K) rounds

@@ -68,8 +68,8 @@ pub struct ZoneOrder<'a, R> {
 }
 
 impl<'a, R: Real> ZoneOrder<'a, R> {
-    /// Below this many zones a pass over all of them is as cheap (with 30
-    /// and 48 zones the ordered gathering ran more instructions).
+    /// Below this many zones a pass over all of them is as cheap
+    /// (docs/performance-journal.md, item 9).
     pub const MIN_ZONES: usize = 64;
 
     /// No zones in order (gathering reads every zone).

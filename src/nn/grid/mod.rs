@@ -7,8 +7,9 @@
 //! order; a cell's head is the row's first node at or after that cell. So
 //! the cells `a..=b` of a row are one walk, from the head of `a` to the
 //! head of `b + 1`: the list's length, which no branch predictor can guess,
-//! ends one loop per row instead of one per cell. (With a list per cell that
-//! exit was about 40 % of the mispredicted branches of a planner run.) The
+//! ends one loop per row instead of one per cell (a list per cell made that
+//! exit most of a run's mispredicted branches: docs/performance-journal.md,
+//! item 15). The
 //! rows run along the axis with the most cells (a plane `x = const` gets
 //! rows along `y`, not rows of one cell), and a row longer than 64 cells is
 //! cut into lists of 64, so that an insert, which walks back over the empty
