@@ -69,7 +69,7 @@ use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
 use crate::math::real::Real;
-use crate::math::slack::{self, planar_tolerance};
+use crate::math::slack;
 use crate::nn::{Linear, NearestIndex, Neighbour, Neighbours, Query};
 use crate::rng::Rng;
 use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
@@ -902,7 +902,7 @@ impl<R: Real> Config<R> {
         // countable in u32 checks, and the diagonal itself finite; a fixed axis
         // admits poses `planar_tolerance` off the plane on either side, so the
         // box the poses can span is that much wider on each of the three axes
-        let diag = b.diagonal() + planar_tolerance(b) * R::from_f64(6.0);
+        let diag = b.diagonal() + b.planar_tolerance() * R::from_f64(6.0);
         if !diag.is_finite()
             || !((diag * R::FRAC_PI_2 / c.edge_resolution) < R::from_f64(slack::MAX_EDGE_CHECKS))
         {
@@ -956,7 +956,7 @@ impl<R: Real> Problem<'_, R> {
             Pose::try_new(self.start.translation, self.start.rotation).ok_or(E::StartInvalid)?;
         let goal =
             Pose::try_new(self.goal.translation, self.goal.rotation).ok_or(E::GoalInvalid)?;
-        let tol = planar_tolerance(b);
+        let tol = b.planar_tolerance();
         if !b.contains(start.translation, tol) {
             return Err(E::StartOutOfBounds);
         }

@@ -73,6 +73,14 @@ impl<R: Real> Bounds<R> {
         !((v - n.scale(v.dot(n))).norm() > R::from_f64(crate::math::slack::NOT_PLANAR))
     }
 
+    /// A bound on the fixed-axis wobble of planar screw motions in the box:
+    /// [`slack::rel`](crate::math::slack::rel) of `1 + ` its diagonal.
+    #[inline]
+    pub fn planar_tolerance(&self) -> R {
+        let scale = R::ONE + self.diagonal();
+        scale * crate::math::slack::rel::<R>()
+    }
+
     /// The length of the box's diagonal.
     pub fn diagonal(&self) -> R {
         self.min.distance(self.max)

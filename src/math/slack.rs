@@ -26,12 +26,12 @@
 //! - [`MAX_EDGE_CHECKS`] (`4e9`): the most checked poses one edge may need,
 //!   so that the count fits a `u32` with room to spare.
 //!
-//! The planar tolerance of a box ([`planar_tolerance`]) is `rel` of its
-//! size: the wobble of an in-plane screw motion, which is planar
-//! analytically, is a few roundings of its coordinates.
+//! The planar tolerance of a box
+//! ([`Bounds::planar_tolerance`](crate::space::Bounds::planar_tolerance))
+//! is `rel` of its size: the wobble of an in-plane screw motion, which is
+//! planar analytically, is a few roundings of its coordinates.
 
 use crate::math::real::Real;
-use crate::space::Bounds;
 
 /// `64 eps`: the relative slack of a short expression (see the module docs).
 #[inline(always)]
@@ -54,11 +54,3 @@ pub const HELIX_LENGTH: f64 = 1e-6;
 
 /// The most checked poses one edge may need (fits a `u32` with room).
 pub const MAX_EDGE_CHECKS: f64 = 4.0e9;
-
-/// A bound on the fixed-axis wobble of planar screw motions in `b`:
-/// [`rel`] of `1 + ` its diagonal.
-#[inline]
-pub fn planar_tolerance<R: Real>(b: &Bounds<R>) -> R {
-    let scale = R::ONE + b.diagonal();
-    scale * rel::<R>()
-}

@@ -89,7 +89,7 @@ pub struct Limits<R> {
     /// The box every checked pose's translation must lie in.
     pub bounds: Bounds<R>,
     /// Tolerance for a fixed (planar) axis
-    /// ([`planar_tolerance`](crate::math::slack::planar_tolerance)).
+    /// ([`Bounds::planar_tolerance`]).
     pub planar_tol: R,
     /// Longest arc length (m) between two checked poses.
     pub resolution: R,
@@ -100,7 +100,7 @@ impl<R: Real> Limits<R> {
     pub fn new(bounds: Bounds<R>, resolution: R) -> Self {
         Self {
             bounds,
-            planar_tol: crate::math::slack::planar_tolerance(&bounds),
+            planar_tol: bounds.planar_tolerance(),
             resolution,
         }
     }
