@@ -5,7 +5,7 @@
 
 use super::scenario::Scenario;
 use dqrrt::nn::Grid;
-use dqrrt::{Arena, Linear, NearestIndex, Node, Planner, Pose, Problem, Real, Steering};
+use dqrrt::{Arena, Config, Linear, NearestIndex, Node, Planner, Pose, Problem, Real, Steering};
 use std::time::Instant;
 
 /// What one planning run produced.
@@ -125,12 +125,8 @@ pub fn run_with<R: Real>(
         IndexKind::Linear => run_impl::<R, _, NARROW_K>(s, o, Linear, 0, x),
         IndexKind::Grid => {
             let config = s.config::<R>(o.steering, o.seed);
-            let (bounds, ..) = s.parts::<R>();
-            let cap = s.planner.max_nodes;
-            let mut heads = vec![0u32; Grid::required_cells(&bounds, &config, cap)];
-            let mut next = vec![0u32; cap];
-            let extra = (heads.len() + next.len()) * core::mem::size_of::<u32>();
-            let grid = Grid::new(&config, &mut heads, &mut next);
+            let (mut heads, mut next) = (Vec::new(), Vec::new());
+            let (grid, extra) = grid_index(s, &config, &mut heads, &mut next);
             if wide {
                 run_impl::<R, _, WIDE_K>(s, o, grid, extra, x)
             } else {
@@ -138,6 +134,26 @@ pub fn run_with<R: Real>(
             }
         }
     }
+}
+
+/// The grid index of a run of `s` with `config`, on storage the caller
+/// keeps: sizes `heads` (`Grid::required_cells`) and `next` (one link per
+/// node of the arena) and returns the grid and the bytes of that storage.
+/// The one place the examples build a `Grid`.
+pub fn grid_index<'a, R: Real>(
+    s: &Scenario,
+    config: &Config<R>,
+    heads: &'a mut Vec<u32>,
+    next: &'a mut Vec<u32>,
+) -> (Grid<'a, R>, usize) {
+    let (bounds, ..) = s.parts::<R>();
+    let cap = s.planner.max_nodes;
+    heads.clear();
+    heads.resize(Grid::required_cells(&bounds, config, cap), 0);
+    next.clear();
+    next.resize(cap, 0);
+    let bytes = (heads.len() + next.len()) * core::mem::size_of::<u32>();
+    (Grid::new(config, heads, next), bytes)
 }
 
 fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
