@@ -9,8 +9,11 @@
 //! `--svg` draws the tree and best path (three orthogonal views and one
 //! oblique view, the same picture as `compare --svg` draws per mode).
 //! `--index` picks the nearest-neighbour index (default `linear`); both give
-//! the same path bits, only the time and `bytes used` differ.
+//! the same path bits, only the time and `bytes used` differ. `--help` is
+//! the manual.
 
+#[path = "common/cli.rs"]
+mod cli;
 #[path = "common/plot.rs"]
 mod plot;
 #[path = "common/runner.rs"]
@@ -18,54 +21,75 @@ mod runner;
 #[path = "common/scenario.rs"]
 mod scenario;
 
+use clap::Parser;
 use runner::{Extras, IndexKind, RunOptions, run_with};
-use scenario::{Scenario, parse_steering, steering_name};
+use scenario::{Scenario, steering_name};
 use serde_json::json;
 use std::process::ExitCode;
 
+/// Plans one scenario with the dual-quaternion RRT* and prints a summary.
+///
+/// Without --scenario it plans the built-in default, the seed paper's multi-obstacle
+/// scene (scenarios/multi-obstacle-3d.json). The summary goes to stdout; --out writes
+/// the run as JSON, --svg draws it. Exit status: 0 when a path was found, 1 when not,
+/// 2 on bad arguments or input.
+#[derive(Parser)]
+#[command(
+    name = "plan",
+    verbatim_doc_comment,
+    args_override_self = true,
+    allow_negative_numbers = true,
+    disable_help_flag = true,
+    after_help = cli::SCENARIO_FORMAT
+)]
 struct Args {
+    /// Scenario file to plan (JSON, the format of scenarios/README.md).
+    /// Default: the built-in multi-obstacle scene.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     scenario: Option<String>,
+    /// Steering between poses: `screw` (ScLERP: translation and rotation along one
+    /// screw motion) or `decoupled` (straight-line translation, SLERP rotation).
+    #[arg(
+        long,
+        value_name = "screw|decoupled",
+        default_value = "screw",
+        value_parser = cli::steering,
+        verbatim_doc_comment
+    )]
     steering: dqrrt::Steering,
+    /// Seed of the planner's random sampling (a whole number).
+    /// Default: the scenario's `planner.seed`.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
     seed: Option<u64>,
+    /// Iterations to run (a count; the planner keeps improving the path until the
+    /// last). Default: the scenario's `planner.max_iterations`.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
     iterations: Option<u32>,
+    /// Write the run as JSON to FILE: scenario, steering, seed, solved,
+    /// iterations, nodes, cost (the scenario's metric), wall_ms (milliseconds),
+    /// first_solution_iteration, and path: the poses from start to goal, each a
+    /// position (m) and an orientation (unit quaternion [w, x, y, z]).
+    /// Default: no JSON.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     out: Option<String>,
+    /// Draw the tree and the best path to FILE (SVG: three orthogonal views and an
+    /// oblique one, keep-out zones to scale). Default: no picture.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     svg: Option<String>,
+    /// Nearest-neighbour index: `linear` (a scan of every node) or `grid` (uniform
+    /// grid). Both give the same path, bit for bit; only the time and the bytes
+    /// used differ.
+    #[arg(
+        long,
+        value_name = "linear|grid",
+        default_value = "linear",
+        value_parser = cli::index,
+        verbatim_doc_comment
+    )]
     index: IndexKind,
-}
-
-fn parse_args() -> Result<Args, String> {
-    let mut a = Args {
-        scenario: None,
-        steering: dqrrt::Steering::Screw,
-        seed: None,
-        iterations: None,
-        out: None,
-        svg: None,
-        index: IndexKind::Linear,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
-        match flag.as_str() {
-            "--scenario" => a.scenario = Some(value()?),
-            "--steering" => a.steering = parse_steering(&value()?)?,
-            "--seed" => a.seed = Some(value()?.parse().map_err(|e| format!("--seed: {e}"))?),
-            "--iterations" => {
-                a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
-            }
-            "--out" => a.out = Some(value()?),
-            "--svg" => a.svg = Some(value()?),
-            "--index" => a.index = IndexKind::parse(&value()?)?,
-            "-h" | "--help" => {
-                println!(
-                    "usage: plan [--scenario FILE] [--steering screw|decoupled] [--seed N] [--iterations N] [--out FILE] [--svg FILE] [--index linear|grid]"
-                );
-                std::process::exit(0);
-            }
-            other => return Err(format!("unknown flag `{other}` (try --help)")),
-        }
-    }
-    Ok(a)
+    /// Print this manual.
+    #[arg(short, long, action = clap::ArgAction::HelpLong)]
+    help: Option<bool>,
 }
 
 fn main() -> ExitCode {
@@ -79,7 +103,7 @@ fn main() -> ExitCode {
 }
 
 fn real_main() -> Result<ExitCode, String> {
-    let args = parse_args()?;
+    let args: Args = cli::parse();
     let sc = match &args.scenario {
         Some(p) => Scenario::load(p)?,
         None => Scenario::default_scenario(),
