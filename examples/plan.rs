@@ -8,7 +8,7 @@
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
 //! `--svg` draws the tree and best path (three orthogonal views and one
 //! oblique view, the same picture as `compare --svg` draws per mode).
-//! `--index` picks the nearest-neighbour index (default `linear`); both give
+//! `--index` picks the nearest-neighbour index (default `grid`); both give
 //! the same path bits, only the time and `bytes used` differ. `--help` is
 //! the manual.
 
@@ -65,7 +65,7 @@ struct Args {
     /// last). Default: the scenario's `planner.max_iterations`.
     #[arg(long, value_name = "N", verbatim_doc_comment)]
     iterations: Option<u32>,
-    /// Write the run as JSON to FILE: scenario, steering, seed, solved,
+    /// Write the run as JSON to FILE: scenario, steering, index, seed, solved,
     /// iterations, nodes, cost (the scenario's metric), wall_ms (milliseconds),
     /// first_solution_iteration, and path: the poses from start to goal, each a
     /// position (m) and an orientation (unit quaternion [w, x, y, z]).
@@ -76,13 +76,13 @@ struct Args {
     /// oblique one, keep-out zones to scale). Default: no picture.
     #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     svg: Option<String>,
-    /// Nearest-neighbour index: `linear` (a scan of every node) or `grid` (uniform
-    /// grid). Both give the same path, bit for bit; only the time and the bytes
+    /// Nearest-neighbour index: `grid` (uniform grid) or `linear` (a scan of every
+    /// node). Both give the same path, bit for bit; only the time and the bytes
     /// used differ.
     #[arg(
         long,
         value_name = "linear|grid",
-        default_value = "linear",
+        default_value = "grid",
         value_parser = cli::index,
         verbatim_doc_comment
     )]
@@ -120,6 +120,7 @@ fn real_main() -> Result<ExitCode, String> {
     let r = run_with::<f64>(&sc, opts, args.index, Extras::default())?;
     println!("scenario   {}", sc.name);
     println!("steering   {}", steering_name(args.steering));
+    println!("index      {}", args.index.name());
     println!("seed       {seed}");
     println!("solved     {}", r.solved);
     println!("iterations {}", r.iterations);
@@ -153,6 +154,7 @@ fn real_main() -> Result<ExitCode, String> {
         let doc = json!({
             "scenario": sc.name,
             "steering": steering_name(args.steering),
+            "index": args.index.name(),
             "seed": seed,
             "solved": r.solved,
             "iterations": r.iterations,
