@@ -6,66 +6,123 @@
 //!     [--steering screw,decoupled] [--index linear,grid] [--iterations N]
 //!     [--precision f64|f32] [--scaling] [--no-shortcut] [--max-neighbours N]
 //! ```
-//! `--no-shortcut` runs plain RRT* (the planner's best-path shortcut off).
-//! `--max-neighbours N` (1 to 256, default 64, the library's default) caps
-//! the neighbours choose-parent and rewiring see; above 64 the planner is
-//! built with room for 256, more than any scenario's rewire radius holds, so
-//! the neighbour set is the whole radius set, as in OMPL's fixed-radius RRT*
-//! (which has no cap). `bytes` counts the planner as built.
-//! Defaults: every built-in scenario, seeds 1-10, both steerings, both
-//! indexes, each scenario's own `max_iterations`, f64.
-//!
-//! Each line has: `scenario`, `seed`, `steering`, `index`, `precision`,
-//! `shortcut`, `max_neighbours`, `iterations`, `wall_ms`, `us_per_iter`, `first_solution_iteration`,
-//! `first_solution_ms`, `solved`, `cost`, `nodes`, `bytes` (planner, node
-//! arena, index storage and, with 64 zones or more, the zone order) and
-//! `bytes_per_node` (`bytes / max_nodes`), plus
-//! `cpu_ms` / `cpu_us_per_iter` (the planning thread's CPU time, Linux only;
-//! steadier than the wall clock on a shared machine).
-//!
-//! `--scaling` runs scale-50k (or the given scenario) and prints one line per
-//! 1000 iterations (`iterations`, `nodes`, `ms_per_1000`), then one summary
-//! line per tree size of about 1k, 10k and 49k nodes (the 1000-iteration
-//! block during which the tree passes that size; 49k is the last block before
-//! the arena is full, after which iterations only rewire).
+//! `--help` is the manual: every flag with its default, and the keys of the
+//! JSON lines (of a run, and of `--scaling`'s per-block and summary lines).
+//! It is the doc comment of `Args` and of its fields, below.
 
+#[path = "common/cli.rs"]
+mod cli;
 #[path = "common/runner.rs"]
 mod runner;
 #[path = "common/scenario.rs"]
 mod scenario;
 
+use clap::{Parser, ValueEnum};
 use runner::{Extras, IndexKind, RunOptions, RunResult, run_with};
-use scenario::{ALL, Scenario, parse_steering, steering_name};
+use scenario::{ALL, Scenario, steering_name};
 use serde_json::json;
 use std::process::ExitCode;
 
+/// Benchmark harness: scenarios x seeds x steering x index, one JSON line per run.
+///
+/// Build with --release: the timings of a debug build mean nothing. Each line has
+/// scenario, seed, steering, index, precision, shortcut, max_neighbours, iterations,
+/// wall_ms, us_per_iter (microseconds per iteration), cpu_ms and cpu_us_per_iter (the
+/// planning thread's CPU time, Linux only, else null; steadier than the wall clock on
+/// a shared machine), first_solution_iteration, first_solution_ms, solved, cost (the
+/// scenario's metric, null when unsolved), nodes, bytes (planner, node arena, index
+/// storage and, with 64 zones or more, the zone order, as built) and bytes_per_node
+/// (bytes / the scenario's max_nodes).
+///
+/// With --scaling the lines are instead one per 1000 iterations (iterations, nodes,
+/// ms_per_1000, cpu_ms_per_1000), then one summary line per tree size of about 1k,
+/// 10k and 49k nodes (scaling_at_nodes, block_nodes, ms_per_1000, cpu_ms_per_1000:
+/// the 1000-iteration block during which the tree passes that size; 49k is the last
+/// block before the arena is full, after which iterations only rewire).
+#[derive(Parser)]
+#[command(
+    name = "bench",
+    verbatim_doc_comment,
+    args_override_self = true,
+    allow_negative_numbers = true,
+    disable_help_flag = true
+)]
 struct Args {
-    scenarios: Vec<Scenario>,
-    seeds: Vec<u64>,
+    /// Scenarios to run: names of built-in scenarios (listed below) or scenario
+    /// files, comma-separated; the flag may be repeated and the lists add up.
+    /// Default: every built-in scenario (with --scaling: scale-50k).
+    #[arg(long, value_name = "NAME|FILE", value_delimiter = ',', verbatim_doc_comment)]
+    scenario: Vec<String>,
+    /// Seeds of the planner's random sampling: a range `1-10` (inclusive), a list
+    /// `1,2,5`, or both (`1-3,7`); each scenario runs every seed.
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "1-10",
+        value_parser = cli::seeds,
+        verbatim_doc_comment
+    )]
+    seeds: cli::Seeds,
+    /// Steering modes to run, comma-separated: `screw` (ScLERP) and/or `decoupled`
+    /// (straight-line translation, SLERP rotation).
+    #[arg(
+        long,
+        value_name = "screw,decoupled",
+        value_delimiter = ',',
+        action = clap::ArgAction::Set,
+        default_value = "screw,decoupled",
+        value_parser = cli::steering,
+        verbatim_doc_comment
+    )]
     steering: Vec<dqrrt::Steering>,
+    /// Nearest-neighbour indexes to run, comma-separated: `linear` (a scan of every
+    /// node) and/or `grid` (uniform grid). Both give the same paths, bit for bit.
+    #[arg(
+        long,
+        value_name = "linear,grid",
+        value_delimiter = ',',
+        action = clap::ArgAction::Set,
+        default_value = "linear,grid",
+        value_parser = cli::index,
+        verbatim_doc_comment
+    )]
     index: Vec<IndexKind>,
+    /// Iterations per run (a count). Default: each scenario's
+    /// `planner.max_iterations`.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
     iterations: Option<u32>,
-    f32: bool,
+    /// Floating-point precision of the planner: `f64` or `f32`.
+    #[arg(long, value_name = "f64|f32", default_value = "f64", verbatim_doc_comment)]
+    precision: Precision,
+    /// Scaling mode: one line per 1000 iterations and the summary lines described
+    /// above, on scale-50k unless --scenario is given.
+    #[arg(long, verbatim_doc_comment)]
     scaling: bool,
+    /// Plain RRT*: the planner's best-path shortcut off. Default: on.
+    #[arg(long, verbatim_doc_comment)]
     no_shortcut: bool,
-    max_neighbours: u32,
+    /// Cap on the neighbours choose-parent and rewiring see (a count, 1 to 256).
+    /// Default: 64, the library's. Above 64 the planner is built with room for 256,
+    /// more than any scenario's rewire radius holds, so the neighbour set is the
+    /// whole radius set, as in OMPL's fixed-radius RRT* (which has no cap); `bytes`
+    /// counts the planner as built.
+    #[arg(
+        long,
+        value_name = "N",
+        value_parser = clap::value_parser!(u32).range(1..=runner::WIDE_K as i64),
+        verbatim_doc_comment
+    )]
+    max_neighbours: Option<u32>,
+    /// Print this manual.
+    #[arg(short, long, action = clap::ArgAction::HelpLong)]
+    help: Option<bool>,
 }
 
-fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
-    let mut out = Vec::new();
-    for part in s.split(',') {
-        if let Some((a, b)) = part.split_once('-') {
-            let a: u64 = a.parse().map_err(|e| format!("--seeds {part}: {e}"))?;
-            let b: u64 = b.parse().map_err(|e| format!("--seeds {part}: {e}"))?;
-            if b < a || b - a > 100_000 {
-                return Err(format!("--seeds {part}: bad range"));
-            }
-            out.extend(a..=b);
-        } else {
-            out.push(part.parse().map_err(|e| format!("--seeds {part}: {e}"))?);
-        }
-    }
-    Ok(out)
+/// `--precision`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Precision {
+    F64,
+    F32,
 }
 
 fn load_scenario(s: &str) -> Result<Scenario, String> {
@@ -75,85 +132,15 @@ fn load_scenario(s: &str) -> Result<Scenario, String> {
     }
 }
 
-fn parse_args() -> Result<Args, String> {
-    let mut a = Args {
-        scenarios: Vec::new(),
-        seeds: (1..=10).collect(),
-        steering: vec![dqrrt::Steering::Screw, dqrrt::Steering::Decoupled],
-        index: vec![IndexKind::Linear, IndexKind::Grid],
-        iterations: None,
-        f32: false,
-        scaling: false,
-        no_shortcut: false,
-        max_neighbours: 0,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
-        match flag.as_str() {
-            "--scenario" => {
-                for s in value()?.split(',') {
-                    a.scenarios.push(load_scenario(s)?);
-                }
-            }
-            "--seeds" => a.seeds = parse_seeds(&value()?)?,
-            "--steering" => {
-                a.steering = value()?
-                    .split(',')
-                    .map(parse_steering)
-                    .collect::<Result<_, _>>()?
-            }
-            "--index" => {
-                a.index = value()?
-                    .split(',')
-                    .map(IndexKind::parse)
-                    .collect::<Result<_, _>>()?
-            }
-            "--iterations" => {
-                a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
-            }
-            "--precision" => {
-                a.f32 = match value()?.as_str() {
-                    "f32" => true,
-                    "f64" => false,
-                    p => return Err(format!("unknown precision `{p}` (f64|f32)")),
-                }
-            }
-            "--scaling" => a.scaling = true,
-            "--no-shortcut" => a.no_shortcut = true,
-            "--max-neighbours" => {
-                let n: u32 = value()?
-                    .parse()
-                    .map_err(|e| format!("--max-neighbours: {e}"))?;
-                if n == 0 || n as usize > runner::WIDE_K {
-                    return Err(format!("--max-neighbours must be 1 to {}", runner::WIDE_K));
-                }
-                a.max_neighbours = n;
-            }
-            "-h" | "--help" => {
-                println!(
-                    "usage: bench [--scenario NAME|FILE[,..]]... [--seeds 1-10|1,2,5] [--steering screw,decoupled]\n\
-                     \x20            [--index linear,grid] [--iterations N] [--precision f64|f32] [--scaling]\n\
-                     \x20            [--no-shortcut] [--max-neighbours N]\n\
-                     built-in scenarios: {}",
-                    ALL.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
-                );
-                std::process::exit(0);
-            }
-            other => return Err(format!("unknown flag `{other}` (try --help)")),
+/// The scenarios to run: those asked for, in order, or the defaults.
+fn scenarios(a: &Args) -> Result<Vec<Scenario>, String> {
+    if a.scenario.is_empty() {
+        if a.scaling {
+            return Ok(vec![load_scenario("scale-50k")?]);
         }
+        return ALL.iter().map(|(_, text)| Scenario::parse(text)).collect();
     }
-    if a.scenarios.is_empty() {
-        let names: &[&str] = if a.scaling {
-            &["scale-50k"]
-        } else {
-            &ALL.iter().map(|(n, _)| *n).collect::<Vec<_>>()
-        };
-        for n in names {
-            a.scenarios.push(load_scenario(n)?);
-        }
-    }
-    Ok(a)
+    a.scenario.iter().map(|s| load_scenario(s)).collect()
 }
 
 fn one<R: dqrrt::Real>(
@@ -191,11 +178,21 @@ fn main() -> ExitCode {
 }
 
 fn real_main() -> Result<(), String> {
-    let a = parse_args()?;
-    let precision = if a.f32 { "f32" } else { "f64" };
-    for s in &a.scenarios {
+    let a: Args = cli::parse_with(|c| {
+        let names: Vec<&str> = ALL.iter().map(|(n, _)| *n).collect();
+        c.after_help(format!(
+            "Built-in scenarios (the files of scenarios/):\n    {}\n\n{}",
+            names.join(", "),
+            cli::SCENARIO_FORMAT
+        ))
+    });
+    let scenarios = scenarios(&a)?;
+    let f32 = a.precision == Precision::F32;
+    let precision = if f32 { "f32" } else { "f64" };
+    let max_neighbours = a.max_neighbours.unwrap_or(0);
+    for s in &scenarios {
         let iterations = a.iterations.unwrap_or(s.planner.max_iterations);
-        for &seed in &a.seeds {
+        for &seed in &a.seeds.0 {
             for &steering in &a.steering {
                 for &index in &a.index {
                     let o = RunOptions {
@@ -208,9 +205,9 @@ fn real_main() -> Result<(), String> {
                     let x = Extras {
                         checkpoint_every: if a.scaling { 1000 } else { 0 },
                         no_shortcut: a.no_shortcut,
-                        max_neighbours: a.max_neighbours,
+                        max_neighbours,
                     };
-                    let r = if a.f32 {
+                    let r = if f32 {
                         one::<f32>(s, o, index, x)?
                     } else {
                         one::<f64>(s, o, index, x)?
@@ -222,8 +219,8 @@ fn real_main() -> Result<(), String> {
                         "index": index.name(),
                         "precision": precision,
                         "shortcut": !a.no_shortcut,
-                        "max_neighbours": if a.max_neighbours > 0 {
-                            a.max_neighbours
+                        "max_neighbours": if max_neighbours > 0 {
+                            max_neighbours
                         } else {
                             s.config::<f64>(steering, seed).max_neighbours
                         },
