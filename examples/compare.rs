@@ -13,7 +13,10 @@
 //! writes one row per run; `--svg` draws the tree and best path of
 //! `--picture-seed` (default: the first seed) for both modes side by side;
 //! `--cost-svg` plots the best cost against iterations for every seed.
+//! `--help` is the manual.
 
+#[path = "common/cli.rs"]
+mod cli;
 #[path = "common/plot.rs"]
 mod plot;
 #[path = "common/runner.rs"]
@@ -21,6 +24,7 @@ mod runner;
 #[path = "common/scenario.rs"]
 mod scenario;
 
+use clap::Parser;
 use dqrrt::metrics::{PathMetrics, path_metrics};
 use dqrrt::{Edge, KeepOut, Pose, Rng, Steering, Vec3};
 use plot::{CostTraces, Scene};
@@ -34,67 +38,65 @@ const MODES: [Steering; 2] = [Steering::Screw, Steering::Decoupled];
 /// Clearance sampling for the metrics (m of arc length).
 const CLEARANCE_SPACING: f64 = 0.05;
 
+/// Compares the screw (ScLERP) planner with the decoupled baseline on one scenario.
+///
+/// Both steering modes run the same seeds with the same iteration budget. The table
+/// (Markdown: median and quartiles of each path measure over the solved runs, and the
+/// probability that a random screw run has the lower value) goes to stdout and to
+/// --table; one line of progress per run goes to stderr. Then it times the steering
+/// primitive alone (edge set-up plus 8 poses along it) for both modes.
+#[derive(Parser)]
+#[command(
+    name = "compare",
+    verbatim_doc_comment,
+    args_override_self = true,
+    allow_negative_numbers = true,
+    disable_help_flag = true,
+    after_help = cli::SCENARIO_FORMAT
+)]
 struct Args {
+    /// Scenario file to run (JSON, the format of scenarios/README.md).
+    /// Default: the built-in multi-obstacle scene (scenarios/multi-obstacle-3d.json).
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     scenario: Option<String>,
+    /// How many seeds to run per mode (a count, at least 1): the seeds are
+    /// --first-seed, --first-seed + 1, ...
+    #[arg(
+        long,
+        value_name = "N",
+        default_value = "30",
+        value_parser = cli::positive_u32,
+        verbatim_doc_comment
+    )]
     seeds: u32,
+    /// The first seed of the planner's random sampling (a whole number).
+    #[arg(long, value_name = "S", default_value = "1", verbatim_doc_comment)]
     first_seed: u64,
+    /// Iterations per run (a count). Default: the scenario's `planner.max_iterations`.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
     iterations: Option<u32>,
+    /// Write one CSV row per run to FILE (scenario, steering, seed, what the run
+    /// measured and the path's metrics; lengths in m, angles in rad, times in ms).
+    /// Default: no CSV.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     csv: Option<String>,
+    /// Write the table (Markdown, as printed on stdout) to FILE too. Default: stdout only.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     table: Option<String>,
+    /// Draw the tree and the best path of --picture-seed for both modes side by side
+    /// to FILE (SVG: three orthogonal views and an oblique one). Default: no picture.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     svg: Option<String>,
+    /// Plot the best cost against iterations for every seed and both modes to FILE
+    /// (SVG). Default: no plot.
+    #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     cost_svg: Option<String>,
+    /// The seed --svg draws (one of the seeds run). Default: --first-seed.
+    #[arg(long, value_name = "S", verbatim_doc_comment)]
     picture_seed: Option<u64>,
-}
-
-const USAGE: &str = "usage: compare [--scenario FILE] [--seeds N] [--first-seed S] [--iterations N] \
-[--csv FILE] [--table FILE] [--svg FILE] [--cost-svg FILE] [--picture-seed S]";
-
-fn parse_args() -> Result<Args, String> {
-    let mut a = Args {
-        scenario: None,
-        seeds: 30,
-        first_seed: 1,
-        iterations: None,
-        csv: None,
-        table: None,
-        svg: None,
-        cost_svg: None,
-        picture_seed: None,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
-        match flag.as_str() {
-            "--scenario" => a.scenario = Some(value()?),
-            "--seeds" => a.seeds = value()?.parse().map_err(|e| format!("--seeds: {e}"))?,
-            "--first-seed" => {
-                a.first_seed = value()?.parse().map_err(|e| format!("--first-seed: {e}"))?
-            }
-            "--iterations" => {
-                a.iterations = Some(value()?.parse().map_err(|e| format!("--iterations: {e}"))?)
-            }
-            "--csv" => a.csv = Some(value()?),
-            "--table" => a.table = Some(value()?),
-            "--svg" => a.svg = Some(value()?),
-            "--cost-svg" => a.cost_svg = Some(value()?),
-            "--picture-seed" => {
-                a.picture_seed = Some(
-                    value()?
-                        .parse()
-                        .map_err(|e| format!("--picture-seed: {e}"))?,
-                )
-            }
-            "-h" | "--help" => {
-                println!("{USAGE}");
-                std::process::exit(0);
-            }
-            other => return Err(format!("unknown flag `{other}` (try --help)")),
-        }
-    }
-    if a.seeds == 0 {
-        return Err("--seeds must be at least 1".into());
-    }
-    Ok(a)
+    /// Print this manual.
+    #[arg(short, long, action = clap::ArgAction::HelpLong)]
+    help: Option<bool>,
 }
 
 /// One run: what the runner measured and the path's metrics.
@@ -393,7 +395,7 @@ fn main() -> ExitCode {
 }
 
 fn real_main() -> Result<ExitCode, String> {
-    let args = parse_args()?;
+    let args: Args = cli::parse();
     let sc = match &args.scenario {
         Some(p) => Scenario::load(p)?,
         None => Scenario::default_scenario(),
