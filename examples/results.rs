@@ -9,53 +9,63 @@
 //! ```text
 //! cargo run --release --example results -- [--seeds N] [--only NAME]... [--skip NAME]... [--f32]
 //! ```
-//! Prints a Markdown table. Run it alone (timings), in release.
+//! Prints a Markdown table. Run it alone (timings), in release. `--help` is
+//! the manual.
 
 #[path = "../tests/common/checker.rs"]
 mod checker;
+#[path = "common/cli.rs"]
+mod cli;
 #[path = "common/runner.rs"]
 mod runner;
 #[path = "common/scenario.rs"]
 mod scenario;
 
+use clap::Parser;
 use dqrrt::{Linear, Node, Planner, Problem, Real, Steering};
 use runner::RunOptions;
 use scenario::{Scenario, steering_name};
 use std::process::ExitCode;
 
+/// The per-scenario figures of docs/planner-results.md, as a Markdown table.
+///
+/// Every built-in scenario, both steering modes, seeds 1 to --seeds, each scenario's own
+/// iteration budget, the linear index. Per (scenario, steering): seeds solved, paths
+/// the independent checker accepts, median cost, median first-solution iteration,
+/// median wall time (ms) and median microseconds per iteration; then the sizes in bytes
+/// of a node and of the planner. One line of progress per run goes to stderr. Run it
+/// alone (timings), in release.
+#[derive(Parser)]
+#[command(
+    name = "results",
+    verbatim_doc_comment,
+    args_override_self = true,
+    allow_negative_numbers = true,
+    disable_help_flag = true
+)]
 struct Args {
+    /// Seeds per scenario and steering (a count, at least 1): seeds 1 to N.
+    #[arg(
+        long,
+        value_name = "N",
+        default_value = "10",
+        value_parser = cli::positive_u64,
+        verbatim_doc_comment
+    )]
     seeds: u64,
+    /// Run only this built-in scenario (by name); repeat for more.
+    /// Default: all of them.
+    #[arg(long, value_name = "NAME", verbatim_doc_comment)]
     only: Vec<String>,
+    /// Leave out this built-in scenario (by name); repeat for more.
+    #[arg(long, value_name = "NAME", verbatim_doc_comment)]
     skip: Vec<String>,
+    /// Plan in f32 instead of f64.
+    #[arg(long, verbatim_doc_comment)]
     f32: bool,
-}
-
-fn parse_args() -> Result<Args, String> {
-    let mut a = Args {
-        seeds: 10,
-        only: Vec::new(),
-        skip: Vec::new(),
-        f32: false,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
-        match flag.as_str() {
-            "--seeds" => a.seeds = value()?.parse().map_err(|e| format!("--seeds: {e}"))?,
-            "--only" => a.only.push(value()?),
-            "--skip" => a.skip.push(value()?),
-            "--f32" => a.f32 = true,
-            "-h" | "--help" => {
-                println!("usage: results [--seeds N] [--only NAME]... [--skip NAME]... [--f32]");
-                std::process::exit(0);
-            }
-            other => return Err(format!("unknown flag `{other}` (try --help)")),
-        }
-    }
-    if a.seeds == 0 {
-        return Err("--seeds must be at least 1".into());
-    }
-    Ok(a)
+    /// Print this manual.
+    #[arg(short, long, action = clap::ArgAction::HelpLong)]
+    help: Option<bool>,
 }
 
 fn median(v: &mut [f64]) -> Option<f64> {
@@ -153,7 +163,13 @@ fn main() -> ExitCode {
 }
 
 fn real_main() -> Result<(), String> {
-    let a = parse_args()?;
+    let a: Args = cli::parse_with(|c| {
+        let names: Vec<&str> = scenario::ALL.iter().map(|(n, _)| *n).collect();
+        c.after_help(format!(
+            "Built-in scenarios (the files of scenarios/, format in scenarios/README.md):\n    {}",
+            names.join(", ")
+        ))
+    });
     let precision = if a.f32 { "f32" } else { "f64" };
     println!(
         "| scenario | steering | solved | checker ok | median cost | median first-solution iteration | median wall ms | median us/iteration | iterations |"
