@@ -51,7 +51,12 @@ struct Args {
     /// Scenarios to run: names of built-in scenarios (listed below) or scenario
     /// files, comma-separated; the flag may be repeated and the lists add up.
     /// Default: every built-in scenario (with --scaling: scale-50k).
-    #[arg(long, value_name = "NAME|FILE", value_delimiter = ',', verbatim_doc_comment)]
+    #[arg(
+        long,
+        value_name = "NAME|FILE",
+        value_delimiter = ',',
+        verbatim_doc_comment
+    )]
     scenario: Vec<String>,
     /// Seeds of the planner's random sampling: a range `1-10` (inclusive), a list
     /// `1,2,5`, or both (`1-3,7`); each scenario runs every seed.
@@ -92,7 +97,12 @@ struct Args {
     #[arg(long, value_name = "N", verbatim_doc_comment)]
     iterations: Option<u32>,
     /// Floating-point precision of the planner: `f64` or `f32`.
-    #[arg(long, value_name = "f64|f32", default_value = "f64", verbatim_doc_comment)]
+    #[arg(
+        long,
+        value_name = "f64|f32",
+        default_value = "f64",
+        verbatim_doc_comment
+    )]
     precision: Precision,
     /// Scaling mode: one line per 1000 iterations and the summary lines described
     /// above, on scale-50k unless --scenario is given.

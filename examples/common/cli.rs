@@ -61,10 +61,10 @@ fn one_line(e: &clap::Error) -> String {
         .strip_prefix("error: ")
         .unwrap_or(first.trim())
         .to_string();
-    if let Some(ContextValue::Strings(v)) = e.get(ContextKind::ValidValue) {
-        if !v.is_empty() {
-            line.push_str(&format!(" (possible values: {})", v.join(", ")));
-        }
+    if let Some(ContextValue::Strings(v)) = e.get(ContextKind::ValidValue)
+        && !v.is_empty()
+    {
+        line.push_str(&format!(" (possible values: {})", v.join(", ")));
     }
     for kind in [ContextKind::SuggestedArg, ContextKind::SuggestedValue] {
         match e.get(kind) {
