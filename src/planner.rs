@@ -693,7 +693,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         let Some((parent, cost)) = self.choose_parent(&new, Some(near)) else {
             return;
         };
-        let Ok(id) = self.tree.push(new, cost, parent) else {
+        let Ok(id) = self.tree.push(Pose { ..new }, cost, parent) else {
             return;
         };
         self.index.insert(id, &new);
