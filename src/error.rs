@@ -6,7 +6,8 @@ use core::fmt;
 
 /// Why a problem or configuration was rejected by [`Planner::new`](crate::Planner::new).
 ///
-/// Each variant names one input; the planner is never half-built.
+/// Each variant names one input ([`input`](Self::input)); the planner is
+/// never half-built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
@@ -102,6 +103,88 @@ impl fmt::Display for ConfigError {
 
 impl core::error::Error for ConfigError {}
 
+impl ConfigError {
+    /// The input this error is about. Every variant names exactly one
+    /// input; several variants may name the same one (e.g.
+    /// [`StartInvalid`](Self::StartInvalid), [`StartOutOfBounds`](Self::StartOutOfBounds)
+    /// and [`StartInCollision`](Self::StartInCollision) all name
+    /// [`ConfigInput::Start`]).
+    ///
+    /// `ConfigError` is `#[non_exhaustive]`, so a match on it in another
+    /// crate needs a wildcard arm, where a new variant would land unnoticed.
+    /// Matching on the (exhaustive) [`ConfigInput`] instead turns a new kind
+    /// of input into a compile error there; a new error about a known input
+    /// is mapped here, where the match is exhaustive.
+    pub const fn input(self) -> ConfigInput {
+        use ConfigInput as I;
+        match self {
+            Self::ZeroCapacity | Self::CapacityTooLarge => I::Capacity,
+            Self::BoundsNotFinite | Self::BoundsInverted => I::Bounds,
+            Self::StartInvalid | Self::StartOutOfBounds | Self::StartInCollision => I::Start,
+            Self::GoalInvalid | Self::GoalOutOfBounds | Self::GoalInCollision => I::Goal,
+            Self::NotPlanar => I::StartOrGoalAttitude,
+            Self::GoalToleranceInvalid => I::GoalTolerance,
+            Self::KeepOutInvalid => I::KeepOut,
+            Self::MaxStepInvalid => I::MaxStep,
+            Self::GoalBiasInvalid => I::GoalBias,
+            Self::TranslationWeightInvalid => I::TranslationWeight,
+            Self::RotationWeightInvalid => I::RotationWeight,
+            Self::EdgeResolutionInvalid | Self::ResolutionTooFine => I::EdgeResolution,
+            Self::RewireRadiusInvalid => I::RewireRadius,
+            Self::NeighbourCapInvalid => I::MaxNeighbours,
+            Self::IndexSetup => I::Index,
+        }
+    }
+}
+
+/// The input a [`ConfigError`] names ([`ConfigError::input`]): one variant
+/// per input of [`Planner::new`](crate::Planner::new) that can be wrong.
+///
+/// Deliberately **not** `#[non_exhaustive]`: a caller that matches on it
+/// without a wildcard (the C API, which names each input as a C field) stops
+/// compiling when an input is added, instead of reporting it as "other".
+/// Adding a variant is therefore a breaking change of this crate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ConfigInput {
+    /// The node storage's length, the tree's capacity.
+    Capacity,
+    /// The bounds (`Problem::bounds`).
+    Bounds,
+    /// The start pose.
+    Start,
+    /// The goal pose.
+    Goal,
+    /// The attitude of the start or of the goal in a planar problem
+    /// ([`ConfigError::NotPlanar`]): the error does not say which;
+    /// [`Bounds::admits_rotation`](crate::Bounds::admits_rotation) on the
+    /// normalised start rotation does.
+    StartOrGoalAttitude,
+    /// The goal tolerance.
+    GoalTolerance,
+    /// A keep-out zone.
+    KeepOut,
+    /// `Config::max_step`.
+    MaxStep,
+    /// `Config::goal_bias`.
+    GoalBias,
+    /// `Config::w_t`, the translation weight.
+    TranslationWeight,
+    /// `Config::w_r`, the rotation weight.
+    RotationWeight,
+    /// `Config::edge_resolution` (alone, or against the bounds:
+    /// [`ConfigError::ResolutionTooFine`]).
+    EdgeResolution,
+    /// The rewire radius of `Config::rewire`: the fixed radius or the
+    /// shrinking radius' `gamma`, whichever the rule uses.
+    RewireRadius,
+    /// `Config::max_neighbours`.
+    MaxNeighbours,
+    /// The nearest-neighbour index (its storage, or the bounds and capacity
+    /// it must serve).
+    Index,
+}
+
 /// A caller buffer was too small; `needed` elements would fit the answer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -147,3 +230,114 @@ impl fmt::Display for PathError {
 }
 
 impl core::error::Error for PathError {}
+
+#[cfg(test)]
+mod tests {
+    use super::{ConfigError as E, ConfigInput as I};
+
+    /// Every error with the input it must name, in declaration order.
+    const MAPPING: [(E, I); 22] = [
+        (E::ZeroCapacity, I::Capacity),
+        (E::CapacityTooLarge, I::Capacity),
+        (E::BoundsNotFinite, I::Bounds),
+        (E::BoundsInverted, I::Bounds),
+        (E::StartInvalid, I::Start),
+        (E::GoalInvalid, I::Goal),
+        (E::StartOutOfBounds, I::Start),
+        (E::GoalOutOfBounds, I::Goal),
+        (E::StartInCollision, I::Start),
+        (E::GoalInCollision, I::Goal),
+        (E::NotPlanar, I::StartOrGoalAttitude),
+        (E::GoalToleranceInvalid, I::GoalTolerance),
+        (E::KeepOutInvalid, I::KeepOut),
+        (E::MaxStepInvalid, I::MaxStep),
+        (E::GoalBiasInvalid, I::GoalBias),
+        (E::TranslationWeightInvalid, I::TranslationWeight),
+        (E::RotationWeightInvalid, I::RotationWeight),
+        (E::EdgeResolutionInvalid, I::EdgeResolution),
+        (E::ResolutionTooFine, I::EdgeResolution),
+        (E::RewireRadiusInvalid, I::RewireRadius),
+        (E::NeighbourCapInvalid, I::MaxNeighbours),
+        (E::IndexSetup, I::Index),
+    ];
+
+    /// The row of `e` in `MAPPING`. An exhaustive match: a new variant does
+    /// not compile until it has a row (and a row here).
+    fn row(e: E) -> usize {
+        match e {
+            E::ZeroCapacity => 0,
+            E::CapacityTooLarge => 1,
+            E::BoundsNotFinite => 2,
+            E::BoundsInverted => 3,
+            E::StartInvalid => 4,
+            E::GoalInvalid => 5,
+            E::StartOutOfBounds => 6,
+            E::GoalOutOfBounds => 7,
+            E::StartInCollision => 8,
+            E::GoalInCollision => 9,
+            E::NotPlanar => 10,
+            E::GoalToleranceInvalid => 11,
+            E::KeepOutInvalid => 12,
+            E::MaxStepInvalid => 13,
+            E::GoalBiasInvalid => 14,
+            E::TranslationWeightInvalid => 15,
+            E::RotationWeightInvalid => 16,
+            E::EdgeResolutionInvalid => 17,
+            E::ResolutionTooFine => 18,
+            E::RewireRadiusInvalid => 19,
+            E::NeighbourCapInvalid => 20,
+            E::IndexSetup => 21,
+        }
+    }
+
+    /// An exhaustive match over the inputs: a new input does not compile
+    /// until this test names an error for it.
+    fn some_error_names(input: I) -> bool {
+        let named = |i: I| MAPPING.iter().any(|&(_, j)| j == i);
+        match input {
+            I::Capacity
+            | I::Bounds
+            | I::Start
+            | I::Goal
+            | I::StartOrGoalAttitude
+            | I::GoalTolerance
+            | I::KeepOut
+            | I::MaxStep
+            | I::GoalBias
+            | I::TranslationWeight
+            | I::RotationWeight
+            | I::EdgeResolution
+            | I::RewireRadius
+            | I::MaxNeighbours
+            | I::Index => named(input),
+        }
+    }
+
+    #[test]
+    fn every_error_names_its_input() {
+        for (i, &(e, input)) in MAPPING.iter().enumerate() {
+            assert_eq!(row(e), i, "{e:?} is listed once, in its row");
+            assert_eq!(e.input(), input, "{e:?}");
+        }
+        let inputs = [
+            I::Capacity,
+            I::Bounds,
+            I::Start,
+            I::Goal,
+            I::StartOrGoalAttitude,
+            I::GoalTolerance,
+            I::KeepOut,
+            I::MaxStep,
+            I::GoalBias,
+            I::TranslationWeight,
+            I::RotationWeight,
+            I::EdgeResolution,
+            I::RewireRadius,
+            I::MaxNeighbours,
+            I::Index,
+        ];
+        for input in inputs {
+            assert!(some_error_names(input), "no error names {input:?}");
+        }
+    }
+}
