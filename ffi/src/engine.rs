@@ -39,9 +39,10 @@
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use core::mem::{align_of, size_of};
 use core::ptr;
+use dqrrt::error::ConfigInput;
 use dqrrt::{
     Bounds, Config, ConfigError, GoalTolerance, Grid, Linear, NearestIndex, Node, PathError,
-    Planner, Pose, Problem, Progress, Real, Rewire, Sphere, Steering,
+    Planner, Pose, Problem, Progress, Real, Rewire, Sphere, Steering, validate_capacity,
 };
 
 /// An index the C API can place in the caller's block.
@@ -256,7 +257,7 @@ pub(crate) const fn block_align<P: Precision>() -> usize {
 
 /// Bytes for these capacities, 0 when no planner can have them.
 pub(crate) fn block_size<P: Precision>(max_nodes: u32, max_keep_out: u32) -> usize {
-    if max_nodes == 0 || max_nodes as usize > dqrrt::tree::MAX_NODES {
+    if validate_capacity(max_nodes as usize).is_err() {
         return 0;
     }
     layout::<P>(max_nodes, max_keep_out).map_or(0, |l| l.total)
@@ -292,66 +293,77 @@ pub(crate) struct Inner<P: Precision> {
     planner: Option<Planner<'static, P::R, P::Index, K>>,
 }
 
-/// Classifies a planner error as a status and a field.
-fn classify<R>(e: ConfigError, rewire: &Rewire<R>) -> (Status, Field) {
-    use ConfigError as E;
-    let f = match e {
-        E::ZeroCapacity | E::CapacityTooLarge => Field::MaxNodes,
-        E::BoundsNotFinite | E::BoundsInverted => Field::Bounds,
-        E::StartInvalid | E::StartOutOfBounds => Field::Start,
-        E::GoalInvalid | E::GoalOutOfBounds => Field::Goal,
-        E::StartInCollision => return (Status::StartInCollision, Field::Start),
-        E::GoalInCollision => return (Status::GoalInCollision, Field::Goal),
-        // refined to START or GOAL by the caller
-        E::NotPlanar => Field::Start,
-        E::GoalToleranceInvalid => Field::GoalTolerance,
-        E::KeepOutInvalid => Field::KeepOut,
-        E::MaxStepInvalid => Field::MaxStep,
-        E::GoalBiasInvalid => Field::GoalBias,
-        E::TranslationWeightInvalid => Field::W_T,
-        E::RotationWeightInvalid => Field::W_R,
-        E::EdgeResolutionInvalid | E::ResolutionTooFine => Field::EdgeResolution,
-        E::RewireRadiusInvalid => match rewire {
+/// The C field of a library input. `rewire` says which radius the
+/// configuration checks; `attitude` names the end a
+/// [`ConfigError::NotPlanar`] is about (asked only for that input). An
+/// exhaustive match: an input the library adds does not compile here until
+/// it has a field.
+fn field_of<R>(input: ConfigInput, rewire: &Rewire<R>, attitude: impl FnOnce() -> Field) -> Field {
+    use ConfigInput as I;
+    match input {
+        I::Capacity => Field::MaxNodes,
+        I::Bounds => Field::Bounds,
+        I::Start => Field::Start,
+        I::Goal => Field::Goal,
+        I::StartOrGoalAttitude => attitude(),
+        I::GoalTolerance => Field::GoalTolerance,
+        I::KeepOut => Field::KeepOut,
+        I::MaxStep => Field::MaxStep,
+        I::GoalBias => Field::GoalBias,
+        I::TranslationWeight => Field::W_T,
+        I::RotationWeight => Field::W_R,
+        I::EdgeResolution => Field::EdgeResolution,
+        I::RewireRadius => match rewire {
             Rewire::Fixed(_) => Field::RewireRadius,
             Rewire::Shrinking { .. } => Field::RewireGamma,
         },
-        E::NeighbourCapInvalid => Field::MaxNeighbours,
-        E::IndexSetup => Field::Index,
-        _ => Field::Other,
-    };
-    (Status::InvalidConfig, f)
+        I::MaxNeighbours => Field::MaxNeighbours,
+        I::Index => Field::Index,
+    }
 }
 
-/// Validates a problem with the planner's own checks, on a one-node arena
-/// and the linear index (the real arena and index are not touched).
-fn dry_run<R: Real>(
+/// Classifies a library error as a status and a field: a start or goal in
+/// a keep-out zone has its own status, every other error is
+/// `INVALID_CONFIG`; the field is [`field_of`] the error's input.
+fn classify<R>(
+    e: ConfigError,
+    rewire: &Rewire<R>,
+    attitude: impl FnOnce() -> Field,
+) -> (Status, Field) {
+    let st = match e {
+        ConfigError::StartInCollision => Status::StartInCollision,
+        ConfigError::GoalInCollision => Status::GoalInCollision,
+        _ => Status::InvalidConfig,
+    };
+    (st, field_of(e.input(), rewire, attitude))
+}
+
+/// The end a `NotPlanar` error is about: the start unless the bounds admit
+/// its (normalised) rotation, then the goal.
+fn not_planar_end<R: Real>(bounds: &Bounds<R>, start: &Pose<R>) -> Field {
+    match Pose::try_new(start.translation, start.rotation) {
+        Some(s) if bounds.admits_rotation(&s.rotation) => Field::Goal,
+        _ => Field::Start,
+    }
+}
+
+/// Validates a problem with the library's checks ([`Problem::validate`]),
+/// building nothing.
+fn check_problem<R: Real>(
     s: &Settings<R>,
     zones: &[Sphere<R>],
     e: &Ends<R>,
 ) -> Result<(), (Status, Field)> {
-    let mut node = [Node::<R>::EMPTY; 1];
-    let problem = |goal: Pose<R>| Problem {
+    let problem = Problem {
         bounds: s.bounds,
         start: e.start,
-        goal,
+        goal: e.goal,
         goal_tolerance: e.tol,
         keep_out: zones,
     };
-    match Planner::<R, Linear, K>::new(problem(e.goal), s.config, &mut node, Linear) {
-        Ok(_) => Ok(()),
-        Err(ConfigError::NotPlanar) => {
-            // the planner tests start and goal together; with the goal set
-            // to the start, a remaining failure is the start's
-            let mut node = [Node::<R>::EMPTY; 1];
-            let f =
-                match Planner::<R, Linear, K>::new(problem(e.start), s.config, &mut node, Linear) {
-                    Err(ConfigError::NotPlanar) => Field::Start,
-                    _ => Field::Goal,
-                };
-            Err((Status::InvalidConfig, f))
-        }
-        Err(err) => Err(classify(err, &s.config.rewire)),
-    }
+    problem
+        .validate(&s.config, K)
+        .map_err(|err| classify(err, &s.config.rewire, || not_planar_end(&s.bounds, &e.start)))
 }
 
 /// Checks a raw config; `Ok` holds the settings.
@@ -368,42 +380,27 @@ pub(crate) fn settings<R: Real>(c: &RawConfig<R>) -> Result<Settings<R>, Field> 
         },
         _ => return Err(Field::Rewire),
     };
-    if c.max_nodes == 0 || c.max_nodes as usize > dqrrt::tree::MAX_NODES {
-        return Err(Field::MaxNodes);
-    }
-    let s = Settings {
-        config: Config {
-            max_step: c.max_step,
-            goal_bias: c.goal_bias,
-            w_t: c.w_t,
-            w_r: c.w_r,
-            edge_resolution: c.edge_resolution,
-            rewire,
-            max_neighbours: c.max_neighbours,
-            seed: c.seed,
-            steering,
-        },
+    let config = Config {
+        max_step: c.max_step,
+        goal_bias: c.goal_bias,
+        w_t: c.w_t,
+        w_r: c.w_r,
+        edge_resolution: c.edge_resolution,
+        rewire,
+        max_neighbours: c.max_neighbours,
+        seed: c.seed,
+        steering,
+    };
+    // no problem yet, so no start or goal to name
+    let named = |e: ConfigError| classify(e, &rewire, || Field::Start).1;
+    validate_capacity(c.max_nodes as usize).map_err(named)?;
+    config.validate(&c.bounds, K).map_err(named)?;
+    Ok(Settings {
+        config,
         bounds: c.bounds,
         max_nodes: c.max_nodes,
         max_keep_out: c.max_keep_out,
-    };
-    // a problem that only the configuration can fail: the start and goal at
-    // the lower corner (inside any valid box), identity attitude (planar
-    // about any axis), zero tolerance, no zones
-    let corner = Pose {
-        translation: c.bounds.min,
-        rotation: dqrrt::Quat::IDENTITY,
-    };
-    let ends = Ends {
-        start: corner,
-        goal: corner,
-        tol: GoalTolerance {
-            translation: R::ZERO,
-            rotation: R::ZERO,
-        },
-    };
-    dry_run(&s, &[], &ends).map_err(|(_, f)| f)?;
-    Ok(s)
+    })
 }
 
 /// Checks a pointer for NULL and alignment.
@@ -638,7 +635,7 @@ impl<P: Precision> Inner<P> {
     ) -> Result<(), Status> {
         // SAFETY: forwarded.
         let zones = unsafe { self.zones(base, extra) };
-        if let Err((st, f)) = dry_run(&self.settings, zones, &ends) {
+        if let Err((st, f)) = check_problem(&self.settings, zones, &ends) {
             self.last_field = f;
             return Err(st);
         }
@@ -687,11 +684,14 @@ impl<P: Precision> Inner<P> {
                 Ok(())
             }
             Err(e) => {
-                // Unreachable: the dry run made the same checks; only the
-                // capacity (checked by init) and the index setup (checked
-                // by init through `FfiIndex::validate`) differ. Report it
-                // and fall back to CONFIGURED (the old tree is gone).
-                let (st, f) = classify(e, &self.settings.config.rewire);
+                // Unreachable: `check_problem` made the same checks; only
+                // the capacity (checked by init) and the index setup
+                // (checked by init through `FfiIndex::validate`) differ.
+                // Report it and fall back to CONFIGURED (the old tree is
+                // gone).
+                let (st, f) = classify(e, &self.settings.config.rewire, || {
+                    not_planar_end(&self.settings.bounds, &ends.start)
+                });
                 self.state = CONFIGURED;
                 self.ends = None;
                 self.last_field = f;
