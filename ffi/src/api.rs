@@ -2,10 +2,11 @@
 //! do not depend on the precision (version, names).
 //!
 //! Every function here only checks its pointers and forwards to the
-//! precision-generic code in `engine`.
+//! precision-generic code in `state` (and `block` for the sizes).
 
-use crate::engine::{self, Which};
+use crate::block;
 use crate::precision::F64;
+use crate::state::{self, Which};
 use crate::types::*;
 use core::ffi::{c_char, c_void};
 
@@ -114,7 +115,7 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
 /// overflows `size_t`). Pure; the same on every call.
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_size(max_nodes: u32, max_keep_out: u32) -> usize {
-    engine::block_size::<F64>(max_nodes, max_keep_out)
+    block::block_size::<F64>(max_nodes, max_keep_out)
 }
 
 /// The alignment (bytes, a power of two) the memory block of a
@@ -122,7 +123,7 @@ pub extern "C" fn dqrrt_planner_size(max_nodes: u32, max_keep_out: u32) -> usize
 /// satisfy it on common targets; init checks it.
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_align() -> usize {
-    engine::block_align::<F64>()
+    block::block_align::<F64>()
 }
 
 /// Writes the default configuration: the scenario files' planner settings
@@ -139,7 +140,7 @@ pub extern "C" fn dqrrt_planner_align() -> usize {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dqrrt_config_default(out: *mut dqrrt_config) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::config_default::<F64>(out) }
+    unsafe { state::config_default::<F64>(out) }
 }
 
 /// Checks a configuration without any memory: writes the first invalid
@@ -160,7 +161,7 @@ pub unsafe extern "C" fn dqrrt_config_check(
     field_out: *mut dqrrt_config_field,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::config_check::<F64>(cfg, field_out) }
+    unsafe { state::config_check::<F64>(cfg, field_out) }
 }
 
 /// Makes a planner in caller memory. On `OK`, `*out` is the handle (the
@@ -195,7 +196,7 @@ pub unsafe extern "C" fn dqrrt_planner_init(
     out: *mut *mut dqrrt_planner,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::init::<F64>(mem.cast(), len, cfg, out.cast()) }
+    unsafe { state::init::<F64>(mem.cast(), len, cfg, out.cast()) }
 }
 
 /// Copies `n` keep-out zones into the planner (after those added before).
@@ -221,7 +222,7 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out(
     n: usize,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::add_keep_out::<F64>(p.cast(), zones, n) }
+    unsafe { state::add_keep_out::<F64>(p.cast(), zones, n) }
 }
 
 /// Sets the start, goal and goal region, and (re)starts the tree from the
@@ -248,7 +249,7 @@ pub unsafe extern "C" fn dqrrt_planner_set_start_goal(
     tol: *const dqrrt_goal_tolerance,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::set_start_goal::<F64>(p.cast(), start, goal, tol) }
+    unsafe { state::set_start_goal::<F64>(p.cast(), start, goal, tol) }
 }
 
 /// Runs `iterations` RRT* iterations and, when `progress_out` is not NULL,
@@ -274,7 +275,7 @@ pub unsafe extern "C" fn dqrrt_planner_run(
     progress_out: *mut dqrrt_progress,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::run::<F64>(p.cast(), iterations, progress_out) }
+    unsafe { state::run::<F64>(p.cast(), iterations, progress_out) }
 }
 
 /// Writes the planner's progress. Does not change the planner.
@@ -291,7 +292,7 @@ pub unsafe extern "C" fn dqrrt_planner_progress(
     out: *mut dqrrt_progress,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::progress::<F64>(p.cast(), out) }
+    unsafe { state::progress::<F64>(p.cast(), out) }
 }
 
 /// Copies the best path's tree nodes, start first, goal-region node last,
@@ -316,7 +317,7 @@ pub unsafe extern "C" fn dqrrt_planner_path(
     len_out: *mut usize,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::path::<F64>(p.cast(), Which::Nodes, buf, len, len_out) }
+    unsafe { state::path::<F64>(p.cast(), Which::Nodes, buf, len, len_out) }
 }
 
 /// Copies the best path sampled along its edges (the actual screw or
@@ -337,7 +338,7 @@ pub unsafe extern "C" fn dqrrt_planner_dense_path(
     len_out: *mut usize,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::path::<F64>(p.cast(), Which::Dense(spacing), buf, len, len_out) }
+    unsafe { state::path::<F64>(p.cast(), Which::Dense(spacing), buf, len, len_out) }
 }
 
 /// Forgets the tree (keeping the configuration, zones, start and goal) and
@@ -349,7 +350,7 @@ pub unsafe extern "C" fn dqrrt_planner_dense_path(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dqrrt_planner_reset(p: *mut dqrrt_planner) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::reset::<F64>(p.cast()) }
+    unsafe { state::reset::<F64>(p.cast()) }
 }
 
 /// Writes the field named by the last failed `dqrrt_planner_add_keep_out`
@@ -365,7 +366,7 @@ pub unsafe extern "C" fn dqrrt_planner_last_error_field(
     out: *mut dqrrt_config_field,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::last_error_field::<F64>(p.cast(), out) }
+    unsafe { state::last_error_field::<F64>(p.cast(), out) }
 }
 
 /// Ends the planner: later calls with this handle return `NOT_INITIALIZED`
@@ -377,5 +378,5 @@ pub unsafe extern "C" fn dqrrt_planner_last_error_field(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dqrrt_planner_deinit(p: *mut dqrrt_planner) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::deinit::<F64>(p.cast()) }
+    unsafe { state::deinit::<F64>(p.cast()) }
 }

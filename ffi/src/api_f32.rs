@@ -4,8 +4,9 @@
 //! one precision passed to the other's functions is refused with
 //! `NOT_INITIALIZED`.
 
-use crate::engine::{self, Which};
+use crate::block;
 use crate::precision::F32;
+use crate::state::{self, Which};
 use crate::types::*;
 use core::ffi::c_void;
 
@@ -13,13 +14,13 @@ use core::ffi::c_void;
 /// index instead of 78).
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_size_f32(max_nodes: u32, max_keep_out: u32) -> usize {
-    engine::block_size::<F32>(max_nodes, max_keep_out)
+    block::block_size::<F32>(max_nodes, max_keep_out)
 }
 
 /// Float twin of `dqrrt_planner_align`.
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_align_f32() -> usize {
-    engine::block_align::<F32>()
+    block::block_align::<F32>()
 }
 
 /// Float twin of `dqrrt_config_default` (the same values, rounded to
@@ -30,7 +31,7 @@ pub extern "C" fn dqrrt_planner_align_f32() -> usize {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dqrrt_config_default_f32(out: *mut dqrrt_config_f32) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::config_default::<F32>(out) }
+    unsafe { state::config_default::<F32>(out) }
 }
 
 /// Float twin of `dqrrt_config_check`.
@@ -44,7 +45,7 @@ pub unsafe extern "C" fn dqrrt_config_check_f32(
     field_out: *mut dqrrt_config_field,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::config_check::<F32>(cfg, field_out) }
+    unsafe { state::config_check::<F32>(cfg, field_out) }
 }
 
 /// Float twin of `dqrrt_planner_init`; `mem` must hold
@@ -61,7 +62,7 @@ pub unsafe extern "C" fn dqrrt_planner_init_f32(
     out: *mut *mut dqrrt_planner_f32,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::init::<F32>(mem.cast(), len, cfg, out.cast()) }
+    unsafe { state::init::<F32>(mem.cast(), len, cfg, out.cast()) }
 }
 
 /// Float twin of `dqrrt_planner_add_keep_out`.
@@ -75,7 +76,7 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out_f32(
     n: usize,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::add_keep_out::<F32>(p.cast(), zones, n) }
+    unsafe { state::add_keep_out::<F32>(p.cast(), zones, n) }
 }
 
 /// Float twin of `dqrrt_planner_set_start_goal`.
@@ -90,7 +91,7 @@ pub unsafe extern "C" fn dqrrt_planner_set_start_goal_f32(
     tol: *const dqrrt_goal_tolerance_f32,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::set_start_goal::<F32>(p.cast(), start, goal, tol) }
+    unsafe { state::set_start_goal::<F32>(p.cast(), start, goal, tol) }
 }
 
 /// Float twin of `dqrrt_planner_run`.
@@ -104,7 +105,7 @@ pub unsafe extern "C" fn dqrrt_planner_run_f32(
     progress_out: *mut dqrrt_progress_f32,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::run::<F32>(p.cast(), iterations, progress_out) }
+    unsafe { state::run::<F32>(p.cast(), iterations, progress_out) }
 }
 
 /// Float twin of `dqrrt_planner_progress`.
@@ -117,7 +118,7 @@ pub unsafe extern "C" fn dqrrt_planner_progress_f32(
     out: *mut dqrrt_progress_f32,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::progress::<F32>(p.cast(), out) }
+    unsafe { state::progress::<F32>(p.cast(), out) }
 }
 
 /// Float twin of `dqrrt_planner_path`.
@@ -132,7 +133,7 @@ pub unsafe extern "C" fn dqrrt_planner_path_f32(
     len_out: *mut usize,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::path::<F32>(p.cast(), Which::Nodes, buf, len, len_out) }
+    unsafe { state::path::<F32>(p.cast(), Which::Nodes, buf, len, len_out) }
 }
 
 /// Float twin of `dqrrt_planner_dense_path`.
@@ -148,7 +149,7 @@ pub unsafe extern "C" fn dqrrt_planner_dense_path_f32(
     len_out: *mut usize,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::path::<F32>(p.cast(), Which::Dense(spacing), buf, len, len_out) }
+    unsafe { state::path::<F32>(p.cast(), Which::Dense(spacing), buf, len, len_out) }
 }
 
 /// Float twin of `dqrrt_planner_reset`.
@@ -158,7 +159,7 @@ pub unsafe extern "C" fn dqrrt_planner_dense_path_f32(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dqrrt_planner_reset_f32(p: *mut dqrrt_planner_f32) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::reset::<F32>(p.cast()) }
+    unsafe { state::reset::<F32>(p.cast()) }
 }
 
 /// Float twin of `dqrrt_planner_last_error_field`.
@@ -171,7 +172,7 @@ pub unsafe extern "C" fn dqrrt_planner_last_error_field_f32(
     out: *mut dqrrt_config_field,
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::last_error_field::<F32>(p.cast(), out) }
+    unsafe { state::last_error_field::<F32>(p.cast(), out) }
 }
 
 /// Float twin of `dqrrt_planner_deinit`.
@@ -181,5 +182,5 @@ pub unsafe extern "C" fn dqrrt_planner_last_error_field_f32(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn dqrrt_planner_deinit_f32(p: *mut dqrrt_planner_f32) -> dqrrt_status {
     // SAFETY: forwarded contract.
-    unsafe { engine::deinit::<F32>(p.cast()) }
+    unsafe { state::deinit::<F32>(p.cast()) }
 }

@@ -19,10 +19,16 @@
 //!   linear index and `K = 64`).
 //!
 //! # Layout
-//! `types` (the C value types), `precision` (double and float bindings),
-//! `engine` (memory layout, handle checks, states; all unsafe code but the
-//! thin forwarding in the API files), `api` (double-precision and shared
-//! exports), `api_f32` (float exports), `panic` (the optional handler).
+//! Each module uses only those before it in this list:
+//! `types` (the C value types), `settings` (C config and problem into the
+//! library's values, validated; library errors as C status and field),
+//! `index` (the nearest-neighbour index in the block), `precision` (double
+//! and float bindings), `block` (the memory block's layout, header and
+//! regions), `handle` (pointer and handle checks), `state` (each export's
+//! work as a state machine), `api` (double-precision and shared exports),
+//! `api_f32` (float exports); `panic` (the optional handler) stands apart.
+//! The unsafe code is in `block`, `handle` and `state`, plus the thin
+//! forwarding in the API files.
 
 #![no_std]
 #![deny(
@@ -42,9 +48,13 @@ extern crate std;
 
 pub mod api;
 pub mod api_f32;
-mod engine;
+mod block;
+mod handle;
+mod index;
 mod panic;
 mod precision;
+mod settings;
+mod state;
 pub mod types;
 
 pub use api::*;

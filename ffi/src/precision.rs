@@ -1,9 +1,42 @@
 //! The two precisions: which C structs belong to each, and the (identical)
 //! conversions between them and the Rust types.
 
-use crate::engine::{Precision, RawConfig};
+use crate::index::FfiIndex;
+use crate::settings::RawConfig;
 use crate::types::*;
-use dqrrt::{Bounds, GoalTolerance, Grid, Pose, Progress, Quat, Sphere, Vec3};
+use dqrrt::{Bounds, GoalTolerance, Grid, Pose, Progress, Quat, Real, Sphere, Vec3};
+
+/// The C types of one precision and their conversions.
+pub(crate) trait Precision: 'static {
+    /// The scalar.
+    type R: Real;
+    /// `dqrrt_pose[_f32]`.
+    type Pose: Copy;
+    /// `dqrrt_sphere[_f32]`.
+    type Sphere: Copy;
+    /// `dqrrt_goal_tolerance[_f32]`.
+    type Tol: Copy;
+    /// `dqrrt_config[_f32]`.
+    type Config: Copy;
+    /// `dqrrt_progress[_f32]`.
+    type Progress: Copy;
+    /// The nearest-neighbour index (see `index.rs`).
+    type Index: FfiIndex<Self::R>;
+    /// The magic word at offset 0 of a live block of this precision.
+    const MAGIC: u64;
+    /// C pose to Rust pose.
+    fn pose_in(c: &Self::Pose) -> Pose<Self::R>;
+    /// C sphere to Rust sphere.
+    fn sphere_in(c: &Self::Sphere) -> Sphere<Self::R>;
+    /// C tolerance to Rust tolerance.
+    fn tol_in(c: &Self::Tol) -> GoalTolerance<Self::R>;
+    /// C config to its raw parts.
+    fn config_in(c: &Self::Config) -> RawConfig<Self::R>;
+    /// The defaults as a C config.
+    fn config_out(r: &RawConfig<Self::R>) -> Self::Config;
+    /// Rust progress to C progress.
+    fn progress_out(p: &Progress<Self::R>, first: Option<u32>) -> Self::Progress;
+}
 
 /// Double precision (`dqrrt_*`).
 pub(crate) struct F64;
