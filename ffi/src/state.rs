@@ -146,7 +146,7 @@ unsafe fn rebuild<P: Precision>(
     // SAFETY: forwarded; the planner's slices are the only ones alive (the
     // zones are not among the regions).
     let regions = unsafe { inner.take_regions(base) };
-    let s = inner.settings;
+    let s = &inner.settings;
     let built = <P::Index as FfiIndex<P::R>>::over(regions.index, &s.config, s.max_nodes)
         .and_then(|index| Planner::new(s.problem(zones, &ends), s.config, regions.nodes, index));
     match built {
