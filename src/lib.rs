@@ -73,7 +73,7 @@ pub mod space;
 pub mod tree;
 pub mod world;
 
-pub use error::{BufferTooSmall, ConfigError, PathError};
+pub use error::{BufferTooSmall, ConfigError, ConfigInput, PathError};
 pub use math::dual_quat::{DecoupledPath, DualQuat, Pose, Screw, ScrewPath, UnitDualQuat};
 pub use math::metric::Metric;
 pub use math::quat::Quat;
