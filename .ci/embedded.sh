@@ -344,52 +344,7 @@ compare() { # compare NAME
     [ $same_tc = 1 ] || echo "WARN: the toolchains differ from the recorded ones: comparing $1 within 5 %"
     local skipped=0
     [ -f "$OUT/skipped.txt" ] && skipped=1
-    python3 - "$exp" "$cur" "$same_tc" "$skipped" <<'EOF' || FAILED=1
-import sys
-def load(p):
-    d = {}
-    for line in open(p):
-        if line.startswith("#") or not line.strip():
-            continue
-        k, _, v = line.rstrip("\n").partition(" ")
-        d[k] = v
-    return d
-exp, cur = load(sys.argv[1]), load(sys.argv[2])
-exact, skipped = sys.argv[3] == "1", sys.argv[4] == "1"
-bad = 0
-for k, v in exp.items():
-    if k.startswith("toolchain."):
-        continue
-    if k not in cur:
-        print(("SKIP" if skipped else "FAIL") + f": {k} not measured (expected {v})")
-        bad += 0 if skipped else 1
-        continue
-    c = cur[k]
-    if c == v:
-        continue
-    try:
-        rel = abs(float(c) - float(v)) / max(abs(float(v)), 1.0)
-    except ValueError:
-        rel = 1.0
-    # growth is a reviewed change: on the recorded toolchains growth over
-    # 1 % fails (re-bless with --bless in the change that causes it); any
-    # other difference is a loud warning; other toolchains: 5 % either way
-    try:
-        grew = float(c) > float(v)
-    except ValueError:
-        grew = True
-    if (not exact and rel <= 0.05) or (exact and (not grew or rel <= 0.01)):
-        print(f"WARN: {k} {c} (recorded {v}, {100 * rel:+.3f} %): re-bless with --bless in a reviewed change")
-        continue
-    print(f"FAIL: {k} {c} (recorded {v})")
-    bad += 1
-for k in cur:
-    if k not in exp and not k.startswith("toolchain."):
-        print(f"FAIL: {k} {cur[k]} is not recorded (run with --bless)")
-        bad += 1
-print(f"   {len(exp)} recorded, {bad} differ")
-sys.exit(1 if bad else 0)
-EOF
+    python3 "$ROOT/tools/ci/compare_figures.py" "$exp" "$cur" "$same_tc" "$skipped" || FAILED=1
 }
 compare size
 compare insns

@@ -34,12 +34,7 @@ mkdir -p "$out"
 
 exe_of() { # cargo args... -> path of the test executable
     cargo test "$@" --target "$HOST" --test recursion --no-run --message-format=json 2>/dev/null |
-        python3 -c 'import sys, json
-for l in sys.stdin:
-    try: m = json.loads(l)
-    except ValueError: continue
-    if m.get("reason") == "compiler-artifact" and m.get("executable") and m["target"]["name"] == "recursion":
-        print(m["executable"])'
+        python3 tools/ci/test_executable.py recursion
 }
 
 # opt-level 0 for the debug pass whatever [profile.test] says (the crate

@@ -32,33 +32,7 @@ cargo run --release --quiet --example bench -- --scenario planar-2d --seeds 1 --
 cargo run --release --quiet --example bench -- --scaling --iterations 2000 --steering screw --index grid --seeds 1 >>"$out"
 
 if command -v python3 >/dev/null 2>&1; then
-    python3 - "$out" <<'EOF'
-import json, sys
-runs = scal = summ = 0
-need = ["scenario", "seed", "steering", "index", "iterations", "wall_ms", "us_per_iter",
-        "first_solution_iteration", "first_solution_ms", "solved", "cost", "nodes", "bytes"]
-for line in open(sys.argv[1]):
-    r = json.loads(line)
-    if "scaling_at_nodes" in r:
-        summ += 1
-    elif "ms_per_1000" in r:
-        scal += 1
-    else:
-        missing = [k for k in need if k not in r]
-        assert not missing, f"missing {missing} in {line}"
-        assert r["iterations"] > 0 and r["nodes"] >= 1 and r["bytes"] > 0, line
-        runs += 1
-        if r["max_neighbours"] == 256:
-            wide = r
-        elif (r["scenario"], r["seed"], r["steering"], r["index"], r.get("precision")) == \
-                ("planar-2d", 1, "screw", "grid", "f64"):
-            narrow = r
-assert runs == 2 * 2 * 2 * 2 + 4 + 2 + 1, runs
-# the wide run's planner is built with room for 256 neighbours, and says so
-assert wide["bytes"] > narrow["bytes"] and narrow["max_neighbours"] == 64, (wide, narrow)
-assert scal == 2 and summ == 3, (scal, summ)
-print(f"perf: {runs} run lines, {scal} scaling lines, {summ} summary lines: OK")
-EOF
+    python3 tools/ci/check_bench_json.py "$out"
 else
     echo "SKIP: python3 not available: JSON lines not validated (only produced)"
     test -s "$out"
