@@ -20,34 +20,19 @@
 # Run time on this 2-core machine: about 1.5 min with the tools present
 # (plus about 2 min once to install cbindgen).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
+# shellcheck source=.ci/lib.sh
+. "$(dirname "$0")/lib.sh" || exit 1
 CBINDGEN_VERSION=0.29.4
 OUT=target/capi
 mkdir -p "$OUT"
 
-have() { command -v "$1" >/dev/null 2>&1; }
-skip() { echo "SKIP: $*"; }
-part() { echo "--- capi: $*"; }
-if ! declare -F apt_install >/dev/null; then
-    apt_install() {
-        local missing=()
-        for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
-        [ ${#missing[@]} -eq 0 ] && return 0
-        have apt-get || return 1
-        apt-get update -qq >/dev/null 2>&1 || true
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null 2>&1
-    }
-fi
-
 part "tools"
-have gcc && have g++ || apt_install gcc g++ || { echo "gcc/g++ cannot be installed"; exit 1; }
+{ have gcc && have g++; } || apt_install gcc g++ || die "gcc/g++ cannot be installed"
 if ! have cbindgen || [ "$(cbindgen --version)" != "cbindgen $CBINDGEN_VERSION" ]; then
     cargo install cbindgen --version "$CBINDGEN_VERSION" --locked
 fi
 VALGRIND=1
-have valgrind || apt_install valgrind || VALGRIND=0
-have valgrind || VALGRIND=0
+need valgrind || VALGRIND=0
 
 part "1. header is current (cbindgen $CBINDGEN_VERSION)"
 cbindgen --quiet --config ffi/cbindgen.toml --crate dqrrt-ffi --output "$OUT/dqrrt.h" ffi
@@ -137,7 +122,7 @@ if gcc -std=c99 -O2 -Iinclude examples/c/every_export.c "$NLIB" -lm -Wl,--gc-sec
 fi
 grep -q "dqrrt_no_panic_proof__a_panic_path_is_reachable" "$OUT/negative.txt"
 echo "negative control: forcing the handler in fails to link, as it must"
-if rustup target list --installed 2>/dev/null | grep -q thumbv7em-none-eabihf && have arm-none-eabi-ld; then
+if have_target thumbv7em-none-eabihf && have arm-none-eabi-ld; then
     cargo build -q -p dqrrt-ffi --release --target thumbv7em-none-eabihf --features no-panic-proof
     TLIB=target/thumbv7em-none-eabihf/release/libdqrrt_ffi.a
     UNDEF=()

@@ -6,25 +6,10 @@
 # picture renders to a non-empty screenshot. About 1 min with a warm build
 # cache (the release build of the example dominates; the run itself < 1 s).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
+# shellcheck source=.ci/lib.sh
+. "$(dirname "$0")/lib.sh" || exit 1
 
-skip() { echo "SKIP: $*"; }
-if ! declare -F apt_install >/dev/null; then
-    apt_install() {
-        local missing=()
-        for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
-        [ ${#missing[@]} -eq 0 ] && return 0
-        apt-get update -qq >/dev/null 2>&1 || true
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null 2>&1
-    }
-fi
-
-command -v python3 >/dev/null 2>&1 || apt_install python3 || true
-if ! command -v python3 >/dev/null 2>&1; then
-    echo "compare: python3 cannot be installed; the CSV/SVG checks need it"
-    exit 1
-fi
+need python3 || die "compare: python3 cannot be installed; the CSV/SVG checks need it"
 
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
@@ -38,7 +23,7 @@ python3 tools/ci/check_compare_output.py "$OUT" "$SEEDS"
 
 # render check: the picture must draw something in a browser
 CHROME=""
-for c in chromium chromium-browser; do command -v "$c" >/dev/null 2>&1 && CHROME=$c && break; done
+for c in chromium chromium-browser; do have "$c" && CHROME=$c && break; done
 if [ -z "$CHROME" ] && apt_install chromium; then CHROME=chromium; fi
 if [ -z "$CHROME" ]; then
     skip "chromium cannot be installed: SVG render check"

@@ -27,8 +27,9 @@
 # (most of it compiling), 1 to 2 minutes of emulation.
 
 set -uo pipefail
-cd "$(dirname "$0")/.."
-ROOT=$PWD
+# shellcheck source=.ci/lib.sh
+. "$(dirname "$0")/lib.sh" || exit 1
+ROOT=$CI_ROOT
 EMB=$ROOT/embedded
 OUT=$EMB/target/ci
 EXPECTED=$ROOT/.ci/expected
@@ -37,38 +38,31 @@ BLESS=0
 mkdir -p "$OUT"
 rm -f "$OUT"/*.txt "$OUT"/*.log
 FAILED=0
-T0=$(date +%s)
+# every SKIP line is also kept here: the figures' comparison reads it
+CI_SKIP_LOG=$OUT/skipped.txt
 
-step() { echo; echo "== embedded: $* ($(( $(date +%s) - T0 )) s)"; }
-skip() { echo "SKIP: $*"; echo "$*" >>"$OUT/skipped.txt"; }
+# this script's stages, after a blank line: "--- embedded [12s]: tools"
+stage() { echo; part "$@"; }
 fail() { echo "FAIL: $*"; FAILED=1; }
 fig() { echo "$2 $3" >>"$OUT/$1.txt"; }   # fig FILE KEY VALUE
 
 # ---------------------------------------------------------------------------
-step "tools"
-APT_UPDATED=0
+stage "tools"
 apt_need() { # apt_need PACKAGE COMMAND
-    command -v "$2" >/dev/null 2>&1 && return 0
-    if command -v apt-get >/dev/null 2>&1; then
-        if [ $APT_UPDATED = 0 ]; then
-            apt-get update -qq >/dev/null 2>&1 || true
-            APT_UPDATED=1
-        fi
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$1" >/dev/null 2>&1 || true
-        # This machine image ships a newer qemu-utils (a backport) that the
-        # distribution's qemu-system-* packages conflict with; if that is what
-        # stopped the install, take qemu-utils at the distribution's version.
-        if ! command -v "$2" >/dev/null 2>&1 && [ "${1#qemu-system-}" != "$1" ]; then
-            local v
-            v=$(apt-cache policy qemu-system-arm 2>/dev/null | awk '/Candidate:/{print $2}')
-            if [ -n "$v" ] && [ "$v" != "(none)" ]; then
-                echo "note: installing $1 with qemu-utils=$v (the image's newer qemu-utils blocks it)"
-                DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends --allow-downgrades \
-                    "$1" "qemu-utils=$v" >/dev/null 2>&1 || true
-            fi
+    have "$2" && return 0
+    apt_install --no-install-recommends "$1" || true
+    # This machine image ships a newer qemu-utils (a backport) that the
+    # distribution's qemu-system-* packages conflict with; if that is what
+    # stopped the install, take qemu-utils at the distribution's version.
+    if ! have "$2" && have apt-get && [ "${1#qemu-system-}" != "$1" ]; then
+        local v
+        v=$(apt-cache policy qemu-system-arm 2>/dev/null | awk '/Candidate:/{print $2}')
+        if [ -n "$v" ] && [ "$v" != "(none)" ]; then
+            echo "note: installing $1 with qemu-utils=$v (the image's newer qemu-utils blocks it)"
+            apt_install --no-install-recommends --allow-downgrades "$1" "qemu-utils=$v" || true
         fi
     fi
-    command -v "$2" >/dev/null 2>&1
+    have "$2"
 }
 HAVE_ARM_QEMU=0; HAVE_SPARC_QEMU=0; HAVE_ARM_BINUTILS=0; HAVE_SPARC_BINUTILS=0; HAVE_GCC=0; HAVE_PY=0
 apt_need qemu-system-arm qemu-system-arm && HAVE_ARM_QEMU=1 || skip "qemu-system-arm not available: no Cortex-M/R runs"
@@ -79,13 +73,13 @@ apt_need gcc gcc && HAVE_GCC=1 || skip "gcc not available: no instruction counts
 apt_need python3 python3 && HAVE_PY=1 || skip "python3 not available: no stack bounds"
 
 HAVE_THUMB=0
-if rustup target list --installed 2>/dev/null | grep -qx thumbv7em-none-eabihf || rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then
+if have_target thumbv7em-none-eabihf || rustup target add thumbv7em-none-eabihf >/dev/null 2>&1; then
     HAVE_THUMB=1
 else
     skip "rustup target thumbv7em-none-eabihf could not be added: no Cortex-M builds"
 fi
 HAVE_NIGHTLY=0
-if rustup toolchain list 2>/dev/null | grep -q '^nightly' || rustup toolchain install nightly --profile minimal >/dev/null 2>&1; then
+if have_nightly || rustup toolchain install nightly --profile minimal >/dev/null 2>&1; then
     if rustup component list --toolchain nightly --installed 2>/dev/null | grep -q '^rust-src' \
         || rustup component add rust-src --toolchain nightly >/dev/null 2>&1; then
         HAVE_NIGHTLY=1
@@ -137,7 +131,7 @@ insns() {
 painted() { awk -v p="$2" '$1=="dqrrt-stack" && $2==p {sub("painted=","",$3); print $3}' "$OUT/$1.out"; }
 
 # ---------------------------------------------------------------------------
-step "host: format, lints, kernel tests and the host's hash lines"
+stage "host: format, lints, kernel tests and the host's hash lines"
 cd "$EMB"
 cargo fmt --all --check || fail "cargo fmt (embedded crates)"
 cargo clippy -q -p dqrrt-kernel -p dqrrt-host --all-targets -- -D warnings || fail "clippy (kernel, host)"
@@ -160,7 +154,7 @@ sections() { # sections ELF -> ".text .rodata .data .bss" sizes
     arm-none-eabi-size -A "$1" | awk '$1==".text"{t=$2} $1==".rodata"{r=$2} $1==".data"{d=$2} $1==".bss"{b=$2} END{print t+0, r+0, d+0, b+0}'
 }
 if [ $HAVE_THUMB = 1 ]; then
-    step "Cortex-M4F: builds (stable, thumbv7em-none-eabihf)"
+    stage "Cortex-M4F: builds (stable, thumbv7em-none-eabihf)"
     cd "$EMB/m4"
     cargo clippy -q --release -- -D warnings || fail "clippy (m4)"
     cargo build -q --release || fail "m4 build (release)"
@@ -190,7 +184,7 @@ if [ $HAVE_THUMB = 1 ]; then
             $(arm-none-eabi-objdump -d "$OUT/m4.elf" | grep -oE '\bv[a-z]+\.f(32|64)' | sort | uniq -c | sort -rn | head -8 | awk '{printf "%s %s, ", $2, $1}')
     fi
     if [ $HAVE_ARM_QEMU = 1 ]; then
-        step "Cortex-M4F / M7: runs under QEMU"
+        stage "Cortex-M4F / M7: runs under QEMU"
         if qemu_run m4 1 arm-none-eabi-nm "$OUT/m4.elf" "${QM4[@]}" "$OUT/m4.elf"; then
             insns m4 m4 f32 1
             awk '$1=="dqrrt-size"{for(i=2;i<=NF;i++){split($i,kv,"="); print "size.m4.sizeof." kv[1], kv[2]}}' "$OUT/m4.out" >>"$OUT/size.txt"
@@ -232,7 +226,7 @@ stack() {
 }
 
 if [ $HAVE_NIGHTLY = 1 ]; then
-    step "big-endian Cortex-R5F (nightly -Zbuild-std, armebv7r-none-eabihf)"
+    stage "big-endian Cortex-R5F (nightly -Zbuild-std, armebv7r-none-eabihf)"
     R5=$EMB/target/armebv7r-none-eabihf/release/dqrrt-r5
     cd "$EMB/r5"
     if RUSTFLAGS="-Z emit-stack-sizes" cargo +nightly build -q --release; then
@@ -255,7 +249,7 @@ if [ $HAVE_NIGHTLY = 1 ]; then
         fail "r5 build"
     fi
 
-    step "LEON3 (nightly -Zbuild-std, sparc-unknown-none-elf)"
+    stage "LEON3 (nightly -Zbuild-std, sparc-unknown-none-elf)"
     if [ $HAVE_SPARC_BINUTILS = 1 ]; then
         LEON3=$EMB/target/sparc-unknown-none-elf/release/dqrrt-leon3
         cd "$EMB/leon3"
@@ -278,7 +272,7 @@ if [ $HAVE_NIGHTLY = 1 ]; then
     fi
 
     if [ $HAVE_ARM_BINUTILS = 1 ]; then
-        step "Cortex-M4F stack (nightly -Z emit-stack-sizes -Zbuild-std)"
+        stage "Cortex-M4F stack (nightly -Z emit-stack-sizes -Zbuild-std)"
         cd "$EMB/m4"
         if RUSTFLAGS="-Z emit-stack-sizes" cargo +nightly build -q --release --bin dqrrt-m4 --target-dir ../target-stack \
             -Zbuild-std=core,compiler_builtins -Zbuild-std-features=compiler-builtins-mem; then
@@ -294,7 +288,7 @@ else
 fi
 
 # ---------------------------------------------------------------------------
-step "hashes: every target against the host"
+stage "hashes: every target against the host"
 line() { grep -E "^dqrrt-hash $2 " "$OUT/$1.out" 2>/dev/null; }
 for prec in f32 f64; do
     want=$(line host $prec)
@@ -326,7 +320,7 @@ for t in m4:"Cortex-M4F" r5:"Cortex-R5F (BE)" leon3:"LEON3 (BE)"; do
 done
 
 # ---------------------------------------------------------------------------
-step "figures against .ci/expected"
+stage "figures against .ci/expected"
 compare() { # compare NAME
     local cur=$OUT/$1.txt exp=$EXPECTED/embedded-$1.txt
     [ -f "$cur" ] || { skip "no $1 figures measured"; return; }
@@ -350,8 +344,8 @@ compare size
 compare insns
 compare stack
 
-step "done"
-echo "embedded: $(( $(date +%s) - T0 )) s"
+stage "done"
+echo "embedded: $(ci_elapsed) s"
 if [ $FAILED != 0 ]; then
     echo "embedded: FAILED"
     exit 1

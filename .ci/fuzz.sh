@@ -8,30 +8,30 @@
 # and the reproduce command printed). Run time: about 3-5 min for step 1,
 # about 3 min build + FUZZ_SECONDS per target for step 2.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
+# shellcheck source=.ci/lib.sh
+. "$(dirname "$0")/lib.sh" || exit 1
 SECS=${FUZZ_SECONDS:-30}
 TARGETS=(pose_math planner scenario_json)
 [ -f fuzz/fuzz_targets/capi.rs ] && TARGETS+=(capi)
 
-echo "--- no-recursion check and stack bound"
+part "no-recursion check and stack bound"
 bash .ci/no_recursion.sh
 
-echo "--- fuzzing (${SECS}s per target: ${TARGETS[*]})"
-if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
-    echo "SKIP: no nightly toolchain: fuzz targets NOT built or run (rustup toolchain install nightly to enable)"
+part "fuzzing (${SECS}s per target: ${TARGETS[*]})"
+if ! have_nightly; then
+    skip "no nightly toolchain: fuzz targets NOT built or run (rustup toolchain install nightly to enable)"
     exit 0
 fi
 if ! cargo fuzz --version >/dev/null 2>&1; then
     cargo install cargo-fuzz --locked >/dev/null 2>&1 || true
 fi
 if ! cargo fuzz --version >/dev/null 2>&1; then
-    echo "SKIP: cargo-fuzz could not be installed: fuzz targets NOT built or run"
+    skip "cargo-fuzz could not be installed: fuzz targets NOT built or run"
     exit 0
 fi
 cargo +nightly fuzz build
 # seeds: written by the (instrumented) gen_seeds binary of the same build
-"fuzz/target/$(rustc -vV | sed -n 's/^host: //p')/release/gen_seeds" fuzz/corpus
+"fuzz/target/$(host_triple)/release/gen_seeds" fuzz/corpus
 fail=0
 for t in "${TARGETS[@]}"; do
     log=fuzz/target/fuzz-$t.log

@@ -11,24 +11,17 @@
 # (objdump) and python3. About 3-5 min on
 # 2 cores (two builds of the test with its dev-dependencies).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
-have() { command -v "$1" >/dev/null 2>&1; }
+# shellcheck source=.ci/lib.sh
+. "$(dirname "$0")/lib.sh" || exit 1
 
-need_pkg() { # command package
-    have "$1" && return 0
-    if [ -z "${APT_UPDATED:-}" ]; then apt-get update -qq >/dev/null 2>&1 || true; export APT_UPDATED=1; fi
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$2" >/dev/null 2>&1 || true
-    have "$1"
-}
-if ! need_pkg objdump binutils; then echo "SKIP: no objdump (binutils): no-recursion check and stack bound NOT RUN"; exit 0; fi
-if ! need_pkg python3 python3; then echo "SKIP: no python3: no-recursion check and stack bound NOT RUN"; exit 0; fi
+if ! need objdump binutils; then skip "no objdump (binutils): no-recursion check and stack bound NOT RUN"; exit 0; fi
+if ! need python3; then skip "no python3: no-recursion check and stack bound NOT RUN"; exit 0; fi
 
 # non-PIE code for the target only: an explicit --target keeps RUSTFLAGS off
 # build scripts and proc macros (which must stay position-independent)
 export RUSTFLAGS="-C relocation-model=static"
 export CARGO_TARGET_DIR=target/callgraph
-HOST=$(rustc -vV | sed -n 's/^host: //p')
+HOST=$(host_triple)
 out=$CARGO_TARGET_DIR
 mkdir -p "$out"
 
@@ -44,10 +37,10 @@ for mode in debug release; do
     flag=(); [ "$mode" = release ] && flag=(--release)
     cargo test "${flag[@]}" --target "$HOST" --test recursion --no-run -q
     exe=$(exe_of "${flag[@]}")
-    [ -x "$exe" ] || { echo "no-recursion: could not find the $mode test binary"; exit 1; }
+    [ -x "$exe" ] || die "no-recursion: could not find the $mode test binary"
     "$exe" -q >/dev/null # the wrappers run: a solved plan through each
     objdump -d -C --no-show-raw-insn "$exe" > "$out/$mode.dis"
-    echo "--- call graph, $mode build ($exe)"
+    part "call graph, $mode build ($exe)"
     if [ "$mode" = release ]; then
         python3 .ci/callgraph.py "$out/$mode.dis" --stack recursion::step_f32 recursion::step_f64 recursion::step_grid_f32 recursion::step_grid_f64 | tee "$out/stack.txt" | grep -v '^panic path' 
         echo "($(grep -c '^panic path' "$out/stack.txt" || true) panic-path call sites, listed in $out/stack.txt)"
@@ -57,19 +50,19 @@ for mode in debug release; do
 done
 # the C API: every export, as linked into the C program that calls them all
 if [ -f ffi/Cargo.toml ] && [ -f examples/c/every_export.c ]; then
-    if command -v gcc >/dev/null 2>&1; then
+    if have gcc; then
         cargo build -q -p dqrrt-ffi --release --target "$HOST"
         gcc -std=c99 -O2 -no-pie -Iinclude examples/c/every_export.c "$out/$HOST/release/libdqrrt_ffi.a" -lm -o "$out/every_export"
         "$out/every_export" >/dev/null
         objdump -d -C --no-show-raw-insn "$out/every_export" > "$out/ffi.dis"
-        echo "--- call graph, C API exports (examples/c/every_export.c, release static library)"
+        part "call graph, C API exports (examples/c/every_export.c, release static library)"
         python3 .ci/callgraph.py "$out/ffi.dis" --roots '^dqrrt_[a-z0-9_]+$' --stack \
             dqrrt_planner_init dqrrt_planner_init_f32 dqrrt_planner_set_start_goal dqrrt_planner_set_start_goal_f32 \
             dqrrt_planner_run dqrrt_planner_run_f32 dqrrt_planner_path dqrrt_planner_dense_path | tee "$out/ffi-stack.txt" |
             grep -E '^(callgraph|stack|RECURSION|INDIRECT)'
         echo "($(grep -c '^panic path' "$out/ffi-stack.txt" || true) panic-path call sites)"
     else
-        echo "SKIP: no gcc: the C API's call graph NOT checked"
+        skip "no gcc: the C API's call graph NOT checked"
     fi
 fi
 echo "no-recursion: OK"

@@ -5,24 +5,19 @@
 # benchmark numbers go in docs/performance.md, not in CI.
 # About 3-4 minutes on 2 cores from a cold target directory, under 30 s warm.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export CARGO_TERM_COLOR=never
-export PATH="$HOME/.cargo/bin:$PATH"
+# shellcheck source=.ci/lib.sh
+. "$(dirname "$0")/lib.sh" || exit 1
 
-if ! command -v cargo >/dev/null 2>&1; then
-    echo "SKIP: cargo not found: performance step not run"
+if ! have cargo; then
+    skip "cargo not found: performance step not run"
     exit 0
 fi
-if ! command -v python3 >/dev/null 2>&1; then
-    if command -v apt-get >/dev/null 2>&1; then
-        (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3) >/dev/null 2>&1 || true
-    fi
-fi
+need python3 || true
 
-echo "=== perf: build the criterion benches"
+part "build the criterion benches"
 cargo bench --bench micro --no-run
 
-echo "=== perf: bench harness, tiny budget (both indexes, both steerings, f64 and f32)"
+part "bench harness, tiny budget (both indexes, both steerings, f64 and f32)"
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 cargo run --release --quiet --example bench -- --scenario multi-obstacle-3d,planar-2d --seeds 1-2 --iterations 300 >"$out"
@@ -31,9 +26,9 @@ cargo run --release --quiet --example bench -- --scenario narrow-gap --seeds 1 -
 cargo run --release --quiet --example bench -- --scenario planar-2d --seeds 1 --iterations 300 --index grid --steering screw --max-neighbours 256 >>"$out"
 cargo run --release --quiet --example bench -- --scaling --iterations 2000 --steering screw --index grid --seeds 1 >>"$out"
 
-if command -v python3 >/dev/null 2>&1; then
+if have python3; then
     python3 tools/ci/check_bench_json.py "$out"
 else
-    echo "SKIP: python3 not available: JSON lines not validated (only produced)"
+    skip "python3 not available: JSON lines not validated (only produced)"
     test -s "$out"
 fi
