@@ -1,21 +1,18 @@
 #!/usr/bin/env bash
-# Robustness CI step (issue 6; docs/robustness.md):
-#  1. the no-recursion check and x86_64 stack bound (.ci/no_recursion.sh, stable);
-#  2. the fuzz targets: seed corpora from scenarios/*.json, then each target
-#     run for FUZZ_SECONDS (default 30) with cargo-fuzz on the nightly
-#     toolchain. Without nightly or cargo-fuzz: a loud SKIP line.
+# Fuzzing CI step (issue 6; docs/robustness.md): seed corpora from
+# scenarios/*.json, then each fuzz target run for FUZZ_SECONDS (default 30)
+# with cargo-fuzz on the nightly toolchain. Without nightly or cargo-fuzz: a
+# loud SKIP line. The no-recursion check and stack bound are a step of
+# their own (.ci/no_recursion.sh).
 # Exits non-zero on a crash (the input is saved under fuzz/artifacts/<target>/
-# and the reproduce command printed). Run time: about 3-5 min for step 1,
-# about 3 min build + FUZZ_SECONDS per target for step 2.
+# and the reproduce command printed). Run time: about 3 min build +
+# FUZZ_SECONDS per target.
 set -euo pipefail
 # shellcheck source=.ci/lib.sh
 . "$(dirname "$0")/lib.sh" || exit 1
 SECS=${FUZZ_SECONDS:-30}
 TARGETS=(pose_math planner scenario_json)
 [ -f fuzz/fuzz_targets/capi.rs ] && TARGETS+=(capi)
-
-part "no-recursion check and stack bound"
-bash .ci/no_recursion.sh
 
 part "fuzzing (${SECS}s per target: ${TARGETS[*]})"
 if ! have_nightly; then
