@@ -1,7 +1,9 @@
 //! Every input the fuzzers found that broke an invariant, kept as a test.
-//! The tests read the artifacts from `fuzz/regressions/<target>/`, where
-//! `cargo fuzz run <target> <file>` takes them too. Each test states the
-//! invariant that broke; it fails until the library is fixed.
+//! The inputs are the artifacts in `fuzz/regressions/<target>/`, where
+//! `cargo fuzz run <target> <file>` takes them too: one row each in the
+//! [`PLANNER`] table, which states the invariant that broke; the table's
+//! test fails, naming the row, until the library is fixed. Most bugs are
+//! also written out as a test of their own, after the table.
 
 #[path = "../fuzz/src/bytes.rs"]
 mod bytes;
@@ -16,25 +18,240 @@ use dqrrt::{
     Quat, Rewire, Steering, Vec3,
 };
 
-/// `fuzz/regressions/planner/near-cost-uses-sample-distance` (minimised by
-/// `cargo fuzz tmin`): f32, decoupled, no zones, `max_step` 30, rewire
-/// radius 0. Broke "each node's cost is its parent's cost plus the edge":
-/// node 1 got cost 1191853 (its parent's distance to the random *sample*)
-/// instead of 29.99995 (the distance to the steered pose).
-const NEAR_COST: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/near-cost-uses-sample-distance");
-
-#[test]
-fn planner_fuzz_input_near_cost() {
-    problem::FuzzProblem::decode(NEAR_COST).exercise();
+/// One input a fuzzer found, kept: its file in `fuzz/regressions/planner/`
+/// (where `cargo fuzz run planner <file>` takes it too), its bytes, and the
+/// invariant it broke.
+struct Regression {
+    file: &'static str,
+    broke: &'static str,
+    bytes: &'static [u8],
 }
 
-/// The same bug, written out: when the rewire radius is below `max_step`,
-/// the nearest node is not among the neighbours of the steered pose and
-/// `choose_parent` adds it with `near.distance`, its metric distance to the
-/// sample (here about 1700), as the edge cost, instead of the distance to
-/// the steered pose (`max_step` = 30). The tree's cost invariant breaks, and
-/// with it the reported `best_cost` (no longer the path's cost).
+macro_rules! regression {
+    ($file:literal, $broke:literal) => {
+        Regression {
+            file: $file,
+            broke: $broke,
+            bytes: include_bytes!(concat!("../fuzz/regressions/planner/", $file)),
+        }
+    };
+}
+
+/// Every planner regression. The expected outcome is the same for each:
+/// `FuzzProblem::decode(bytes).exercise()`, the planner fuzz target's own
+/// run and independent re-checks, passes (it panicked, or did not end,
+/// before the fix).
+const PLANNER: &[Regression] = &[
+    // `fuzz/regressions/planner/near-cost-uses-sample-distance` (minimised by
+    // `cargo fuzz tmin`): f32, decoupled, no zones, `max_step` 30, rewire
+    // radius 0. Broke "each node's cost is its parent's cost plus the edge":
+    // node 1 got cost 1191853 (its parent's distance to the random *sample*)
+    // instead of 29.99995 (the distance to the steered pose).
+    regression!(
+        "near-cost-uses-sample-distance",
+        "each node's cost is its parent's cost plus the edge"
+    ),
+    // `fuzz/regressions/planner/resolution-too-fine-off-axis-tolerance`
+    // (minimised): f64, a zero-size box at (2.2e-16, 2.2e-16, 2.2e-16), a start
+    // 2.2e-16 m off it on y (inside the bounds test's fixed-axis tolerance),
+    // `edge_resolution` 2.4e-44. Broke "an accepted problem's edges need fewer
+    // checks than `u32` counts": validation bounds the checks by the box
+    // diagonal (0 here), but edges reach up to 4.9e-14 m, so an edge asks for
+    // 3e30 checks, saturates at `u32::MAX` (4.3e9 pose checks, the spacing then
+    // above the resolution), and one step runs for minutes to hours (the
+    // unminimised input hung the fuzzer in `MotionCheck::check`).
+    regression!(
+        "resolution-too-fine-off-axis-tolerance",
+        "an accepted problem's edges need fewer checks than u32 counts"
+    ),
+    // `fuzz/regressions/planner/resolution-too-fine-f32-line-box`
+    // (minimised): the same bug in `f32` with a line box (two fixed axes,
+    // extent 0 in f32): the fixed-axis tolerance (64 f32 eps) lets edges reach
+    // 2.6e-5 m while the check sees a diagonal of 0; resolution 9e-44.
+    regression!(
+        "resolution-too-fine-f32-line-box",
+        "an accepted problem's edges need fewer checks than u32 counts"
+    ),
+    // `fuzz/regressions/planner/grid-layout-refuses-tiny-edge` (minimised):
+    // f64, a 100 x 100 x 2e-77 m box, `w_t` 8.4, `max_step` 1.4e-312, rewire
+    // radius 0. Broke "the grid index gives the linear scan's result": the
+    // linear planner is accepted, the grid one (storage from
+    // `Grid::required_words`) is refused with `IndexSetup`. The grid's preferred
+    // cell edge, `max(radius, max_step) / w_t / 3` = 5e-314 m, is grown by 25 %
+    // per round for at most 1000 rounds (a factor 1.3e96) until the axis counts
+    // fit, which is not enough for a 100 m box; `Layout::new` gives up.
+    regression!(
+        "grid-layout-refuses-tiny-edge",
+        "the grid index gives the linear scan's result"
+    ),
+    // `fuzz/regressions/planner/grid-subnormal-weight` (42 bytes, found while
+    // fuzzing the deferred radius query; the bug is older): f64, `w_t` = `w_r`
+    // = `f64::MIN_POSITIVE`, `max_step` as small, a shrinking radius with
+    // gamma 0, one neighbour. Broke "the grid index gives the linear scan's
+    // tree": the cell edge times `w_t` is subnormal, its square underflows to
+    // 0, the grid's budget became `0 * inf` = NaN and the row spans collapsed
+    // to the query's own cells, so nodes within the limit were never offered.
+    regression!(
+        "grid-subnormal-weight",
+        "the grid index gives the linear scan's tree"
+    ),
+    // `fuzz/regressions/planner/grid-underflowing-squares` (45 bytes, found
+    // after the grid's row lists; the bug is older: the commit before them
+    // fails the same input): f32, a box of 1e-30 m, `max_step` 1e-30, `w_t`
+    // pi, `w_r` 1e-30. Broke "the grid index gives the linear scan's tree":
+    // the squares of the coordinate differences (about 1e-62) underflow, so
+    // the metric's computed translation term is far below the true distance
+    // (0 for most pairs), and the grid skipped cells on a bound of the true
+    // distance that no longer bounded the computed one. The grid's search
+    // reach now has an absolute term for underflow
+    // (`nn::grid::underflow_reach`); `nn::grid::tests::
+    // agrees_with_linear_when_squares_underflow` writes the case out (f32 and
+    // f64), and fails without it.
+    regression!(
+        "grid-underflowing-squares",
+        "the grid index gives the linear scan's tree"
+    ),
+    // `fuzz/regressions/planner/scan-weight-squared-overflows` (57 bytes, found
+    // 54 s into a run after finding 7's fix; older: a2530f8 fails it too):
+    // f32, a box of 2.2e-16 m along x, `w_t` 4.8e30, `w_r` 1e-30. Broke "the
+    // grid index gives the linear scan's tree", but here the grid was right:
+    // `w_t^2` overflows to infinity in f32, and the scan's translation
+    // pre-test (`w_t^2 |dt|^2 > limit^2`) then called every node after the
+    // first far, so the linear index returned the first node instead of the
+    // nearest. The pre-test is now off when `w_t^2` is not finite (as it was
+    // when subnormal); `nn::tests::scan_is_the_metric_minimum_when_the_
+    // weight_squared_overflows` writes it out and fails without the fix.
+    regression!(
+        "scan-weight-squared-overflows",
+        "the grid index gives the linear scan's tree"
+    ),
+    // `fuzz/regressions/planner/huge-coordinates-rotation-edge` (a timeout, not
+    // a crash): f64, a point box at 1.9e31 m (start and goal there, rotations
+    // differ), `edge_resolution` 1, two zones. Broke "one step is bounded
+    // work": the screw track of a rotation in place, computed at 1.9e31 m, has
+    // a rounding-noise length of about 1e15 m, so an edge check asked for
+    // `u32::MAX` poses (minutes per step). An edge whose computed track is
+    // longer than `pi/2` times its chord (plus rounding room) is now not free.
+    // (Before the fix this test did not end; now the exercise, with its
+    // independent re-checks, takes under a millisecond.)
+    regression!("huge-coordinates-rotation-edge", "one step is bounded work"),
+    // `fuzz/regressions/planner/zone-order-overflowing-reach` (61 bytes,
+    // minimised): f64, a point box at 1e-30 m, one zone of radius 1e-30 at
+    // 2e243 m, `edge_resolution` 2e243. Broke "putting the zones in order
+    // changes no bit of the plan" (the target repeats the zone 64 times and
+    // orders them): the zone's slacked reach (about 3e230, from the rounding
+    // room of its huge centre) squares to infinity, so the plain gathering
+    // kept every copy (`inf <= inf`), overflowed its list and tested every
+    // zone, while the ordered slab kept none. The ordered gathering now takes
+    // the plain pass whenever the slab's half-width squared overflows.
+    regression!(
+        "zone-order-overflowing-reach",
+        "putting the zones in order changes no bit of the plan"
+    ),
+    // `fuzz/regressions/planner/subnormal-start-quaternion` (found on the
+    // planner target at bdb5540; the bug is as old as the planner): f64, a
+    // start rotation of norm 6.3e-162 (components -4.4e-162, 8e-320, 0,
+    // -4.6e-162). Broke "the returned path passes the independent re-check":
+    // its first pose's rotation had norm 1.0188. The squares of such
+    // components are subnormal (4.4e-162^2 = 2e-323, three significant bits),
+    // so the computed norm was 2 % off and `Planner::new` "normalised" the start
+    // to a non-unit quaternion. `Quat::try_normalize` now refuses squared norms
+    // below `MIN_POSITIVE / EPSILON`, where a square can lose bits.
+    regression!(
+        "subnormal-start-quaternion",
+        "the returned path passes the independent re-check"
+    ),
+    // `fuzz/regressions/planner/point-box-far-from-origin-f32` (minimised):
+    // f32, decoupled, no zones, a point box at -6.97e9 m on every axis (start
+    // and goal there, rotations differ), `edge_resolution` 0.5625. Broke "any
+    // returned path passes the independent re-check": at that magnitude an f32
+    // coordinate rounds to 512 m, so the computed motion of an edge wobbles by
+    // hundreds of metres (the re-check saw samples 887 m apart on an edge of
+    // length 0): a resolution of half a metre cannot be honoured there.
+    // `Planner::new` now refuses an `edge_resolution` below `64 eps` times the
+    // largest coordinate of the bounds (`ResolutionTooFine`).
+    regression!(
+        "point-box-far-from-origin-f32",
+        "any returned path passes the independent re-check"
+    ),
+    // `fuzz/regressions/planner/grid-edge-times-weight-overflows` (minimised):
+    // f64, decoupled, no zones, a 2 m line box along z, start and goal the
+    // same pose, `w_t` = `f64::MAX`, rewire radius 0. Broke "the grid index
+    // gives the linear scan's tree": the cell edge (1.24 m) times `w_t`
+    // overflows to infinity, whose inverse, 0, passed the grid's "finite
+    // inverse" test, so the ring search's budgets were 0 or NaN and a nearest
+    // query whose only nodes were at the finite distance `f64::MAX` found
+    // none (the linear scan found node 0); the iteration then added no node.
+    // The grid now also scans when the inverse of `edge * w_t` is not a
+    // normal number.
+    regression!(
+        "grid-edge-times-weight-overflows",
+        "the grid index gives the linear scan's tree"
+    ),
+];
+
+/// The panic message of a caught panic.
+fn message(e: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = e.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = e.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(a panic without a message)".to_string()
+    }
+}
+
+/// Each row of [`PLANNER`] in turn; every row runs even when one fails, and
+/// the assertion names each failing file, the invariant it broke and the
+/// panic.
+#[test]
+fn planner_fuzz_inputs() {
+    let mut failed = Vec::new();
+    for r in PLANNER {
+        let run = std::panic::catch_unwind(|| problem::FuzzProblem::decode(r.bytes).exercise());
+        if let Err(e) = run {
+            failed.push(format!("{} (broke: {}): {}", r.file, r.broke, message(&*e)));
+        }
+    }
+    assert!(
+        failed.is_empty(),
+        "{} of {} planner regressions fail:\n{}",
+        failed.len(),
+        PLANNER.len(),
+        failed.join("\n")
+    );
+}
+
+/// The table and the directory agree: every file in
+/// `fuzz/regressions/planner/` is a row (none is left unchecked), once.
+#[test]
+fn every_planner_regression_file_is_in_the_table() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions/planner");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .expect("fuzz/regressions/planner")
+        .map(|e| {
+            e.expect("a directory entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    files.sort();
+    let mut rows: Vec<String> = PLANNER.iter().map(|r| r.file.to_string()).collect();
+    rows.sort();
+    assert_eq!(
+        rows, files,
+        "the rows of PLANNER and the files of fuzz/regressions/planner"
+    );
+}
+
+/// The `near-cost-uses-sample-distance` bug, written out: when the rewire
+/// radius is below `max_step`, the nearest node is not among the neighbours of
+/// the steered pose and `choose_parent` adds it with `near.distance`, its
+/// metric distance to the sample (here about 1700), as the edge cost, instead
+/// of the distance to the steered pose (`max_step` = 30). The tree's cost
+/// invariant breaks, and with it the reported `best_cost` (no longer the path's
+/// cost).
 #[test]
 fn nearest_node_edge_is_priced_to_the_steered_pose() {
     for steering in [Steering::Screw, Steering::Decoupled] {
@@ -87,39 +304,11 @@ fn nearest_node_edge_is_priced_to_the_steered_pose() {
     }
 }
 
-/// `fuzz/regressions/planner/resolution-too-fine-off-axis-tolerance`
-/// (minimised): f64, a zero-size box at (2.2e-16, 2.2e-16, 2.2e-16), a start
-/// 2.2e-16 m off it on y (inside the bounds test's fixed-axis tolerance),
-/// `edge_resolution` 2.4e-44. Broke "an accepted problem's edges need fewer
-/// checks than `u32` counts": validation bounds the checks by the box
-/// diagonal (0 here), but edges reach up to 4.9e-14 m, so an edge asks for
-/// 3e30 checks, saturates at `u32::MAX` (4.3e9 pose checks, the spacing then
-/// above the resolution), and one step runs for minutes to hours (the
-/// unminimised input hung the fuzzer in `MotionCheck::check`).
-const RESOLUTION_TOO_FINE: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/resolution-too-fine-off-axis-tolerance");
-
-#[test]
-fn planner_fuzz_input_resolution_too_fine() {
-    problem::FuzzProblem::decode(RESOLUTION_TOO_FINE).exercise();
-}
-
-/// `fuzz/regressions/planner/resolution-too-fine-f32-line-box`
-/// (minimised): the same bug in `f32` with a line box (two fixed axes,
-/// extent 0 in f32): the fixed-axis tolerance (64 f32 eps) lets edges reach
-/// 2.6e-5 m while the check sees a diagonal of 0; resolution 9e-44.
-const RESOLUTION_TOO_FINE_F32: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/resolution-too-fine-f32-line-box");
-
-#[test]
-fn planner_fuzz_input_resolution_too_fine_f32() {
-    problem::FuzzProblem::decode(RESOLUTION_TOO_FINE_F32).exercise();
-}
-
-/// The same bug, written out: a point box, the start 1e-14 m off it (the
-/// bounds test accepts up to 64 eps there), a resolution of 1e-30 m. The
-/// root-to-goal edge alone would need 1e16 checks; `new` must refuse with
-/// `ResolutionTooFine` (it accepts: the check uses the box diagonal, 0).
+/// The `resolution-too-fine-*` bug, written out: a point box, the start 1e-14 m
+/// off it (the bounds test accepts up to 64 eps there), a resolution of
+/// 1e-30 m. The root-to-goal edge alone would need 1e16 checks; `new` must
+/// refuse with `ResolutionTooFine` (it accepts: the check uses the box
+/// diagonal, 0).
 /// Not stepped: a step would run 4.3e9 checks per edge.
 #[test]
 fn fixed_axis_tolerance_counts_in_the_resolution_check() {
@@ -156,25 +345,10 @@ fn fixed_axis_tolerance_counts_in_the_resolution_check() {
     assert_eq!(got, Some(ConfigError::ResolutionTooFine));
 }
 
-/// `fuzz/regressions/planner/grid-layout-refuses-tiny-edge` (minimised):
-/// f64, a 100 x 100 x 2e-77 m box, `w_t` 8.4, `max_step` 1.4e-312, rewire
-/// radius 0. Broke "the grid index gives the linear scan's result": the
-/// linear planner is accepted, the grid one (storage from
-/// `Grid::required_words`) is refused with `IndexSetup`. The grid's preferred
-/// cell edge, `max(radius, max_step) / w_t / 3` = 5e-314 m, is grown by 25 %
-/// per round for at most 1000 rounds (a factor 1.3e96) until the axis counts
-/// fit, which is not enough for a 100 m box; `Layout::new` gives up.
-const GRID_TINY_EDGE: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/grid-layout-refuses-tiny-edge");
-
-#[test]
-fn planner_fuzz_input_grid_tiny_edge() {
-    problem::FuzzProblem::decode(GRID_TINY_EDGE).exercise();
-}
-
-/// The same bug, written out: a huge translation weight makes the preferred
-/// cell edge 7e-201 m in a 100 m box. The configuration is valid (the linear
-/// planner takes it); the grid must take it too, and agree.
+/// The `grid-layout-refuses-tiny-edge` bug, written out: a huge translation
+/// weight makes the preferred cell edge 7e-201 m in a 100 m box. The
+/// configuration is valid (the linear planner takes it); the grid must take it
+/// too, and agree.
 #[test]
 fn grid_accepts_what_linear_accepts_for_a_huge_translation_weight() {
     let problem = Problem {
@@ -224,25 +398,10 @@ fn grid_accepts_what_linear_accepts_for_a_huge_translation_weight() {
     assert!(lin.nodes() == g.nodes(), "grid and linear trees differ");
 }
 
-/// `fuzz/regressions/planner/grid-subnormal-weight` (42 bytes, found while
-/// fuzzing the deferred radius query; the bug is older): f64, `w_t` = `w_r`
-/// = `f64::MIN_POSITIVE`, `max_step` as small, a shrinking radius with
-/// gamma 0, one neighbour. Broke "the grid index gives the linear scan's
-/// tree": the cell edge times `w_t` is subnormal, its square underflows to
-/// 0, the grid's budget became `0 * inf` = NaN and the row spans collapsed
-/// to the query's own cells, so nodes within the limit were never offered.
-const GRID_SUBNORMAL_WEIGHT: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/grid-subnormal-weight");
-
-#[test]
-fn planner_fuzz_input_grid_subnormal_weight() {
-    problem::FuzzProblem::decode(GRID_SUBNORMAL_WEIGHT).exercise();
-}
-
-/// The same bug, written out: with weights this small every distance is
-/// near the bottom of the normal range, the grid's cell bounds are no
-/// longer representable, and it must still give the linear scan's tree
-/// (it now scans: `edge * w_t` has to be a normal number for a cell search).
+/// The `grid-subnormal-weight` bug, written out: with weights this small every
+/// distance is near the bottom of the normal range, the grid's cell bounds are
+/// no longer representable, and it must still give the linear scan's tree (it
+/// now scans: `edge * w_t` has to be a normal number for a cell search).
 #[test]
 fn grid_agrees_with_linear_for_the_smallest_normal_weights() {
     let problem = Problem {
@@ -290,99 +449,11 @@ fn grid_agrees_with_linear_for_the_smallest_normal_weights() {
     }
 }
 
-/// `fuzz/regressions/planner/grid-underflowing-squares` (45 bytes, found
-/// after the grid's row lists; the bug is older: the commit before them
-/// fails the same input): f32, a box of 1e-30 m, `max_step` 1e-30, `w_t`
-/// pi, `w_r` 1e-30. Broke "the grid index gives the linear scan's tree":
-/// the squares of the coordinate differences (about 1e-62) underflow, so
-/// the metric's computed translation term is far below the true distance
-/// (0 for most pairs), and the grid skipped cells on a bound of the true
-/// distance that no longer bounded the computed one. The grid's search
-/// reach now has an absolute term for underflow
-/// (`nn::grid::underflow_reach`); `nn::grid::tests::
-/// agrees_with_linear_when_squares_underflow` writes the case out (f32 and
-/// f64), and fails without it.
-const GRID_UNDERFLOWING_SQUARES: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/grid-underflowing-squares");
-
-#[test]
-fn planner_fuzz_input_grid_underflowing_squares() {
-    problem::FuzzProblem::decode(GRID_UNDERFLOWING_SQUARES).exercise();
-}
-
-/// `fuzz/regressions/planner/scan-weight-squared-overflows` (57 bytes, found
-/// 54 s into a run after finding 7's fix; older: a2530f8 fails it too):
-/// f32, a box of 2.2e-16 m along x, `w_t` 4.8e30, `w_r` 1e-30. Broke "the
-/// grid index gives the linear scan's tree", but here the grid was right:
-/// `w_t^2` overflows to infinity in f32, and the scan's translation
-/// pre-test (`w_t^2 |dt|^2 > limit^2`) then called every node after the
-/// first far, so the linear index returned the first node instead of the
-/// nearest. The pre-test is now off when `w_t^2` is not finite (as it was
-/// when subnormal); `nn::tests::scan_is_the_metric_minimum_when_the_
-/// weight_squared_overflows` writes it out and fails without the fix.
-const SCAN_WEIGHT_SQUARED_OVERFLOWS: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/scan-weight-squared-overflows");
-
-#[test]
-fn planner_fuzz_input_scan_weight_squared_overflows() {
-    problem::FuzzProblem::decode(SCAN_WEIGHT_SQUARED_OVERFLOWS).exercise();
-}
-
-/// `fuzz/regressions/planner/huge-coordinates-rotation-edge` (a timeout, not
-/// a crash): f64, a point box at 1.9e31 m (start and goal there, rotations
-/// differ), `edge_resolution` 1, two zones. Broke "one step is bounded
-/// work": the screw track of a rotation in place, computed at 1.9e31 m, has
-/// a rounding-noise length of about 1e15 m, so an edge check asked for
-/// `u32::MAX` poses (minutes per step). An edge whose computed track is
-/// longer than `pi/2` times its chord (plus rounding room) is now not free.
-const HUGE_COORDINATES: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/huge-coordinates-rotation-edge");
-
-/// (Before the fix this test did not end; now the exercise, with its
-/// independent re-checks, takes under a millisecond.)
-#[test]
-fn planner_fuzz_input_huge_coordinates() {
-    problem::FuzzProblem::decode(HUGE_COORDINATES).exercise();
-}
-
-/// `fuzz/regressions/planner/zone-order-overflowing-reach` (61 bytes,
-/// minimised): f64, a point box at 1e-30 m, one zone of radius 1e-30 at
-/// 2e243 m, `edge_resolution` 2e243. Broke "putting the zones in order
-/// changes no bit of the plan" (the target repeats the zone 64 times and
-/// orders them): the zone's slacked reach (about 3e230, from the rounding
-/// room of its huge centre) squares to infinity, so the plain gathering
-/// kept every copy (`inf <= inf`), overflowed its list and tested every
-/// zone, while the ordered slab kept none. The ordered gathering now takes
-/// the plain pass whenever the slab's half-width squared overflows.
-const ZONE_ORDER_OVERFLOW: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/zone-order-overflowing-reach");
-
-#[test]
-fn planner_fuzz_input_zone_order_overflowing_reach() {
-    problem::FuzzProblem::decode(ZONE_ORDER_OVERFLOW).exercise();
-}
-
-/// `fuzz/regressions/planner/subnormal-start-quaternion` (found on the
-/// planner target at bdb5540; the bug is as old as the planner): f64, a
-/// start rotation of norm 6.3e-162 (components -4.4e-162, 8e-320, 0,
-/// -4.6e-162). Broke "the returned path passes the independent re-check":
-/// its first pose's rotation had norm 1.0188. The squares of such
-/// components are subnormal (4.4e-162^2 = 2e-323, three significant bits),
-/// so the computed norm was 2 % off and `Planner::new` "normalised" the start
-/// to a non-unit quaternion. `Quat::try_normalize` now refuses squared norms
-/// below `MIN_POSITIVE / EPSILON`, where a square can lose bits.
-const SUBNORMAL_START: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/subnormal-start-quaternion");
-
-#[test]
-fn planner_fuzz_input_subnormal_start_quaternion() {
-    problem::FuzzProblem::decode(SUBNORMAL_START).exercise();
-}
-
-/// The same bug, written out, in both precisions: a start or goal rotation
-/// whose squares are subnormal is refused (`StartInvalid` / `GoalInvalid`)
-/// instead of being made into a non-unit quaternion, and one just above the
-/// threshold is accepted and comes out unit to rounding.
+/// The `subnormal-start-quaternion` bug, written out, in both precisions: a
+/// start or goal rotation whose squares are subnormal is refused
+/// (`StartInvalid` / `GoalInvalid`) instead of being made into a non-unit
+/// quaternion, and one just above the threshold is accepted and comes out unit
+/// to rounding.
 #[test]
 fn rotations_with_subnormal_squares_are_refused_not_mis_normalised() {
     fn case<R: dqrrt::Real>(tiny: f64, fine: f64) {
@@ -453,27 +524,10 @@ fn rotations_with_subnormal_squares_are_refused_not_mis_normalised() {
     case::<f32>(1e-21, 1e-15);
 }
 
-/// `fuzz/regressions/planner/point-box-far-from-origin-f32` (minimised):
-/// f32, decoupled, no zones, a point box at -6.97e9 m on every axis (start
-/// and goal there, rotations differ), `edge_resolution` 0.5625. Broke "any
-/// returned path passes the independent re-check": at that magnitude an f32
-/// coordinate rounds to 512 m, so the computed motion of an edge wobbles by
-/// hundreds of metres (the re-check saw samples 887 m apart on an edge of
-/// length 0): a resolution of half a metre cannot be honoured there.
-/// `Planner::new` now refuses an `edge_resolution` below `64 eps` times the
-/// largest coordinate of the bounds (`ResolutionTooFine`).
-const POINT_BOX_FAR: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/point-box-far-from-origin-f32");
-
-#[test]
-fn planner_fuzz_input_point_box_far_from_origin() {
-    problem::FuzzProblem::decode(POINT_BOX_FAR).exercise();
-}
-
-/// The same bug, written out, in both precisions: a resolution below the
-/// rounding of the bounds' coordinates (`64 eps max |coordinate|`) is
-/// refused, one above it is accepted, wherever the box is and whatever its
-/// size.
+/// The `point-box-far-from-origin-f32` bug, written out, in both precisions: a
+/// resolution below the rounding of the bounds' coordinates (`64 eps max
+/// |coordinate|`) is refused, one above it is accepted, wherever the box is and
+/// whatever its size.
 #[test]
 fn resolution_below_the_coordinates_rounding_is_refused() {
     fn case<R: dqrrt::Real>() {
@@ -546,29 +600,11 @@ fn resolution_below_the_coordinates_rounding_is_refused() {
     case::<f64>();
 }
 
-/// `fuzz/regressions/planner/grid-edge-times-weight-overflows` (minimised):
-/// f64, decoupled, no zones, a 2 m line box along z, start and goal the
-/// same pose, `w_t` = `f64::MAX`, rewire radius 0. Broke "the grid index
-/// gives the linear scan's tree": the cell edge (1.24 m) times `w_t`
-/// overflows to infinity, whose inverse, 0, passed the grid's "finite
-/// inverse" test, so the ring search's budgets were 0 or NaN and a nearest
-/// query whose only nodes were at the finite distance `f64::MAX` found
-/// none (the linear scan found node 0); the iteration then added no node.
-/// The grid now also scans when the inverse of `edge * w_t` is not a
-/// normal number.
-const GRID_EDGE_WEIGHT_OVERFLOW: &[u8] =
-    include_bytes!("../fuzz/regressions/planner/grid-edge-times-weight-overflows");
-
-#[test]
-fn planner_fuzz_input_grid_edge_times_weight_overflows() {
-    problem::FuzzProblem::decode(GRID_EDGE_WEIGHT_OVERFLOW).exercise();
-}
-
-/// The same bug, written out, in both precisions: for translation weights
-/// up to the largest finite one (cell edge times weight finite, overflowing,
-/// or with a subnormal inverse), the grid's nearest and radius queries (the
-/// radius infinite too) give the linear scan's answers: the same nearest,
-/// the same neighbours with the same exact distances.
+/// The `grid-edge-times-weight-overflows` bug, written out, in both precisions:
+/// for translation weights up to the largest finite one (cell edge times weight
+/// finite, overflowing, or with a subnormal inverse), the grid's nearest and
+/// radius queries (the radius infinite too) give the linear scan's answers: the
+/// same nearest, the same neighbours with the same exact distances.
 #[test]
 fn grid_agrees_with_linear_for_the_largest_translation_weights() {
     fn case<R: dqrrt::Real>() {
