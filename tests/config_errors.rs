@@ -3,6 +3,10 @@
 //! storage exactly as it was (nothing half-initialised). Valid corner cases
 //! next to each rule are accepted.
 //!
+//! The cases are two tables: [`Rejected::TABLE`] (a mutation of a valid
+//! problem, the indices and values it is tried at, the error it must give)
+//! and [`Accepted::TABLE`]; each case's label is in every assertion message.
+//!
 //! Not covered: `ConfigError::CapacityTooLarge` needs a node slice of
 //! `u32::MAX` slots (189 GB in f32), which a test cannot allocate.
 
@@ -11,6 +15,13 @@ use dqrrt::{
     Planner, Pose, Problem, Quat, Real, Rewire, Sphere, Vec3,
 };
 use std::collections::BTreeSet;
+
+mod common;
+use ConfigError as E;
+use Over::{Axes, Components, Once};
+use Valid::{Planar, Space};
+use Values::{Fixed, Negative, NonFinite, NotPositive, NotProbability};
+use common::{q4, v3};
 
 /// One problem and configuration, owned (the planner borrows the zones).
 #[derive(Clone, Debug)]
@@ -28,24 +39,20 @@ fn r<R: Real>(x: f64) -> R {
     R::from_f64(x)
 }
 
-fn v<R: Real>(x: f64, y: f64, z: f64) -> Vec3<R> {
-    Vec3::new(r(x), r(y), r(z))
-}
-
 fn about<R: Real>(axis: [f64; 3], angle: f64) -> Quat<R> {
-    Quat::from_axis_angle(v(axis[0], axis[1], axis[2]), r(angle))
+    Quat::from_axis_angle(v3(axis), r(angle))
 }
 
 /// A valid 3-D problem: box [0, 100]^3, two zones, the scenario defaults.
 fn base<R: Real>() -> Case<R> {
     Case {
-        bounds: Bounds::new(v(0.0, 0.0, 0.0), v(100.0, 100.0, 100.0)),
+        bounds: Bounds::new(v3([0.0, 0.0, 0.0]), v3([100.0, 100.0, 100.0])),
         start: Pose {
-            translation: v(5.0, 5.0, 5.0),
+            translation: v3([5.0, 5.0, 5.0]),
             rotation: Quat::IDENTITY,
         },
         goal: Pose {
-            translation: v(95.0, 95.0, 95.0),
+            translation: v3([95.0, 95.0, 95.0]),
             rotation: about([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2),
         },
         tol: GoalTolerance {
@@ -54,11 +61,11 @@ fn base<R: Real>() -> Case<R> {
         },
         zones: vec![
             Sphere {
-                center: v(50.0, 50.0, 50.0),
+                center: v3([50.0, 50.0, 50.0]),
                 radius: r(10.0),
             },
             Sphere {
-                center: v(20.0, 70.0, 30.0),
+                center: v3([20.0, 70.0, 30.0]),
                 radius: r(5.0),
             },
         ],
@@ -70,11 +77,11 @@ fn base<R: Real>() -> Case<R> {
 /// A valid planar problem (z fixed at 0).
 fn planar<R: Real>() -> Case<R> {
     let mut c = base::<R>();
-    c.bounds = Bounds::new(v(0.0, 0.0, 0.0), v(100.0, 100.0, 0.0));
-    c.start.translation = v(5.0, 5.0, 0.0);
-    c.goal.translation = v(95.0, 95.0, 0.0);
+    c.bounds = Bounds::new(v3([0.0, 0.0, 0.0]), v3([100.0, 100.0, 0.0]));
+    c.start.translation = v3([5.0, 5.0, 0.0]);
+    c.goal.translation = v3([95.0, 95.0, 0.0]);
     c.zones = vec![Sphere {
-        center: v(50.0, 50.0, 0.0),
+        center: v3([50.0, 50.0, 0.0]),
         radius: r(10.0),
     }];
     c
@@ -98,7 +105,7 @@ fn node_bits<R: Real>(n: &Node<R>) -> Vec<u64> {
 fn dirty_storage<R: Real>(capacity: usize) -> Vec<Node<R>> {
     let mut nodes = vec![Node::<R>::EMPTY; capacity.max(1)];
     let mut c = base::<R>();
-    c.start.translation = v(7.0, 9.0, 11.0);
+    c.start.translation = v3([7.0, 9.0, 11.0]);
     c.config.seed = 99;
     let problem = Problem {
         bounds: c.bounds,
@@ -116,7 +123,9 @@ fn dirty_storage<R: Real>(capacity: usize) -> Vec<Node<R>> {
 
 /// Runs `Planner::new` on dirty storage with index `I` and neighbour
 /// capacity `K`; on error, checks that the storage is bit-for-bit unchanged.
+/// `label` names the case in the assertion messages.
 fn try_new_with<R: Real, I: NearestIndex<R>, const K: usize>(
+    label: &str,
     c: &Case<R>,
     index: I,
 ) -> Result<(), ConfigError> {
@@ -131,26 +140,25 @@ fn try_new_with<R: Real, I: NearestIndex<R>, const K: usize>(
     };
     let result = Planner::<'_, R, I, K>::new(problem, c.config, &mut nodes, index).map(|p| {
         // a valid planner holds the start as its root
-        assert_eq!(p.nodes().len(), 1);
-        assert_eq!(p.progress().nodes, 1);
+        assert_eq!(p.nodes().len(), 1, "{label}: tree of the new planner");
+        assert_eq!(
+            p.progress().nodes,
+            1,
+            "{label}: progress of the new planner"
+        );
     });
     if result.is_err() {
         let after: Vec<Vec<u64>> = nodes.iter().map(node_bits).collect();
         assert!(
             before == after,
-            "a rejected Planner::new changed the storage"
+            "{label}: a rejected Planner::new changed the storage"
         );
     }
     result
 }
 
-fn try_new<R: Real>(c: &Case<R>) -> Result<(), ConfigError> {
-    try_new_with::<R, Linear, 64>(c, Linear)
-}
-
-/// The non-finite values every number is tried with.
-fn non_finite<R: Real>() -> [R; 3] {
-    [r(f64::NAN), R::INFINITY, -R::INFINITY]
+fn try_new<R: Real>(label: &str, c: &Case<R>) -> Result<(), ConfigError> {
+    try_new_with::<R, Linear, 64>(label, c, Linear)
 }
 
 fn set_axis<R: Real>(p: &mut Vec3<R>, k: usize, x: R) {
@@ -170,343 +178,679 @@ fn set_q<R: Real>(q: &mut Quat<R>, k: usize, x: R) {
     }
 }
 
-/// Every rejected case: (label, case, expected error).
+/// A quaternion with four equal components.
+fn all4<R: Real>(s: f64) -> Quat<R> {
+    q4([s; 4])
+}
+
+/// The valid problem a table row starts from.
+#[derive(Clone, Copy)]
+enum Valid {
+    /// [`base`]: a 3-D box with two zones
+    Space,
+    /// [`planar`]: z fixed at 0 (the row's label starts with "planar: ")
+    Planar,
+}
+
+/// The indices a row's mutation is tried at, each a case of its own.
+#[derive(Clone, Copy)]
+enum Over {
+    /// once (the mutation is passed index 0)
+    Once,
+    /// each axis of a vector: 0, 1, 2 (x, y, z)
+    Axes,
+    /// each component of a quaternion: 0 to 3 (w, x, y, z)
+    Components,
+}
+
+/// The values a row's mutation is tried with (in the precision under
+/// test), each a case of its own.
+#[derive(Clone, Copy)]
+enum Values {
+    /// none: the mutation sets a fixed value (it is passed 0)
+    Fixed,
+    /// NaN, +inf, -inf
+    NonFinite,
+    /// the non-finite values, 0 and -1: for a number that must be positive
+    NotPositive,
+    /// the non-finite values and -1: for a number that must be at least 0
+    Negative,
+    /// the non-finite values, -0.01 and 1.01: for a probability
+    NotProbability,
+}
+
+impl Valid {
+    fn case<R: Real>(self) -> Case<R> {
+        match self {
+            Space => base(),
+            Planar => planar(),
+        }
+    }
+    fn prefix(self) -> &'static str {
+        match self {
+            Space => "",
+            Planar => "planar: ",
+        }
+    }
+}
+
+impl Over {
+    fn indices(self) -> std::ops::Range<usize> {
+        match self {
+            Once => 0..1,
+            Axes => 0..3,
+            Components => 0..4,
+        }
+    }
+}
+
+impl Values {
+    fn of<R: Real>(self) -> Vec<R> {
+        let more: &[f64] = match self {
+            Fixed => return vec![R::ZERO],
+            NonFinite => &[],
+            NotPositive => &[0.0, -1.0],
+            Negative => &[-1.0],
+            NotProbability => &[-0.01, 1.01],
+        };
+        let non_finite = [r(f64::NAN), R::INFINITY, -R::INFINITY];
+        non_finite
+            .into_iter()
+            .chain(more.iter().map(|&x| r(x)))
+            .collect()
+    }
+}
+
+/// One row of [`Rejected::TABLE`]: a mutation of a valid problem that
+/// breaks one rule of `Planner::new`, and the error it must give. A row is
+/// one case per index in `over` and value in `values`, labelled
+/// "`what`[k] = x", "`what` x", "`what` on axis k" or "`what`".
+struct Rejected<R: Real> {
+    what: &'static str,
+    from: Valid,
+    over: Over,
+    values: Values,
+    /// the mutation, given the index and the value of the case
+    set: fn(&mut Case<R>, usize, R),
+    want: ConfigError,
+}
+
+impl<R: Real> Rejected<R> {
+    const TABLE: &'static [Self] = &[
+        Rejected {
+            what: "capacity 0",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.capacity = 0,
+            want: E::ZeroCapacity,
+        },
+        // bounds
+        Rejected {
+            what: "bounds.min",
+            from: Space,
+            over: Axes,
+            values: NonFinite,
+            set: |c, k, x| set_axis(&mut c.bounds.min, k, x),
+            want: E::BoundsNotFinite,
+        },
+        Rejected {
+            what: "bounds.max",
+            from: Space,
+            over: Axes,
+            values: NonFinite,
+            set: |c, k, x| set_axis(&mut c.bounds.max, k, x),
+            want: E::BoundsNotFinite,
+        },
+        Rejected {
+            what: "bounds inverted",
+            from: Space,
+            over: Axes,
+            values: Fixed,
+            set: |c, k, _| set_axis(&mut c.bounds.min, k, r(100.5)),
+            want: E::BoundsInverted,
+        },
+        // start and goal poses
+        Rejected {
+            what: "start.translation",
+            from: Space,
+            over: Axes,
+            values: NonFinite,
+            set: |c, k, x| set_axis(&mut c.start.translation, k, x),
+            want: E::StartInvalid,
+        },
+        Rejected {
+            what: "goal.translation",
+            from: Space,
+            over: Axes,
+            values: NonFinite,
+            set: |c, k, x| set_axis(&mut c.goal.translation, k, x),
+            want: E::GoalInvalid,
+        },
+        Rejected {
+            what: "start.rotation",
+            from: Space,
+            over: Components,
+            values: NonFinite,
+            set: |c, k, x| set_q(&mut c.start.rotation, k, x),
+            want: E::StartInvalid,
+        },
+        Rejected {
+            what: "goal.rotation",
+            from: Space,
+            over: Components,
+            values: NonFinite,
+            set: |c, k, x| set_q(&mut c.goal.rotation, k, x),
+            want: E::GoalInvalid,
+        },
+        // zero, and too small / too large to normalise (the norm under- or
+        // overflows)
+        Rejected {
+            what: "start rotation zero",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.rotation = all4(0.0),
+            want: E::StartInvalid,
+        },
+        Rejected {
+            what: "goal rotation zero",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.rotation = all4(0.0),
+            want: E::GoalInvalid,
+        },
+        Rejected {
+            what: "start rotation tiny",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.rotation = all4(tiny::<R>()),
+            want: E::StartInvalid,
+        },
+        Rejected {
+            what: "goal rotation tiny",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.rotation = all4(tiny::<R>()),
+            want: E::GoalInvalid,
+        },
+        Rejected {
+            what: "start rotation huge",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.rotation = all4(huge::<R>()),
+            want: E::StartInvalid,
+        },
+        Rejected {
+            what: "goal rotation huge",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.rotation = all4(huge::<R>()),
+            want: E::GoalInvalid,
+        },
+        Rejected {
+            what: "start below bounds",
+            from: Space,
+            over: Axes,
+            values: Fixed,
+            set: |c, k, _| set_axis(&mut c.start.translation, k, r(-0.001)),
+            want: E::StartOutOfBounds,
+        },
+        Rejected {
+            what: "start above bounds",
+            from: Space,
+            over: Axes,
+            values: Fixed,
+            set: |c, k, _| set_axis(&mut c.start.translation, k, r(100.001)),
+            want: E::StartOutOfBounds,
+        },
+        Rejected {
+            what: "goal below bounds",
+            from: Space,
+            over: Axes,
+            values: Fixed,
+            set: |c, k, _| set_axis(&mut c.goal.translation, k, r(-0.001)),
+            want: E::GoalOutOfBounds,
+        },
+        Rejected {
+            what: "goal above bounds",
+            from: Space,
+            over: Axes,
+            values: Fixed,
+            set: |c, k, _| set_axis(&mut c.goal.translation, k, r(100.001)),
+            want: E::GoalOutOfBounds,
+        },
+        // in the first zone (centre (50, 50, 50), radius 10)
+        Rejected {
+            what: "start at the zone's center",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.translation = v3([50.0, 50.0, 50.0]),
+            want: E::StartInCollision,
+        },
+        Rejected {
+            what: "goal at the zone's center",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.translation = v3([50.0, 50.0, 50.0]),
+            want: E::GoalInCollision,
+        },
+        Rejected {
+            what: "start at the zone's surface",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.translation = v3([60.0, 50.0, 50.0]),
+            want: E::StartInCollision,
+        },
+        Rejected {
+            what: "goal at the zone's surface",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.translation = v3([60.0, 50.0, 50.0]),
+            want: E::GoalInCollision,
+        },
+        Rejected {
+            what: "start at the zone's inside",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.translation = v3([52.0, 47.0, 55.0]),
+            want: E::StartInCollision,
+        },
+        Rejected {
+            what: "goal at the zone's inside",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.translation = v3([52.0, 47.0, 55.0]),
+            want: E::GoalInCollision,
+        },
+        // goal tolerance
+        Rejected {
+            what: "goal tolerance translation",
+            from: Space,
+            over: Once,
+            values: NonFinite,
+            set: |c, _, x| c.tol.translation = x,
+            want: E::GoalToleranceInvalid,
+        },
+        Rejected {
+            what: "goal tolerance rotation",
+            from: Space,
+            over: Once,
+            values: NonFinite,
+            set: |c, _, x| c.tol.rotation = x,
+            want: E::GoalToleranceInvalid,
+        },
+        Rejected {
+            what: "goal tolerance translation -1",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.tol.translation = r(-1.0),
+            want: E::GoalToleranceInvalid,
+        },
+        Rejected {
+            what: "goal tolerance rotation -1e-9",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.tol.rotation = r(-1e-9),
+            want: E::GoalToleranceInvalid,
+        },
+        // keep-out zones
+        Rejected {
+            what: "zone center",
+            from: Space,
+            over: Axes,
+            values: NonFinite,
+            set: |c, k, x| set_axis(&mut c.zones[1].center, k, x),
+            want: E::KeepOutInvalid,
+        },
+        Rejected {
+            what: "zone radius",
+            from: Space,
+            over: Once,
+            values: NonFinite,
+            set: |c, _, x| c.zones[1].radius = x,
+            want: E::KeepOutInvalid,
+        },
+        Rejected {
+            what: "zone radius 0",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.zones[0].radius = R::ZERO,
+            want: E::KeepOutInvalid,
+        },
+        Rejected {
+            what: "zone radius -1",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.zones[0].radius = r(-1.0),
+            want: E::KeepOutInvalid,
+        },
+        // configuration
+        Rejected {
+            what: "max_step",
+            from: Space,
+            over: Once,
+            values: NotPositive,
+            set: |c, _, x| c.config.max_step = x,
+            want: E::MaxStepInvalid,
+        },
+        Rejected {
+            what: "w_t",
+            from: Space,
+            over: Once,
+            values: NotPositive,
+            set: |c, _, x| c.config.w_t = x,
+            want: E::TranslationWeightInvalid,
+        },
+        Rejected {
+            what: "edge_resolution",
+            from: Space,
+            over: Once,
+            values: NotPositive,
+            set: |c, _, x| c.config.edge_resolution = x,
+            want: E::EdgeResolutionInvalid,
+        },
+        Rejected {
+            what: "goal_bias",
+            from: Space,
+            over: Once,
+            values: NotProbability,
+            set: |c, _, x| c.config.goal_bias = x,
+            want: E::GoalBiasInvalid,
+        },
+        Rejected {
+            what: "w_r",
+            from: Space,
+            over: Once,
+            values: Negative,
+            set: |c, _, x| c.config.w_r = x,
+            want: E::RotationWeightInvalid,
+        },
+        Rejected {
+            what: "rewire Fixed",
+            from: Space,
+            over: Once,
+            values: Negative,
+            set: |c, _, x| c.config.rewire = Rewire::Fixed(x),
+            want: E::RewireRadiusInvalid,
+        },
+        Rejected {
+            what: "rewire Shrinking gamma",
+            from: Space,
+            over: Once,
+            values: Negative,
+            set: |c, _, x| c.config.rewire = Rewire::Shrinking { gamma: x },
+            want: E::RewireRadiusInvalid,
+        },
+        Rejected {
+            what: "max_neighbours 0",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.config.max_neighbours = 0,
+            want: E::NeighbourCapInvalid,
+        },
+        Rejected {
+            what: "max_neighbours K + 1",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.config.max_neighbours = 65,
+            want: E::NeighbourCapInvalid,
+        },
+        Rejected {
+            what: "max_neighbours u32::MAX",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.config.max_neighbours = u32::MAX,
+            want: E::NeighbourCapInvalid,
+        },
+        // more than 4e9 checks per longest edge; and a diagonal that overflows
+        Rejected {
+            what: "edge_resolution 1e-9 in a 100 m box",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.config.edge_resolution = r(1e-9),
+            want: E::ResolutionTooFine,
+        },
+        Rejected {
+            what: "bounds whose diagonal overflows",
+            from: Space,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| {
+                let big = if R::BYTES == 4 { 3e38 } else { 1.7e308 };
+                c.bounds = Bounds::new(v3([-big; 3]), v3([big; 3]))
+            },
+            want: E::ResolutionTooFine,
+        },
+        // planar problems
+        Rejected {
+            what: "start rotated about x",
+            from: Planar,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.rotation = about([1.0, 0.0, 0.0], 0.1),
+            want: E::NotPlanar,
+        },
+        Rejected {
+            what: "goal rotated about y",
+            from: Planar,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.rotation = about([0.0, 1.0, 0.0], 0.1),
+            want: E::NotPlanar,
+        },
+        Rejected {
+            what: "goal rotated about a tilted axis",
+            from: Planar,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.rotation = about([0.0, 0.1, 0.995], 1.0),
+            want: E::NotPlanar,
+        },
+        Rejected {
+            what: "start off the plane",
+            from: Planar,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.start.translation.z = r(0.1),
+            want: E::StartOutOfBounds,
+        },
+        Rejected {
+            what: "goal off the plane",
+            from: Planar,
+            over: Once,
+            values: Fixed,
+            set: |c, _, _| c.goal.translation.z = r(-0.1),
+            want: E::GoalOutOfBounds,
+        },
+    ];
+}
+
+/// A component too small to normalise (its square underflows).
+fn tiny<R: Real>() -> f64 {
+    if R::BYTES == 4 { 1e-30 } else { 1e-300 }
+}
+
+/// A component too large to normalise (its square overflows).
+fn huge<R: Real>() -> f64 {
+    if R::BYTES == 4 { 1e30 } else { 1e300 }
+}
+
+/// Every rejected case of [`Rejected::TABLE`]: (label, case, expected error).
 fn rejected<R: Real>() -> Vec<(String, Case<R>, ConfigError)> {
-    use ConfigError as E;
-    let mut out: Vec<(String, Case<R>, ConfigError)> = Vec::new();
-    let mut add = |label: String, f: &dyn Fn(&mut Case<R>), e: ConfigError| {
-        let mut c = base::<R>();
-        f(&mut c);
-        out.push((label, c, e));
-    };
-
-    add("capacity 0".into(), &|c| c.capacity = 0, E::ZeroCapacity);
-
-    for x in non_finite::<R>() {
-        for k in 0..3 {
-            add(
-                format!("bounds.min[{k}] = {x}"),
-                &|c| set_axis(&mut c.bounds.min, k, x),
-                E::BoundsNotFinite,
-            );
-            add(
-                format!("bounds.max[{k}] = {x}"),
-                &|c| set_axis(&mut c.bounds.max, k, x),
-                E::BoundsNotFinite,
-            );
+    let mut out = Vec::new();
+    for row in Rejected::<R>::TABLE {
+        for k in row.over.indices() {
+            for x in row.values.of::<R>() {
+                let mut c = row.from.case::<R>();
+                (row.set)(&mut c, k, x);
+                let what = row.what;
+                let label = match (row.over, row.values) {
+                    (Once, Fixed) => what.to_string(),
+                    (Once, _) => format!("{what} {x}"),
+                    (_, Fixed) => format!("{what} on axis {k}"),
+                    (_, _) => format!("{what}[{k}] = {x}"),
+                };
+                out.push((format!("{}{label}", row.from.prefix()), c, row.want));
+            }
         }
     }
-    for k in 0..3 {
-        add(
-            format!("bounds inverted on axis {k}"),
-            &|c| set_axis(&mut c.bounds.min, k, r(100.5)),
-            E::BoundsInverted,
-        );
-    }
-
-    for x in non_finite::<R>() {
-        for k in 0..3 {
-            add(
-                format!("start.translation[{k}] = {x}"),
-                &|c| set_axis(&mut c.start.translation, k, x),
-                E::StartInvalid,
-            );
-            add(
-                format!("goal.translation[{k}] = {x}"),
-                &|c| set_axis(&mut c.goal.translation, k, x),
-                E::GoalInvalid,
-            );
-        }
-        for k in 0..4 {
-            add(
-                format!("start.rotation[{k}] = {x}"),
-                &|c| set_q(&mut c.start.rotation, k, x),
-                E::StartInvalid,
-            );
-            add(
-                format!("goal.rotation[{k}] = {x}"),
-                &|c| set_q(&mut c.goal.rotation, k, x),
-                E::GoalInvalid,
-            );
-        }
-    }
-    // zero, and too small / too large to normalise (the norm under- or overflows)
-    let (tiny, huge) = if R::BYTES == 4 {
-        (1e-30, 1e30)
-    } else {
-        (1e-300, 1e300)
-    };
-    for (name, s) in [("zero", 0.0), ("tiny", tiny), ("huge", huge)] {
-        let q = Quat::new(r(s), r(s), r(s), r(s));
-        add(
-            format!("start rotation {name}"),
-            &|c| c.start.rotation = q,
-            E::StartInvalid,
-        );
-        add(
-            format!("goal rotation {name}"),
-            &|c| c.goal.rotation = q,
-            E::GoalInvalid,
-        );
-    }
-
-    for k in 0..3 {
-        add(
-            format!("start below bounds on axis {k}"),
-            &|c| set_axis(&mut c.start.translation, k, r(-0.001)),
-            E::StartOutOfBounds,
-        );
-        add(
-            format!("start above bounds on axis {k}"),
-            &|c| set_axis(&mut c.start.translation, k, r(100.001)),
-            E::StartOutOfBounds,
-        );
-        add(
-            format!("goal below bounds on axis {k}"),
-            &|c| set_axis(&mut c.goal.translation, k, r(-0.001)),
-            E::GoalOutOfBounds,
-        );
-        add(
-            format!("goal above bounds on axis {k}"),
-            &|c| set_axis(&mut c.goal.translation, k, r(100.001)),
-            E::GoalOutOfBounds,
-        );
-    }
-
-    for (name, p) in [
-        ("center", [50.0, 50.0, 50.0]),
-        ("surface", [60.0, 50.0, 50.0]),
-        ("inside", [52.0, 47.0, 55.0]),
-    ] {
-        let t = v::<R>(p[0], p[1], p[2]);
-        add(
-            format!("start at the zone's {name}"),
-            &|c| c.start.translation = t,
-            E::StartInCollision,
-        );
-        add(
-            format!("goal at the zone's {name}"),
-            &|c| c.goal.translation = t,
-            E::GoalInCollision,
-        );
-    }
-
-    for x in non_finite::<R>() {
-        add(
-            format!("goal tolerance translation {x}"),
-            &|c| c.tol.translation = x,
-            E::GoalToleranceInvalid,
-        );
-        add(
-            format!("goal tolerance rotation {x}"),
-            &|c| c.tol.rotation = x,
-            E::GoalToleranceInvalid,
-        );
-    }
-    add(
-        "goal tolerance translation -1".into(),
-        &|c| c.tol.translation = r(-1.0),
-        E::GoalToleranceInvalid,
-    );
-    add(
-        "goal tolerance rotation -1e-9".into(),
-        &|c| c.tol.rotation = r(-1e-9),
-        E::GoalToleranceInvalid,
-    );
-
-    for x in non_finite::<R>() {
-        for k in 0..3 {
-            add(
-                format!("zone center[{k}] = {x}"),
-                &|c| set_axis(&mut c.zones[1].center, k, x),
-                E::KeepOutInvalid,
-            );
-        }
-        add(
-            format!("zone radius {x}"),
-            &|c| c.zones[1].radius = x,
-            E::KeepOutInvalid,
-        );
-    }
-    add(
-        "zone radius 0".into(),
-        &|c| c.zones[0].radius = R::ZERO,
-        E::KeepOutInvalid,
-    );
-    add(
-        "zone radius -1".into(),
-        &|c| c.zones[0].radius = r(-1.0),
-        E::KeepOutInvalid,
-    );
-
-    let bad_positive = || {
-        let mut xs = non_finite::<R>().to_vec();
-        xs.extend([R::ZERO, r(-1.0)]);
-        xs
-    };
-    for x in bad_positive() {
-        add(
-            format!("max_step {x}"),
-            &|c| c.config.max_step = x,
-            E::MaxStepInvalid,
-        );
-        add(
-            format!("w_t {x}"),
-            &|c| c.config.w_t = x,
-            E::TranslationWeightInvalid,
-        );
-        add(
-            format!("edge_resolution {x}"),
-            &|c| c.config.edge_resolution = x,
-            E::EdgeResolutionInvalid,
-        );
-    }
-    for x in [r(f64::NAN), R::INFINITY, -R::INFINITY, r(-0.01), r(1.01)] {
-        add(
-            format!("goal_bias {x}"),
-            &|c| c.config.goal_bias = x,
-            E::GoalBiasInvalid,
-        );
-    }
-    for x in [r(f64::NAN), R::INFINITY, -R::INFINITY, r(-1.0)] {
-        add(
-            format!("w_r {x}"),
-            &|c| c.config.w_r = x,
-            E::RotationWeightInvalid,
-        );
-        add(
-            format!("rewire Fixed({x})"),
-            &|c| c.config.rewire = Rewire::Fixed(x),
-            E::RewireRadiusInvalid,
-        );
-        add(
-            format!("rewire Shrinking {{ gamma: {x} }}"),
-            &|c| c.config.rewire = Rewire::Shrinking { gamma: x },
-            E::RewireRadiusInvalid,
-        );
-    }
-    add(
-        "max_neighbours 0".into(),
-        &|c| c.config.max_neighbours = 0,
-        E::NeighbourCapInvalid,
-    );
-    add(
-        "max_neighbours K + 1".into(),
-        &|c| c.config.max_neighbours = 65,
-        E::NeighbourCapInvalid,
-    );
-    add(
-        "max_neighbours u32::MAX".into(),
-        &|c| c.config.max_neighbours = u32::MAX,
-        E::NeighbourCapInvalid,
-    );
-
-    // more than 4e9 checks per longest edge; and a diagonal that overflows
-    add(
-        "edge_resolution 1e-9 in a 100 m box".into(),
-        &|c| c.config.edge_resolution = r(1e-9),
-        E::ResolutionTooFine,
-    );
-    let big = if R::BYTES == 4 { 3e38 } else { 1.7e308 };
-    add(
-        "bounds whose diagonal overflows".into(),
-        &|c| c.bounds = Bounds::new(v(-big, -big, -big), v(big, big, big)),
-        E::ResolutionTooFine,
-    );
-
-    // planar problems
-    let mut addp = |label: &str, f: &dyn Fn(&mut Case<R>), e: ConfigError| {
-        let mut c = planar::<R>();
-        f(&mut c);
-        out.push((format!("planar: {label}"), c, e));
-    };
-    addp(
-        "start rotated about x",
-        &|c| c.start.rotation = about([1.0, 0.0, 0.0], 0.1),
-        E::NotPlanar,
-    );
-    addp(
-        "goal rotated about y",
-        &|c| c.goal.rotation = about([0.0, 1.0, 0.0], 0.1),
-        E::NotPlanar,
-    );
-    addp(
-        "goal rotated about a tilted axis",
-        &|c| c.goal.rotation = about([0.0, 0.1, 0.995], 1.0),
-        E::NotPlanar,
-    );
-    addp(
-        "start off the plane",
-        &|c| c.start.translation.z = r(0.1),
-        E::StartOutOfBounds,
-    );
-    addp(
-        "goal off the plane",
-        &|c| c.goal.translation.z = r(-0.1),
-        E::GoalOutOfBounds,
-    );
     out
 }
 
-/// Valid corner cases next to the rules above.
+/// One row of [`Accepted::TABLE`]: a valid corner case next to the rules
+/// above, as a mutation of a valid problem; `Planner::new` must accept it.
+struct Accepted<R: Real> {
+    what: &'static str,
+    from: Valid,
+    set: fn(&mut Case<R>),
+}
+
+impl<R: Real> Accepted<R> {
+    const TABLE: &'static [Self] = &[
+        Accepted {
+            what: "baseline",
+            from: Space,
+            set: |_| {},
+        },
+        Accepted {
+            what: "capacity 1",
+            from: Space,
+            set: |c| c.capacity = 1,
+        },
+        Accepted {
+            what: "w_r 0",
+            from: Space,
+            set: |c| c.config.w_r = R::ZERO,
+        },
+        Accepted {
+            what: "goal_bias 0",
+            from: Space,
+            set: |c| c.config.goal_bias = R::ZERO,
+        },
+        Accepted {
+            what: "goal_bias 1",
+            from: Space,
+            set: |c| c.config.goal_bias = R::ONE,
+        },
+        Accepted {
+            what: "zero goal tolerances",
+            from: Space,
+            set: |c| {
+                c.tol = GoalTolerance {
+                    translation: R::ZERO,
+                    rotation: R::ZERO,
+                }
+            },
+        },
+        Accepted {
+            what: "rewire Fixed(0)",
+            from: Space,
+            set: |c| c.config.rewire = Rewire::Fixed(R::ZERO),
+        },
+        Accepted {
+            what: "rewire Shrinking { gamma: 0 }",
+            from: Space,
+            set: |c| c.config.rewire = Rewire::Shrinking { gamma: R::ZERO },
+        },
+        Accepted {
+            what: "rewire Shrinking { gamma: 50 }",
+            from: Space,
+            set: |c| c.config.rewire = Rewire::Shrinking { gamma: r(50.0) },
+        },
+        Accepted {
+            what: "max_neighbours 1",
+            from: Space,
+            set: |c| c.config.max_neighbours = 1,
+        },
+        Accepted {
+            what: "max_neighbours K",
+            from: Space,
+            set: |c| c.config.max_neighbours = 64,
+        },
+        Accepted {
+            what: "unnormalised start and goal quaternions",
+            from: Space,
+            set: |c| {
+                c.start.rotation = q4([2.0, 0.0, 0.0, 0.0]);
+                c.goal.rotation = q4([0.3, 0.0, 0.0, 0.3]);
+            },
+        },
+        Accepted {
+            what: "start and goal on the box's corners",
+            from: Space,
+            set: |c| {
+                c.start.translation = v3([0.0, 0.0, 0.0]);
+                c.goal.translation = v3([100.0, 100.0, 100.0]);
+            },
+        },
+        Accepted {
+            what: "start just outside a zone",
+            from: Space,
+            set: |c| c.start.translation = v3([60.01, 50.0, 50.0]),
+        },
+        Accepted {
+            what: "no zones",
+            from: Space,
+            set: |c| c.zones.clear(),
+        },
+        Accepted {
+            what: "a degenerate (point) box holding start and goal",
+            from: Space,
+            set: |c| {
+                c.bounds = Bounds::new(v3([5.0, 5.0, 5.0]), v3([5.0, 5.0, 5.0]));
+                c.goal.translation = v3([5.0, 5.0, 5.0]);
+                c.zones.clear();
+            },
+        },
+        Accepted {
+            what: "with rotations about +-z",
+            from: Planar,
+            set: |c| {
+                c.start.rotation = about([0.0, 0.0, 1.0], 2.0);
+                c.goal.rotation = about([0.0, 0.0, -1.0], 1.0);
+            },
+        },
+    ];
+}
+
+/// Every case of [`Accepted::TABLE`]: (label, case).
 fn accepted<R: Real>() -> Vec<(String, Case<R>)> {
-    let mut out: Vec<(String, Case<R>)> = Vec::new();
-    let mut add = |label: &str, f: &dyn Fn(&mut Case<R>)| {
-        let mut c = base::<R>();
-        f(&mut c);
-        out.push((label.to_string(), c));
-    };
-    add("baseline", &|_| {});
-    add("capacity 1", &|c| c.capacity = 1);
-    add("w_r 0", &|c| c.config.w_r = R::ZERO);
-    add("goal_bias 0", &|c| c.config.goal_bias = R::ZERO);
-    add("goal_bias 1", &|c| c.config.goal_bias = R::ONE);
-    add("zero goal tolerances", &|c| {
-        c.tol = GoalTolerance {
-            translation: R::ZERO,
-            rotation: R::ZERO,
-        }
-    });
-    add("rewire Fixed(0)", &|c| {
-        c.config.rewire = Rewire::Fixed(R::ZERO)
-    });
-    add("rewire Shrinking { gamma: 0 }", &|c| {
-        c.config.rewire = Rewire::Shrinking { gamma: R::ZERO }
-    });
-    add("rewire Shrinking { gamma: 50 }", &|c| {
-        c.config.rewire = Rewire::Shrinking { gamma: r(50.0) }
-    });
-    add("max_neighbours 1", &|c| c.config.max_neighbours = 1);
-    add("max_neighbours K", &|c| c.config.max_neighbours = 64);
-    add("unnormalised start and goal quaternions", &|c| {
-        c.start.rotation = Quat::new(r(2.0), R::ZERO, R::ZERO, R::ZERO);
-        c.goal.rotation = Quat::new(r(0.3), r(0.0), r(0.0), r(0.3));
-    });
-    add("start and goal on the box's corners", &|c| {
-        c.start.translation = v(0.0, 0.0, 0.0);
-        c.goal.translation = v(100.0, 100.0, 100.0);
-    });
-    add("start just outside a zone", &|c| {
-        c.start.translation = v(60.01, 50.0, 50.0)
-    });
-    add("no zones", &|c| c.zones.clear());
-    add("a degenerate (point) box holding start and goal", &|c| {
-        c.bounds = Bounds::new(v(5.0, 5.0, 5.0), v(5.0, 5.0, 5.0));
-        c.goal.translation = v(5.0, 5.0, 5.0);
-        c.zones.clear();
-    });
-    let mut p = planar::<R>();
-    p.start.rotation = about([0.0, 0.0, 1.0], 2.0);
-    p.goal.rotation = about([0.0, 0.0, -1.0], 1.0);
-    out.push(("planar with rotations about +-z".into(), p));
-    out
+    Accepted::<R>::TABLE
+        .iter()
+        .map(|row| {
+            let mut c = row.from.case::<R>();
+            (row.set)(&mut c);
+            (format!("{}{}", row.from.prefix(), row.what), c)
+        })
+        .collect()
 }
 
 fn all_rejected_cases<R: Real>() -> BTreeSet<String> {
     let mut seen = BTreeSet::new();
     for (label, case, want) in rejected::<R>() {
-        let got = try_new(&case);
-        assert_eq!(got, Err(want), "{}: {label}", core::any::type_name::<R>());
+        let label = format!("{}: {label}", core::any::type_name::<R>());
+        let got = try_new(&label, &case);
+        assert_eq!(got, Err(want), "{label}");
         seen.insert(format!("{want:?}"));
     }
     seen
@@ -527,10 +871,12 @@ fn each_invalid_input_gives_its_own_error_f32() {
 #[test]
 fn valid_corner_cases_are_accepted() {
     for (label, case) in accepted::<f64>() {
-        assert_eq!(try_new(&case), Ok(()), "f64: {label}");
+        let label = format!("f64: {label}");
+        assert_eq!(try_new(&label, &case), Ok(()), "{label}");
     }
     for (label, case) in accepted::<f32>() {
-        assert_eq!(try_new(&case), Ok(()), "f32: {label}");
+        let label = format!("f32: {label}");
+        assert_eq!(try_new(&label, &case), Ok(()), "{label}");
     }
 }
 
@@ -566,11 +912,11 @@ impl<R: Real> NearestIndex<R> for Refusing {
 #[test]
 fn index_set_up_failure_is_reported_and_touches_nothing() {
     assert_eq!(
-        try_new_with::<f64, Refusing, 64>(&base(), Refusing),
+        try_new_with::<f64, Refusing, 64>("f64, Refusing", &base(), Refusing),
         Err(ConfigError::IndexSetup)
     );
     assert_eq!(
-        try_new_with::<f32, Refusing, 64>(&base(), Refusing),
+        try_new_with::<f32, Refusing, 64>("f32, Refusing", &base(), Refusing),
         Err(ConfigError::IndexSetup)
     );
 }
@@ -579,10 +925,13 @@ fn index_set_up_failure_is_reported_and_touches_nothing() {
 fn neighbour_cap_follows_the_planners_scratch_capacity() {
     let mut c = base::<f64>();
     c.config.max_neighbours = 8;
-    assert_eq!(try_new_with::<f64, Linear, 8>(&c, Linear), Ok(()));
+    assert_eq!(
+        try_new_with::<f64, Linear, 8>("K 8, cap 8", &c, Linear),
+        Ok(())
+    );
     c.config.max_neighbours = 9;
     assert_eq!(
-        try_new_with::<f64, Linear, 8>(&c, Linear),
+        try_new_with::<f64, Linear, 8>("K 8, cap 9", &c, Linear),
         Err(ConfigError::NeighbourCapInvalid)
     );
 }
@@ -591,7 +940,6 @@ fn neighbour_cap_follows_the_planners_scratch_capacity() {
 fn every_reachable_error_variant_is_produced_and_displays_distinctly() {
     let mut seen = all_rejected_cases::<f64>();
     seen.insert(format!("{:?}", ConfigError::IndexSetup)); // see the test above
-    use ConfigError as E;
     let all = [
         E::ZeroCapacity,
         E::CapacityTooLarge,
