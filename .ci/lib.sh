@@ -23,7 +23,7 @@ export PATH="$HOME/.cargo/bin:$PATH"
 # seconds since this script started
 ci_elapsed() { echo $(( $(date +%s) - CI_T0 )); }
 
-# a top-level step banner (.ci/run's steps, .ci/embedded.sh's stages)
+# a top-level step banner of .ci/run: "=== [812s] format"
 step() { echo; echo "=== [$(ci_elapsed)s] $*"; }
 # a part of one step script's work: "--- capi [12s]: 1. header is current"
 part() { echo "--- $CI_NAME [$(ci_elapsed)s]: $*"; }
