@@ -134,6 +134,12 @@ enum dqrrt_config_field
   /// The nearest-neighbour index cannot be set up for these bounds and
   /// this capacity.
   DQRRT_CONFIG_FIELD_INDEX = 18,
+  /// A body sphere of the chaser has a non-finite offset or a radius that
+  /// is not positive and finite.
+  DQRRT_CONFIG_FIELD_BODY = 19,
+  /// A keep-out ellipsoid has a non-finite centre, a semi-axis that is
+  /// not positive and finite, or an orientation that cannot be normalised.
+  DQRRT_CONFIG_FIELD_ELLIPSOID = 20,
   /// A reason this version of the library has no name for.
   DQRRT_CONFIG_FIELD_OTHER = 99,
 };

@@ -67,6 +67,13 @@ pub enum ConfigError {
     /// The nearest-neighbour index could not be set up for these bounds or
     /// this capacity (e.g. its storage is too small).
     IndexSetup,
+    /// A body sphere ([`BodyWorld`](crate::BodyWorld)) has a non-finite
+    /// offset, or a radius that is not a positive finite number.
+    BodyInvalid,
+    /// A keep-out ellipsoid has a non-finite centre, a semi-axis that is not
+    /// a positive finite number, or an orientation that cannot be
+    /// normalised (zero, too small or too large, or not finite).
+    EllipsoidInvalid,
 }
 
 impl fmt::Display for ConfigError {
@@ -100,6 +107,10 @@ impl fmt::Display for ConfigError {
             Self::NeighbourCapInvalid => "max_neighbours is 0 or above the scratch capacity",
             Self::ResolutionTooFine => "edge_resolution is too fine for the bounds",
             Self::IndexSetup => "nearest-neighbour index cannot be set up",
+            Self::BodyInvalid => "body sphere is not finite or its radius is not positive",
+            Self::EllipsoidInvalid => {
+                "keep-out ellipsoid is not finite, has a non-positive semi-axis or a zero orientation"
+            }
         };
         f.write_str(s)
     }
@@ -137,6 +148,8 @@ impl ConfigError {
             Self::RewireRadiusInvalid => I::RewireRadius,
             Self::NeighbourCapInvalid => I::MaxNeighbours,
             Self::IndexSetup => I::Index,
+            Self::BodyInvalid => I::Body,
+            Self::EllipsoidInvalid => I::Ellipsoid,
         }
     }
 }
@@ -187,6 +200,10 @@ pub enum ConfigInput {
     /// The nearest-neighbour index (its storage, or the bounds and capacity
     /// it must serve).
     Index,
+    /// A body sphere of the chaser.
+    Body,
+    /// A keep-out ellipsoid.
+    Ellipsoid,
 }
 
 /// A caller buffer was too small; `needed` elements would fit the answer.
@@ -240,7 +257,7 @@ mod tests {
     use super::{ConfigError as E, ConfigInput as I};
 
     /// Every error with the input it must name, in declaration order.
-    const MAPPING: [(E, I); 22] = [
+    const MAPPING: [(E, I); 24] = [
         (E::ZeroCapacity, I::Capacity),
         (E::CapacityTooLarge, I::Capacity),
         (E::BoundsNotFinite, I::Bounds),
@@ -263,6 +280,8 @@ mod tests {
         (E::RewireRadiusInvalid, I::RewireRadius),
         (E::NeighbourCapInvalid, I::MaxNeighbours),
         (E::IndexSetup, I::Index),
+        (E::BodyInvalid, I::Body),
+        (E::EllipsoidInvalid, I::Ellipsoid),
     ];
 
     /// The row of `e` in `MAPPING`. An exhaustive match: a new variant does
@@ -291,6 +310,8 @@ mod tests {
             E::RewireRadiusInvalid => 19,
             E::NeighbourCapInvalid => 20,
             E::IndexSetup => 21,
+            E::BodyInvalid => 22,
+            E::EllipsoidInvalid => 23,
         }
     }
 
@@ -313,7 +334,9 @@ mod tests {
             | I::EdgeResolution
             | I::RewireRadius
             | I::MaxNeighbours
-            | I::Index => named(input),
+            | I::Index
+            | I::Body
+            | I::Ellipsoid => named(input),
         }
     }
 
@@ -339,6 +362,8 @@ mod tests {
             I::RewireRadius,
             I::MaxNeighbours,
             I::Index,
+            I::Body,
+            I::Ellipsoid,
         ];
         for input in inputs {
             assert!(some_error_names(input), "no error names {input:?}");

@@ -84,4 +84,6 @@ pub use planner::{Config, Planner, Problem, Progress, Rewire, validate_capacity}
 pub use rng::Rng;
 pub use space::{Bounds, Edge, GoalTolerance, Steering};
 pub use tree::{Arena, MAX_NODES, Node, NodeId, Tree};
-pub use world::{Clearance, EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
+pub use world::{
+    BodyWorld, Clearance, EdgeQuery, Ellipsoid, Limits, Scope, Sphere, SphereWorld, World,
+};

@@ -105,6 +105,8 @@ fn field_of<R>(input: ConfigInput, rewire: &Rewire<R>, attitude: impl FnOnce() -
         },
         I::MaxNeighbours => Field::MaxNeighbours,
         I::Index => Field::Index,
+        I::Body => Field::Body,
+        I::Ellipsoid => Field::Ellipsoid,
     }
 }
 

@@ -113,6 +113,12 @@ pub enum dqrrt_config_field {
     /// The nearest-neighbour index cannot be set up for these bounds and
     /// this capacity.
     Index = 18,
+    /// A body sphere of the chaser has a non-finite offset or a radius that
+    /// is not positive and finite.
+    Body = 19,
+    /// A keep-out ellipsoid has a non-finite centre, a semi-axis that is
+    /// not positive and finite, or an orientation that cannot be normalised.
+    Ellipsoid = 20,
     /// A reason this version of the library has no name for.
     Other = 99,
 }

@@ -5,9 +5,10 @@
 //! where the iteration's edges will be ([`World::prepare`]: one end at the
 //! new pose, the other within a translation reach of it), then asks whether
 //! the new pose is free ([`World::pose_free`]) and whether edges are free
-//! ([`World::edge_free`]). [`SphereWorld`] (keep-out spheres and the bounds)
-//! is the planner's default; a constraint on attitude or on a body is
-//! another world, or a world that wraps this one.
+//! ([`World::edge_free`]). [`SphereWorld`] (keep-out spheres and the bounds,
+//! for a point chaser) is the planner's default; [`BodyWorld`] is a chaser
+//! with a body among keep-out spheres and [`Ellipsoid`]s; a constraint on
+//! attitude is another world, or a world that wraps one of these.
 //!
 //! # What every world promises: the continuous path is safe
 //! An edge is free only when **every** pose of its continuous motion (the
@@ -35,11 +36,15 @@
 //! every point at the same spacing.
 
 mod bisection;
+mod body;
+mod ellipsoid;
 mod sphere;
 mod sphere_edge;
 mod zones;
 
 pub use bisection::Bisection;
+pub use body::BodyWorld;
+pub use ellipsoid::Ellipsoid;
 pub use sphere::{Sphere, SphereWorld};
 pub use zones::{NearZones, ZoneOrder};
 

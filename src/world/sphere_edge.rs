@@ -45,7 +45,13 @@ use crate::space::{Steering, Track};
 /// `|c - a| + |c - b| <= |p - a| + |p - b| + 2 |c - p| <= sum + 2 (r + margin)`.
 /// A rounding slack is added, so `false` is certain.
 #[inline]
-fn meets_spheroid<R: Real>(s: &Sphere<R>, a: Vec3<R>, b: Vec3<R>, sum: R, margin: R) -> bool {
+pub(super) fn meets_spheroid<R: Real>(
+    s: &Sphere<R>,
+    a: Vec3<R>,
+    b: Vec3<R>,
+    sum: R,
+    margin: R,
+) -> bool {
     let lim = sum + (s.radius + margin) * R::TWO;
     let scale = lim
         + s.center.x.abs()

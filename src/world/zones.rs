@@ -44,11 +44,9 @@ pub(super) fn slacked<R: Real>(reach: R, scale: R) -> R {
 /// `true` when the sphere `s`, inflated by `margin`, may meet the ball
 /// `(center, reach)` (`reach` already slacked).
 #[inline]
-fn meets<R: Real>(s: &Sphere<R>, center: Vec3<R>, reach: R, margin: R) -> bool {
+pub(super) fn meets<R: Real>(s: &Sphere<R>, center: Vec3<R>, reach: R, margin: R) -> bool {
     let r = reach + s.radius + margin;
-    let r = r + R::EPSILON
-        * R::from_f64(64.0)
-        * (r + s.center.x.abs() + s.center.y.abs() + s.center.z.abs());
+    let r = r + slack::rel::<R>() * (r + s.center.x.abs() + s.center.y.abs() + s.center.z.abs());
     (s.center - center).norm_squared() <= r * r
 }
 
