@@ -23,7 +23,9 @@
 //!
 //! Checks (see [`check_path`]): every edge re-sampled at arc-length spacing
 //! at most `edge_resolution / 10`, both ends included; clearance `> 0` from
-//! every sphere and every half-space at every sample; inside the bounds (a planar axis within a
+//! every sphere, half-space and ellipsoid at every sample, for every body
+//! sphere (at the rotation the edge has there, when the chaser has a body;
+//! the spacing then covers the body's farthest point); inside the bounds (a planar axis within a
 //! rounding tolerance of its value; other axes exact at the nodes, and
 //! between them within `edge_resolution / 2` for screw edges (a helix may
 //! bulge out between the planner's samples, which are at most
@@ -118,6 +120,58 @@ pub fn half_angle(q1: Q4, q2: Q4) -> f64 {
     }
     let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]];
     2.0 * (0.5 * qnorm(d)).min(1.0).asin()
+}
+
+/// The rotation at parameter `s` of an edge from `qa` to `qb` (the sign
+/// rule's `flip` already decided): `qa (qa* qb)^s`, the power taken about the
+/// relative rotation's axis. Screw and decoupled edges turn alike (ScLERP's
+/// rotation part is SLERP).
+pub fn rotation_at(qa: Q4, qb: Q4, flip: bool, s: f64) -> Q4 {
+    let qb = if flip { qneg(qb) } else { qb };
+    let r = qmul(qconj(qa), qb);
+    let v = [r[1], r[2], r[3]];
+    let vn = norm(v);
+    if vn < 1e-300 {
+        return qa;
+    }
+    let half = vn.atan2(r[0]);
+    let k = (s * half).sin() / vn;
+    qnormalize(qmul(qa, [(s * half).cos(), v[0] * k, v[1] * k, v[2] * k]))
+}
+
+/// The distance from `p` to the ellipsoid `(center, semi_axes, orientation)`
+/// (0 inside), from the closest-point equation solved here by 200 steps of
+/// bisection on its multiplier in `f64`, then measured to the point it gives.
+pub fn ellipsoid_distance(p: V3, center: V3, semi: V3, orientation: Q4) -> f64 {
+    let q = qnormalize(orientation);
+    let l = rotate(qconj(q), sub(p, center));
+    let y = [l[0].abs(), l[1].abs(), l[2].abs()];
+    let inside: f64 = (0..3).map(|i| (y[i] / semi[i]).powi(2)).sum();
+    if inside <= 1.0 {
+        return 0.0;
+    }
+    let g = |t: f64| -> f64 {
+        (0..3)
+            .map(|i| (semi[i] * y[i] / (t + semi[i] * semi[i])).powi(2))
+            .sum::<f64>()
+            - 1.0
+    };
+    let (mut lo, mut hi) = (0.0, semi[0].max(semi[1]).max(semi[2]) * norm(y) + 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let t = 0.5 * (lo + hi);
+    let x: V3 = [
+        semi[0] * semi[0] * y[0] / (t + semi[0] * semi[0]),
+        semi[1] * semi[1] * y[1] / (t + semi[1] * semi[1]),
+        semi[2] * semi[2] * y[2] / (t + semi[2] * semi[2]),
+    ];
+    dist(x, y)
 }
 
 /// A pose in `f64`: translation and (normalised) rotation.
@@ -264,6 +318,12 @@ pub struct Spec {
     /// `n . t < d` (none from [`Spec::new`]: a test with another world adds
     /// its own).
     pub half_spaces: Vec<(V3, f64)>,
+    /// The chaser's body spheres `(offset in the body frame, radius)`; none:
+    /// a point (none from [`Spec::new`]: see [`Spec::with_body`]).
+    pub body: Vec<(V3, f64)>,
+    /// Keep-out ellipsoids `(centre, semi-axes, orientation)` that every body
+    /// sphere must clear.
+    pub ellipsoids: Vec<(V3, V3, Q4)>,
     pub w_t: f64,
     pub w_r: f64,
     pub edge_resolution: f64,
@@ -292,12 +352,39 @@ impl Spec {
                 .map(|s| (v(s.center), s.radius.to_f64()))
                 .collect(),
             half_spaces: Vec::new(),
+            body: Vec::new(),
+            ellipsoids: Vec::new(),
             w_t: c.w_t.to_f64(),
             w_r: c.w_r.to_f64(),
             edge_resolution: c.edge_resolution.to_f64(),
             steering: c.steering,
             eps: R::EPSILON.to_f64(),
         }
+    }
+
+    /// This spec with a body (body-frame spheres) and keep-out ellipsoids,
+    /// converted exactly.
+    pub fn with_body<R: Real>(
+        mut self,
+        body: &[dqrrt::Sphere<R>],
+        ellipsoids: &[dqrrt::Ellipsoid<R>],
+    ) -> Self {
+        self.body = body
+            .iter()
+            .map(|s| (v(s.center), s.radius.to_f64()))
+            .collect();
+        self.ellipsoids = ellipsoids
+            .iter()
+            .map(|e| {
+                let q = e.orientation;
+                (
+                    v(e.center),
+                    v(e.semi_axes),
+                    [q.w.to_f64(), q.x.to_f64(), q.y.to_f64(), q.z.to_f64()],
+                )
+            })
+            .collect();
+        self
     }
 
     /// Length of the box's diagonal.
@@ -463,7 +550,10 @@ pub fn check_path<R: Real>(
                 dist(end, b.t)
             ));
         }
-        let n_f = (len / spacing_limit).ceil().max(1.0);
+        // a body point at `rho` from the origin moves up to `theta rho` more
+        let rho_max = spec.body.iter().fold(0.0f64, |m, (c, _)| m.max(norm(*c)));
+        let theta = 2.0 * half_angle(a.q, b.q);
+        let n_f = ((len + theta * rho_max) / spacing_limit).ceil().max(1.0);
         if !(n_f <= 1e8) {
             return Err(format!(
                 "edge {e}: arc length {len} would need {n_f} samples"
@@ -480,15 +570,35 @@ pub fn check_path<R: Real>(
             let s = k as f64 / n_f;
             let x = edge.at(s);
             rep.samples += 1;
-            for (si, (c, r)) in spec.spheres.iter().enumerate() {
-                let cl = dist(x, *c) - r;
-                if cl < rep.min_clearance {
-                    rep.min_clearance = cl;
+            // the body spheres' centres at this sample (a point: the origin)
+            let q = rotation_at(a.q, b.q, flip, s);
+            let point = [([0.0; 3], 0.0)];
+            let body: &[(V3, f64)] = if spec.body.is_empty() {
+                &point
+            } else {
+                &spec.body
+            };
+            for (bi, (off, rho)) in body.iter().enumerate() {
+                let w = add(x, rotate(q, *off));
+                for (si, (c, r)) in spec.spheres.iter().enumerate() {
+                    let cl = dist(w, *c) - r - rho;
+                    if cl < rep.min_clearance {
+                        rep.min_clearance = cl;
+                    }
+                    if !(cl > 0.0) {
+                        return Err(format!(
+                            "edge {e} at s = {s}: body sphere {bi} at {w:?} meets sphere {si} (clearance {cl})"
+                        ));
+                    }
                 }
-                if !(cl > 0.0) {
-                    return Err(format!(
-                        "edge {e} at s = {s}: {x:?} is inside sphere {si} (clearance {cl})"
-                    ));
+                for (ei, (c, semi, o)) in spec.ellipsoids.iter().enumerate() {
+                    let cl = ellipsoid_distance(w, *c, *semi, *o) - rho;
+                    rep.min_clearance = rep.min_clearance.min(cl);
+                    if !(cl > 0.0) {
+                        return Err(format!(
+                            "edge {e} at s = {s}: body sphere {bi} at {w:?} meets ellipsoid {ei} (clearance {cl})"
+                        ));
+                    }
                 }
             }
             for (hi, (n, d)) in spec.half_spaces.iter().enumerate() {
@@ -522,7 +632,7 @@ pub fn check_path<R: Real>(
             }
         }
     }
-    if spec.spheres.is_empty() && spec.half_spaces.is_empty() {
+    if spec.spheres.is_empty() && spec.half_spaces.is_empty() && spec.ellipsoids.is_empty() {
         rep.min_clearance = f64::INFINITY;
     }
     rep.cost = cost;
