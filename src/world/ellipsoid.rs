@@ -87,56 +87,37 @@ impl<R: Real> Ellipsoid<R> {
     /// `true` only when the distance from `p` to the ellipsoid is certainly
     /// greater than `threshold` (m, `>= 0`); see the module docs.
     pub fn is_clear_of(&self, p: Vec3<R>, threshold: R) -> bool {
-        let y = self.local(p);
-        let e = self.semi_axes;
+        let c = Closest::new(self, p);
         let rel = slack::rel::<R>();
-        let s2 = (y.x / e.x) * (y.x / e.x) + (y.y / e.y) * (y.y / e.y) + (y.z / e.z) * (y.z / e.z);
-        if !(s2 > R::ONE + rel) || !s2.is_finite() {
+        if !c.outside() {
             return false; // inside, on the surface, or not a number
         }
-        let s = s2.sqrt();
-        let e_min = e.x.min(e.y).min(e.z);
-        if (s - R::ONE) * e_min * (R::ONE - rel) > threshold {
+        if c.crude_lower() > threshold {
             return true;
         }
-        let yn = y.norm();
-        if yn * (R::ONE - R::ONE / s) * (R::ONE + rel) <= threshold {
+        if c.y.norm() * (R::ONE - R::ONE / c.s2.sqrt()) * (R::ONE + rel) <= threshold {
             return false;
         }
-        let f = |t: R| {
-            let term = |ei: R, yi: R| {
-                let v = ei * yi / (t + ei * ei);
-                v * v
-            };
-            term(e.x, y.x) + term(e.y, y.y) + term(e.z, y.z)
-        };
-        let d = |t: R| {
-            let term = |ei: R, yi: R| {
-                let v = yi / (t + ei * ei);
-                v * v
-            };
-            t * (term(e.x, y.x) + term(e.y, y.y) + term(e.z, y.z)).sqrt()
-        };
-        let (mut lo, mut hi) = (R::ZERO, e.x.max(e.y).max(e.z) * yn);
+        let (mut lo, mut hi) = (R::ZERO, c.t_max());
         for _ in 0..STEPS {
             let mid = (lo + hi) * R::HALF;
-            let sum = f(mid);
+            let sum = c.f(mid);
             if sum > R::ONE + rel * (R::ONE + sum) {
                 // exactly above 1: `mid < t*`
                 lo = mid;
-                if d(lo) * (R::ONE - rel) > threshold {
+                if c.d(lo) * (R::ONE - rel) > threshold {
                     return true;
                 }
             } else if sum < R::ONE - rel * (R::ONE + sum) {
                 // exactly below 1: `mid > t*`
                 hi = mid;
-                if d(hi) * (R::ONE + rel) <= threshold {
+                if c.d(hi) * (R::ONE + rel) <= threshold {
                     return false;
                 }
             } else {
                 // `mid` is the root to rounding: the distance is `d(mid)`
                 // to a few eps
-                return d(mid) * (R::ONE - R::from_f64(4.0) * rel) > threshold;
+                return c.d(mid) * (R::ONE - R::from_f64(4.0) * rel) > threshold;
             }
         }
         false
@@ -146,39 +127,82 @@ impl<R: Real> Ellipsoid<R> {
     /// inside): the cheap `(s - 1) e_min` bound refined by the bisection of
     /// the module docs, for clearances and reports.
     pub fn distance_lower_bound(&self, p: Vec3<R>) -> R {
-        let y = self.local(p);
-        let e = self.semi_axes;
+        let c = Closest::new(self, p);
         let rel = slack::rel::<R>();
-        let s2 = (y.x / e.x) * (y.x / e.x) + (y.y / e.y) * (y.y / e.y) + (y.z / e.z) * (y.z / e.z);
-        if !(s2 > R::ONE + rel) || !s2.is_finite() {
+        if !c.outside() {
             return R::ZERO;
         }
-        let e_min = e.x.min(e.y).min(e.z);
-        let crude = ((s2.sqrt() - R::ONE) * e_min * (R::ONE - rel)).max(R::ZERO);
-        let f = |t: R| {
-            let term = |ei: R, yi: R| {
-                let v = ei * yi / (t + ei * ei);
-                v * v
-            };
-            term(e.x, y.x) + term(e.y, y.y) + term(e.z, y.z)
-        };
-        let mut lo = R::ZERO;
-        let mut hi = e.x.max(e.y).max(e.z) * y.norm();
+        let (mut lo, mut hi) = (R::ZERO, c.t_max());
         for _ in 0..STEPS {
             let mid = (lo + hi) * R::HALF;
-            let sum = f(mid);
+            let sum = c.f(mid);
             if sum > R::ONE + rel * (R::ONE + sum) {
                 lo = mid;
             } else {
                 hi = mid;
             }
         }
+        c.crude_lower().max(c.d(lo) * (R::ONE - rel)).max(R::ZERO)
+    }
+}
+
+/// The closest-point problem of one point and one ellipsoid, in the
+/// ellipsoid's frame (module docs).
+struct Closest<R> {
+    /// The point, first octant.
+    y: Vec3<R>,
+    /// The semi-axes.
+    e: Vec3<R>,
+    /// `sum (y_i / e_i)^2`.
+    s2: R,
+}
+
+impl<R: Real> Closest<R> {
+    #[inline]
+    fn new(ell: &Ellipsoid<R>, p: Vec3<R>) -> Self {
+        let (y, e) = (ell.local(p), ell.semi_axes);
+        let s2 = (y.x / e.x) * (y.x / e.x) + (y.y / e.y) * (y.y / e.y) + (y.z / e.z) * (y.z / e.z);
+        Self { y, e, s2 }
+    }
+
+    /// Certainly outside (`s^2 > 1` beyond rounding, and a number).
+    #[inline]
+    fn outside(&self) -> bool {
+        self.s2 > R::ONE + slack::rel::<R>() && self.s2.is_finite()
+    }
+
+    /// `(s - 1) e_min`, shrunk for rounding: a lower bound of the distance.
+    #[inline]
+    fn crude_lower(&self) -> R {
+        let e_min = self.e.x.min(self.e.y).min(self.e.z);
+        (self.s2.sqrt() - R::ONE) * e_min * (R::ONE - slack::rel::<R>())
+    }
+
+    /// A multiplier at which `F <= 0`: `e_max |y|`.
+    #[inline]
+    fn t_max(&self) -> R {
+        self.e.x.max(self.e.y).max(self.e.z) * self.y.norm()
+    }
+
+    /// `F(t) + 1 = sum (e_i y_i / (t + e_i^2))^2`.
+    #[inline]
+    fn f(&self, t: R) -> R {
         let term = |ei: R, yi: R| {
-            let v = yi / (lo + ei * ei);
+            let v = ei * yi / (t + ei * ei);
             v * v
         };
-        let fine = lo * (term(e.x, y.x) + term(e.y, y.y) + term(e.z, y.z)).sqrt() * (R::ONE - rel);
-        crude.max(fine)
+        term(self.e.x, self.y.x) + term(self.e.y, self.y.y) + term(self.e.z, self.y.z)
+    }
+
+    /// `d(t) = t sqrt(sum (y_i / (t + e_i^2))^2)`, the distance to the
+    /// curve's point at `t`.
+    #[inline]
+    fn d(&self, t: R) -> R {
+        let term = |ei: R, yi: R| {
+            let v = yi / (t + ei * ei);
+            v * v
+        };
+        t * (term(self.e.x, self.y.x) + term(self.e.y, self.y.y) + term(self.e.z, self.y.z)).sqrt()
     }
 }
 
