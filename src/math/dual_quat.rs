@@ -563,6 +563,15 @@ impl<R: Real> DecoupledPath<R> {
     pub fn angle(&self) -> R {
         self.log_rel.norm() * R::TWO
     }
+
+    /// The logarithm of the relative rotation, in the start's body frame:
+    /// half the angle times the unit axis (the rotation at `s` is
+    /// `q_a exp(s log)`, so twice it is the body angular velocity per unit
+    /// `s`).
+    #[inline]
+    pub fn rotation_log(&self) -> Vec3<R> {
+        self.log_rel
+    }
 }
 
 #[cfg(test)]
