@@ -151,3 +151,100 @@ impl fmt::Display for PathError {
 }
 
 impl core::error::Error for PathError {}
+
+/// Why a path could not be timed, sampled or costed
+/// ([`trajectory`](crate::trajectory)).
+///
+/// Each variant names one input; a failed call writes nothing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum TrajectoryError {
+    /// `v_max` (m/s) is not a positive finite number.
+    SpeedLimitInvalid,
+    /// `w_max` (rad/s) is not a positive finite number.
+    RateLimitInvalid,
+    /// `a_max` (m/s^2) is not a positive finite number.
+    AccelerationLimitInvalid,
+    /// `alpha_max` (rad/s^2) is not a positive finite number.
+    AngularAccelerationLimitInvalid,
+    /// The mean motion (rad/s) is not a positive finite number, or it is so
+    /// large that the path's control acceleration would overflow.
+    MeanMotionInvalid,
+    /// The altitude (m) is negative or not finite, or the orbit it gives has
+    /// no finite positive mean motion in the format.
+    AltitudeInvalid,
+    /// The path has fewer than two poses (no edge to time).
+    PathTooShort,
+    /// A pose of the path has a non-finite number or a rotation that is not
+    /// unit (to `sqrt(eps)`); `index` is its place in the path.
+    PoseInvalid {
+        /// Index of the first bad pose.
+        index: usize,
+    },
+    /// The limits and an edge's length or angle are so far apart that the
+    /// edge's duration, peak rate or acceleration is not a finite positive
+    /// number in the format; `edge` is its index.
+    TimingOverflow {
+        /// Index of the first such edge.
+        edge: usize,
+    },
+    /// The sampling step `dt` (s) is not a positive finite number.
+    TimeStepInvalid,
+    /// `dt` is so small that the samples would not fit a `u32` count.
+    TooManySamples,
+    /// A caller buffer is too short; `needed` elements would fit.
+    BufferTooSmall {
+        /// The length that would have been enough.
+        needed: usize,
+    },
+    /// A position or velocity given to a transfer is not finite.
+    StateInvalid,
+    /// The duration of the two-impulse Clohessy-Wiltshire transfer of edge
+    /// `edge` makes its block `Phi_rv` singular to the format's precision
+    /// (or is not positive).
+    TransferSingular {
+        /// Index of the first such edge.
+        edge: usize,
+    },
+}
+
+impl fmt::Display for TrajectoryError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::SpeedLimitInvalid => f.write_str("v_max is not positive and finite"),
+            Self::RateLimitInvalid => f.write_str("w_max is not positive and finite"),
+            Self::AccelerationLimitInvalid => f.write_str("a_max is not positive and finite"),
+            Self::AngularAccelerationLimitInvalid => {
+                f.write_str("alpha_max is not positive and finite")
+            }
+            Self::MeanMotionInvalid => f.write_str(
+                "mean motion is not positive and finite (or too large for the path's scale)",
+            ),
+            Self::AltitudeInvalid => f.write_str("altitude is negative or not finite"),
+            Self::PathTooShort => f.write_str("path has fewer than two poses"),
+            Self::PoseInvalid { index } => {
+                write!(
+                    f,
+                    "path pose {index} is not finite or its rotation is not unit"
+                )
+            }
+            Self::TimingOverflow { edge } => write!(
+                f,
+                "edge {edge}: duration or rate not finite (limits and lengths too far apart)"
+            ),
+            Self::TimeStepInvalid => f.write_str("dt is not positive and finite"),
+            Self::TooManySamples => f.write_str("dt is too small: more than u32::MAX samples"),
+            Self::BufferTooSmall { needed } => {
+                write!(f, "buffer too small: {needed} elements needed")
+            }
+            Self::StateInvalid => f.write_str("transfer state is not finite"),
+            Self::TransferSingular { edge } => write!(
+                f,
+                "edge {edge}: CW transfer duration makes Phi_rv singular (or is not positive)"
+            ),
+        }
+    }
+}
+
+impl core::error::Error for TrajectoryError {}
