@@ -29,6 +29,15 @@
 //!   [`SphereWorld`] and takes any other world through
 //!   [`Planner::with_world`].
 //!
+//! On top of the stack, [`trajectory`] turns a planned path into a timed
+//! trajectory ([`Trajectory`]): rest-to-rest timing of each edge under
+//! [`RateLimits`] (speed, angular rate, acceleration with the helix's
+//! centripetal part, angular acceleration), samples of pose, velocities and
+//! control acceleration in the target's Hill frame of an [`Orbit`], the
+//! delta-v of flying it, and the two-impulse Clohessy-Wiltshire transfer as
+//! a reference. It uses `math`, `space` and the planner's output (poses);
+//! nothing below uses it.
+//!
 //! Beside the stack, [`error`] holds the small `Copy` errors every layer
 //! returns, and [`metrics`] measures finished paths.
 //!
@@ -70,10 +79,11 @@ pub mod nn;
 pub mod planner;
 pub mod rng;
 pub mod space;
+pub mod trajectory;
 pub mod tree;
 pub mod world;
 
-pub use error::{BufferTooSmall, ConfigError, PathError};
+pub use error::{BufferTooSmall, ConfigError, PathError, TrajectoryError};
 pub use math::dual_quat::{DecoupledPath, DualQuat, Pose, Screw, ScrewPath, UnitDualQuat};
 pub use math::metric::Metric;
 pub use math::quat::Quat;
@@ -83,5 +93,8 @@ pub use nn::{Grid, GridStorage, Linear, NearestIndex, Neighbour, Neighbours, Que
 pub use planner::{Config, Planner, Problem, Progress, Rewire, validate_capacity};
 pub use rng::Rng;
 pub use space::{Bounds, Edge, GoalTolerance, Steering};
+pub use trajectory::{
+    EdgeEffort, EdgeTiming, Effort, Orbit, RateLimits, Sample, Trajectory, TwoImpulse,
+};
 pub use tree::{Arena, MAX_NODES, Node, NodeId, Tree};
 pub use world::{Clearance, EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
