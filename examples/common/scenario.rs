@@ -4,7 +4,10 @@
 
 #![allow(dead_code)]
 
-use dqrrt::{Bounds, Config, GoalTolerance, Pose, Quat, Real, Rewire, Sphere, Steering, Vec3};
+use dqrrt::{
+    Bounds, Config, GoalTolerance, Orbit, Pose, Quat, RateLimits, Real, Rewire, Sphere, Steering,
+    TrajectoryError, Vec3,
+};
 use serde_json::Value;
 
 /// The built-in default scenario: the seed paper's multi-obstacle scene.
@@ -59,6 +62,10 @@ pub struct Scenario {
     pub tol_rotation: f64,
     pub keep_out: Vec<([f64; 3], f64)>,
     pub planner: PlannerBlock,
+    /// The optional `limits` block (trajectory timing).
+    pub limits: Option<LimitsBlock>,
+    /// The optional `orbit` block (the frame is the target's Hill frame).
+    pub orbit: Option<OrbitBlock>,
 }
 
 fn num(v: &Value, what: &str) -> Result<f64, String> {
@@ -165,6 +172,8 @@ impl Scenario {
             )?,
             keep_out,
             planner,
+            limits: limits_block(&v)?,
+            orbit: orbit_block(&v)?,
         })
     }
 
@@ -257,5 +266,107 @@ pub fn steering_name(s: Steering) -> &'static str {
     match s {
         Steering::Screw => "screw",
         Steering::Decoupled => "decoupled",
+    }
+}
+
+/// The `limits` block: the rate limits of the timed trajectory (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitsBlock {
+    pub v_max: f64,
+    pub w_max: f64,
+    pub a_max: f64,
+    pub alpha_max: f64,
+}
+
+/// The `orbit` block: the target's circular orbit, by one of two keys.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OrbitBlock {
+    /// `mean_motion` (rad/s).
+    MeanMotion(f64),
+    /// `altitude_km` above a spherical Earth (km).
+    AltitudeKm(f64),
+}
+
+/// Reads the optional `limits` object: keys `v_max` (m/s), `w_max`
+/// (rad/s), `a_max` (m/s^2), `alpha_max` (rad/s^2), each optional (a
+/// missing one takes its value of `RateLimits::scenario_defaults`); any
+/// other key is an error (a typo would otherwise be silently ignored).
+fn limits_block(v: &Value) -> Result<Option<LimitsBlock>, String> {
+    let Some(b) = v.get("limits") else {
+        return Ok(None);
+    };
+    let o = b.as_object().ok_or("limits: expected an object")?;
+    let d = RateLimits::<f64>::scenario_defaults();
+    let mut out = LimitsBlock {
+        v_max: d.v_max,
+        w_max: d.w_max,
+        a_max: d.a_max,
+        alpha_max: d.alpha_max,
+    };
+    for (k, x) in o {
+        let slot = match k.as_str() {
+            "v_max" => &mut out.v_max,
+            "w_max" => &mut out.w_max,
+            "a_max" => &mut out.a_max,
+            "alpha_max" => &mut out.alpha_max,
+            _ => {
+                return Err(format!(
+                    "limits: unknown key `{k}` (v_max, w_max, a_max, alpha_max)"
+                ));
+            }
+        };
+        *slot = num(x, &format!("limits.{k}"))?;
+    }
+    Ok(Some(out))
+}
+
+/// Reads the optional `orbit` object: exactly one of `mean_motion` (rad/s)
+/// and `altitude_km` (km).
+fn orbit_block(v: &Value) -> Result<Option<OrbitBlock>, String> {
+    let Some(b) = v.get("orbit") else {
+        return Ok(None);
+    };
+    let o = b.as_object().ok_or("orbit: expected an object")?;
+    let one_of = "orbit: expected exactly one of `mean_motion`, `altitude_km`";
+    if o.len() != 1 {
+        return Err(one_of.into());
+    }
+    match o.iter().next() {
+        Some((k, x)) if k == "mean_motion" => {
+            Ok(Some(OrbitBlock::MeanMotion(num(x, "orbit.mean_motion")?)))
+        }
+        Some((k, x)) if k == "altitude_km" => {
+            Ok(Some(OrbitBlock::AltitudeKm(num(x, "orbit.altitude_km")?)))
+        }
+        _ => Err(one_of.into()),
+    }
+}
+
+impl Scenario {
+    /// The trajectory's rate limits in precision `R`: the file's `limits`
+    /// block, or `RateLimits::scenario_defaults` without one (not checked
+    /// here: `RateLimits::validate` names a bad value).
+    pub fn rate_limits<R: Real>(&self) -> RateLimits<R> {
+        match self.limits {
+            Some(l) => RateLimits {
+                v_max: R::from_f64(l.v_max),
+                w_max: R::from_f64(l.w_max),
+                a_max: R::from_f64(l.a_max),
+                alpha_max: R::from_f64(l.alpha_max),
+            },
+            None => RateLimits::scenario_defaults(),
+        }
+    }
+
+    /// The file's orbit in precision `R` (`None` without an `orbit` block),
+    /// checked by the library (`Orbit::new`, `Orbit::circular_at_altitude`).
+    pub fn orbit_of<R: Real>(&self) -> Result<Option<Orbit<R>>, TrajectoryError> {
+        match self.orbit {
+            None => Ok(None),
+            Some(OrbitBlock::MeanMotion(n)) => Orbit::new(R::from_f64(n)).map(Some),
+            Some(OrbitBlock::AltitudeKm(km)) => {
+                Orbit::circular_at_altitude(R::from_f64(km * 1e3)).map(Some)
+            }
+        }
     }
 }
