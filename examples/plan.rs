@@ -3,17 +3,22 @@
 //! ```text
 //! cargo run --release --example plan -- [--scenario FILE] [--steering screw|decoupled]
 //!     [--seed N] [--iterations N] [--out FILE] [--svg FILE] [--index linear|grid]
+//!     [--trajectory FILE.csv] [--dt SECONDS]
 //! ```
 //! Without `--scenario` it plans the built-in default (the seed paper's
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
 //! `--svg` draws the tree and best path (three orthogonal views and one
 //! oblique view, the same picture as `compare --svg` draws per mode).
 //! `--index` picks the nearest-neighbour index (default `grid`); both give
-//! the same path bits, only the time and `bytes used` differ. `--help` is
-//! the manual.
+//! the same path bits, only the time and `bytes used` differ. A solved path
+//! is also timed (each edge rest to rest under the scenario's `limits`) and,
+//! with an `orbit`, costed in the Hill frame; `--trajectory` writes the
+//! timed samples as CSV. `--help` is the manual.
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "common/flight.rs"]
+mod flight;
 #[path = "common/plot.rs"]
 mod plot;
 #[path = "common/runner.rs"]
@@ -31,8 +36,15 @@ use std::process::ExitCode;
 ///
 /// Without --scenario it plans the built-in default, the seed paper's multi-obstacle
 /// scene (scenarios/multi-obstacle-3d.json). The summary goes to stdout; --out writes
-/// the run as JSON, --svg draws it. Exit status: 0 when a path was found, 1 when not,
-/// 2 on bad arguments or input.
+/// the run as JSON, --svg draws it. A solved path is then timed: every edge flown
+/// rest to rest along its own motion, as fast as the scenario's `limits` allow
+/// (speed, angular rate, acceleration with the helix's centripetal part, angular
+/// acceleration; defaults 0.1 m/s, 0.02 rad/s, 0.01 m/s^2, 0.002 rad/s^2), and, when
+/// the scenario has an `orbit`, costed in the target's Hill frame: the summary gives
+/// the duration, the peak control acceleration and the delta-v (and the two-impulse
+/// Clohessy-Wiltshire reference between the same nodes in the same times, which
+/// coasts on other arcs than the planned path). Exit status: 0 when a path was found,
+/// 1 when not, 2 on bad arguments or input.
 #[derive(Parser)]
 #[command(
     name = "plan",
@@ -67,8 +79,11 @@ struct Args {
     iterations: Option<u32>,
     /// Write the run as JSON to FILE: scenario, steering, index, seed, solved,
     /// iterations, nodes, cost (the scenario's metric), wall_ms (milliseconds),
-    /// first_solution_iteration, and path: the poses from start to goal, each a
-    /// position (m) and an orientation (unit quaternion [w, x, y, z]).
+    /// first_solution_iteration, path: the poses from start to goal, each a
+    /// position (m) and an orientation (unit quaternion [w, x, y, z]), and the timed
+    /// path's duration_s (s), delta_v_mps (m/s), peak_control_mps2 (m/s^2) and
+    /// cw_delta_v_mps (m/s; the two-impulse reference), null when unsolved or, for
+    /// the last three, without an orbit (or a singular CW duration).
     /// Default: no JSON.
     #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     out: Option<String>,
@@ -87,6 +102,23 @@ struct Args {
         verbatim_doc_comment
     )]
     index: IndexKind,
+    /// Write the timed trajectory of the path to FILE as CSV, header
+    /// t,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,ux,uy,uz: time (s), the body origin's
+    /// position (m) and orientation (unit quaternion w, x, y, z), its linear velocity
+    /// (m/s) and angular velocity (rad/s) in the scenario frame, and the control
+    /// acceleration (m/s^2, Hill frame; zeros without an orbit). One row every --dt
+    /// seconds plus one at the end of every edge (the nodes, at rest). Not written
+    /// when no path is found. Default: no CSV.
+    #[arg(long, value_name = "FILE.csv", verbatim_doc_comment)]
+    trajectory: Option<String>,
+    /// Time step (s) between the rows of --trajectory: a positive number.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value_t = 1.0,
+        verbatim_doc_comment
+    )]
+    dt: f64,
     /// Print this manual.
     #[arg(short, long, action = clap::ArgAction::HelpLong)]
     help: Option<bool>,
@@ -108,6 +140,10 @@ fn real_main() -> Result<ExitCode, String> {
         Some(p) => Scenario::load(p)?,
         None => Scenario::default_scenario(),
     };
+    // bad limits, orbit or step are bad input: refused before planning
+    let limits = flight::limits_of(&sc)?;
+    let orbit = flight::orbit_of(&sc, None)?;
+    dqrrt::trajectory::validate_time_step(args.dt).map_err(|e| format!("--dt: {e}"))?;
     let seed = args.seed.unwrap_or(sc.planner.seed);
     let iterations = args.iterations.unwrap_or(sc.planner.max_iterations);
     let opts = RunOptions {
@@ -140,6 +176,44 @@ fn real_main() -> Result<ExitCode, String> {
         1e3 * r.wall_ms / f64::from(r.iterations.max(1))
     );
     println!("bytes used {}", r.bytes);
+    println!("limits     {}", flight::describe_limits(&sc, &limits));
+    println!(
+        "orbit      {}",
+        flight::describe_orbit(&sc, orbit.as_ref(), None)
+    );
+    let fl = if r.solved {
+        Some(flight::fly(&r.path, args.steering, limits, orbit.as_ref())?)
+    } else {
+        None
+    };
+    let cw = fl.as_ref().and_then(|f| f.cw).and_then(Result::ok);
+    match &fl {
+        Some(f) => {
+            println!(
+                "duration   {:.1} s ({} edges, each rest to rest)",
+                f.duration,
+                f.edges.len()
+            );
+            match f.effort {
+                Some(e) => {
+                    println!("peak u     {:.4e} m/s^2", e.peak_control);
+                    println!("delta-v    {:.4} m/s", e.delta_v);
+                }
+                None => {
+                    println!("peak u     - (no orbit)");
+                    println!("delta-v    - (no orbit)");
+                }
+            }
+            match f.cw {
+                Some(Ok(v)) => println!(
+                    "CW ref.    {v:.4} m/s (two impulses per edge, same nodes and times, natural-motion arcs)"
+                ),
+                Some(Err(e)) => println!("CW ref.    - ({e})"),
+                None => {}
+            }
+        }
+        None => println!("duration   - (no path)"),
+    }
     if let Some(out) = &args.out {
         let path: Vec<_> = r
             .path
@@ -163,9 +237,21 @@ fn real_main() -> Result<ExitCode, String> {
             "wall_ms": r.wall_ms,
             "first_solution_iteration": r.first_solution_iteration,
             "path": path,
+            "duration_s": fl.as_ref().map(|f| f.duration),
+            "delta_v_mps": fl.as_ref().and_then(|f| f.effort).map(|e| e.delta_v),
+            "peak_control_mps2": fl.as_ref().and_then(|f| f.effort).map(|e| e.peak_control),
+            "cw_delta_v_mps": cw,
         });
         let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
         std::fs::write(out, text + "\n").map_err(|e| format!("{out}: {e}"))?;
+    }
+    if let Some(file) = &args.trajectory {
+        if r.solved {
+            let rows = flight::samples(&r.path, args.steering, limits, orbit.as_ref(), args.dt)?;
+            flight::write_csv(file, &rows)?;
+        } else {
+            eprintln!("plan: no path found, {file} not written");
+        }
     }
     if let Some(file) = &args.svg {
         let scene = plot::Scene {

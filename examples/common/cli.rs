@@ -19,8 +19,10 @@ use std::process::exit;
 pub const SCENARIO_FORMAT: &str = "\
 Scenario files are JSON in the format of scenarios/README.md: bounds, start, goal,
 goal tolerance, keep-out spheres, and a `planner` block whose seed, iteration budget
-and settings are the defaults of a run. Distances are in metres, angles in radians,
-times in milliseconds.";
+and settings are the defaults of a run; optional `limits` (v_max m/s, w_max rad/s,
+a_max m/s^2, alpha_max rad/s^2) and `orbit` (mean_motion rad/s or altitude_km) blocks
+time the path and cost it in the target's Hill frame. Distances are in metres, angles
+in radians, run times in milliseconds.";
 
 /// Parses the command line into `T` (after `edit` has adjusted the
 /// command, e.g. to add text known only at run time). `--help` prints and
