@@ -1,7 +1,9 @@
-//! Micro-benchmarks: ScLERP, the metric, one edge check, and a nearest query
-//! at 1k / 10k / 50k nodes (grid and linear), in f64.
+//! Micro-benchmarks: ScLERP, the metric, one edge check, a nearest query
+//! at 1k / 10k / 50k nodes (grid and linear), and timing a planned path
+//! against planning it, in f64.
 //!
-//! `cargo bench --bench micro` (add `-- --quick` for a short run).
+//! `cargo bench --bench micro` (add `-- --quick` for a short run; `--
+//! trajectory` for the last group alone).
 
 #[path = "../examples/common/scenario.rs"]
 mod scenario;
@@ -9,8 +11,9 @@ mod scenario;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use dqrrt::nn::Grid;
 use dqrrt::{
-    EdgeQuery, Limits, Linear, Metric, NearestIndex, Node, Planner, Pose, Problem, Quat, Rng,
-    Scope, SphereWorld, Steering, UnitDualQuat, Vec3, World,
+    EdgeEffort, EdgeQuery, EdgeTiming, Limits, Linear, Metric, NearestIndex, Node, Orbit, Planner,
+    Pose, Problem, Quat, RateLimits, Rng, Scope, Sphere, SphereWorld, Steering, Trajectory,
+    UnitDualQuat, Vec3, World,
 };
 use scenario::Scenario;
 use std::hint::black_box;
@@ -191,5 +194,70 @@ fn nearest(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sclerp, metric, edge, nearest);
+/// The default scene planned with its own settings (grid index): the path.
+fn plan_default(s: &Scenario, zones: &[Sphere<f64>], steering: Steering) -> Vec<Pose<f64>> {
+    let (bounds, start, goal, goal_tolerance) = s.parts::<f64>();
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: zones,
+    };
+    let config = s.config::<f64>(steering, 1);
+    let cap = s.planner.max_nodes;
+    let mut nodes = vec![Node::EMPTY; cap];
+    let mut heads = vec![0u32; Grid::required_cells(&bounds, config.neighbour_reach(), cap)];
+    let mut next = vec![0u32; cap];
+    let grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
+    let mut p: Planner<'_, f64, Grid<'_, f64>> =
+        Planner::new(problem, config, &mut nodes, grid).unwrap_or_else(|e| panic!("{e}"));
+    p.run(s.planner.max_iterations);
+    let mut path = vec![Pose::IDENTITY; p.path_len().unwrap_or(0)];
+    let n = p.path(&mut path).unwrap_or_else(|e| panic!("{e}"));
+    path.truncate(n);
+    path
+}
+
+/// Timing a planned path (and costing it at 400 km) against planning it:
+/// the default scene, seed 1, both steerings.
+fn trajectory(c: &mut Criterion) {
+    let s = Scenario::default_scenario();
+    let zones = s.spheres::<f64>();
+    let limits = RateLimits::<f64>::scenario_defaults();
+    let orbit = Orbit::circular_at_altitude(400e3).unwrap_or_else(|e| panic!("{e}"));
+    let mut g = c.benchmark_group("trajectory");
+    for (name, st) in [
+        ("screw", Steering::Screw),
+        ("decoupled", Steering::Decoupled),
+    ] {
+        let path = plan_default(&s, &zones, st);
+        let mut edges = vec![EdgeTiming::default(); path.len() - 1];
+        let mut eff = vec![EdgeEffort::default(); path.len() - 1];
+        g.bench_function(format!("time_path_{name}"), |bn| {
+            bn.iter(|| {
+                Trajectory::new(black_box(&path), st, limits, &mut edges).map(|t| t.duration())
+            })
+        });
+        g.bench_function(format!("time_and_cost_path_{name}"), |bn| {
+            bn.iter(|| {
+                let t = Trajectory::new(black_box(&path), st, limits, &mut edges)
+                    .unwrap_or_else(|e| panic!("{e}"));
+                t.effort(&orbit, &mut eff).map(|e| e.delta_v)
+            })
+        });
+    }
+    g.sample_size(10);
+    for (name, st) in [
+        ("screw", Steering::Screw),
+        ("decoupled", Steering::Decoupled),
+    ] {
+        g.bench_function(format!("plan_default_{name}"), |bn| {
+            bn.iter(|| plan_default(black_box(&s), &zones, st).len())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, sclerp, metric, edge, nearest, trajectory);
 criterion_main!(benches);
