@@ -1081,3 +1081,39 @@ fn too_small_buffers_report_the_needed_length() {
     );
     assert!(imp.iter().all(|e| *e == TwoImpulse::default()));
 }
+
+/// The scenario reader's timing keys: defaults per missing limit, unknown
+/// keys and ambiguous orbits refused, bad values left to the library.
+#[test]
+fn the_scenario_timing_keys() {
+    let base = scenario::DEFAULT_SCENARIO.trim_end().trim_end_matches('}');
+    let with = |extra: &str| Scenario::parse(&format!("{base}, {extra} }}"));
+    let sc = with(r#""limits": {"v_max": 0.3}"#).unwrap_or_else(|e| panic!("{e}"));
+    let d = RateLimits::<f64>::scenario_defaults();
+    assert_eq!(sc.rate_limits::<f64>(), RateLimits { v_max: 0.3, ..d });
+    assert_eq!(load("multi-obstacle-3d").rate_limits::<f64>(), d);
+    assert!(with(r#""limits": {"vmax": 0.3}"#).is_err());
+    assert!(with(r#""limits": 3"#).is_err());
+    let sc = with(r#""orbit": {"mean_motion": 0.001}"#).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(sc.orbit_of::<f64>(), Ok(Some(Orbit { mean_motion: 0.001 })));
+    assert!(with(r#""orbit": {"mean_motion": 0.001, "altitude_km": 400}"#).is_err());
+    assert!(with(r#""orbit": {}"#).is_err());
+    let sc = with(r#""orbit": {"mean_motion": -1}"#).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        sc.orbit_of::<f64>(),
+        Err(TrajectoryError::MeanMotionInvalid)
+    );
+    let sc = with(r#""limits": {"a_max": 0}"#).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        sc.rate_limits::<f64>().validate(),
+        Err(TrajectoryError::AccelerationLimitInvalid)
+    );
+    let rv = load("rendezvous-hold-point");
+    let n = rv
+        .orbit_of::<f64>()
+        .ok()
+        .flatten()
+        .map_or(0.0, |o| o.mean_motion);
+    assert!((n - orbit_400km().mean_motion).abs() < 1e-18, "{n}");
+    assert!(rv.limits.is_some());
+}
