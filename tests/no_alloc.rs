@@ -1,6 +1,7 @@
 //! Planning allocates nothing: a counting global allocator, armed on the
 //! test's own thread only around the library calls (planner construction,
-//! `run`, `step`, `path`, `dense_path`, `reset`), must count zero.
+//! `run`, `step`, `path`, `dense_path`, `reset`, and timing, sampling and
+//! costing the path), must count zero.
 //!
 //! The harness allocates on its own (threads, names, output capture), so the
 //! counter and the switch are thread-locals with `const` initialisers (no
@@ -15,7 +16,10 @@
 #[path = "../examples/common/scenario.rs"]
 mod scenario;
 
-use dqrrt::{Arena, Linear, Node, Planner, Pose, Problem, Real, Steering};
+use dqrrt::{
+    Arena, EdgeEffort, EdgeTiming, Linear, Node, Orbit, Planner, Pose, Problem, Real, Sample,
+    Steering, Trajectory, TwoImpulse,
+};
 use scenario::Scenario;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -197,4 +201,82 @@ fn a_rejected_configuration_allocates_nothing() {
         count_allocs(|| Planner::<'_, f64>::new(problem, config, &mut nodes, Linear).is_ok());
     assert!(!ok);
     assert_eq!(n, 0);
+}
+
+/// What flying a path reports, copied out without allocating.
+#[derive(Debug, Default)]
+struct Flown {
+    duration: f64,
+    samples: usize,
+    delta_v: f64,
+    cw: f64,
+    refused: usize,
+}
+
+fn fly_without_allocating<R: Real>(sc: &Scenario, steering: Steering) {
+    // plan outside the armed region: only the trajectory calls are counted
+    let zones = sc.spheres::<R>();
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<R>();
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
+    let mut nodes = vec![Node::<R>::EMPTY; sc.planner.max_nodes];
+    let config = sc.config::<R>(steering, 1);
+    let mut p = Planner::<'_, R>::new(problem, config, &mut nodes, Linear)
+        .unwrap_or_else(|e| panic!("{e}"));
+    p.run(1000);
+    let mut path = vec![Pose::<R>::IDENTITY; p.path_len().unwrap_or(0)];
+    let _ = p.path(&mut path);
+    let mut edges = vec![EdgeTiming::<R>::default(); path.len()];
+    let mut samples = vec![Sample::<R>::default(); 100_000];
+    let mut effort = vec![EdgeEffort::<R>::default(); path.len()];
+    let mut impulses = vec![TwoImpulse::<R>::default(); path.len()];
+    let limits = sc.rate_limits::<R>();
+    let (seen, n) = count_allocs(|| {
+        let mut s = Flown::default();
+        let Ok(orbit) = Orbit::<R>::circular_at_altitude(R::from_f64(400e3)) else {
+            return s;
+        };
+        let Ok(tr) = Trajectory::new(&path, steering, limits, &mut edges) else {
+            return s;
+        };
+        s.duration = tr.duration().to_f64();
+        s.samples = tr.sample(R::ONE, Some(&orbit), &mut samples).unwrap_or(0);
+        let _ = tr.state_at(R::from_f64(10.0), Some(&orbit));
+        s.delta_v = tr
+            .effort(&orbit, &mut effort)
+            .map_or(0.0, |e| e.delta_v.to_f64());
+        s.cw = tr
+            .cw_reference(&orbit, &mut impulses)
+            .map_or(0.0, |x| x.to_f64());
+        let z = dqrrt::Vec3::ZERO;
+        let r = dqrrt::Vec3::new(R::ONE, R::TWO, R::ONE);
+        let _ = dqrrt::trajectory::cw_propagate(&orbit, r, z, R::from_f64(100.0));
+        let _ = dqrrt::trajectory::cw_transfer(&orbit, r, z, z, z, R::from_f64(100.0));
+        // refusals allocate nothing either
+        s.refused += usize::from(tr.sample(R::ZERO, None, &mut samples).is_err());
+        s.refused += usize::from(Orbit::<R>::new(-R::ONE).is_err());
+        s.refused += usize::from(tr.effort(&orbit, &mut effort[..0]).is_err());
+        s
+    });
+    let tag = format!("{} {steering:?} {}", sc.name, core::any::type_name::<R>());
+    assert_eq!(n, 0, "{tag}: the library made {n} allocator calls");
+    assert!(
+        seen.duration > 0.0 && seen.samples > 2 && seen.delta_v > 0.0 && seen.cw > 0.0,
+        "{tag}: {seen:?}"
+    );
+    assert_eq!(seen.refused, 3, "{tag}");
+}
+
+#[test]
+fn flying_a_path_allocates_nothing() {
+    let sc = load("rendezvous-hold-point");
+    for steering in [Steering::Screw, Steering::Decoupled] {
+        fly_without_allocating::<f64>(&sc, steering);
+        fly_without_allocating::<f32>(&sc, steering);
+    }
 }
