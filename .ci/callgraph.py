@@ -30,8 +30,8 @@ from collections import defaultdict
 HEAD = re.compile(r"^([0-9a-f]+) <(.+)>:$")
 INSN = re.compile(r"^\s+([0-9a-f]+):\s+(\S+)\s*(.*)$")
 TARGET = re.compile(r"^([0-9a-f]+) <(.+)>")
-ROOT = re.compile(r"^recursion::(new|step|run|reset|path|dense|math)(_grid)?_f(32|64)$")
-ROOTS_EXPECTED = 18
+ROOT = re.compile(r"^recursion::(new|step|run|reset|path|dense|math|fly)(_grid)?_f(32|64)$")
+ROOTS_EXPECTED = 20
 # libc primitives the compiler calls for large copies (through the GOT or the
 # PLT): leaves, not recursive; their stack use is taken as LIBC_FRAME bytes.
 LIBC = {"memcpy", "memmove", "memset", "memcmp", "bcmp"}

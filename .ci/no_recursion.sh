@@ -54,7 +54,7 @@ for mode in debug release; do
     objdump -d -C --no-show-raw-insn "$exe" > "$out/$mode.dis"
     echo "--- call graph, $mode build ($exe)"
     if [ "$mode" = release ]; then
-        python3 .ci/callgraph.py "$out/$mode.dis" --stack recursion::step_f32 recursion::step_f64 recursion::step_grid_f32 recursion::step_grid_f64 | tee "$out/stack.txt" | grep -v '^panic path' 
+        python3 .ci/callgraph.py "$out/$mode.dis" --stack recursion::step_f32 recursion::step_f64 recursion::step_grid_f32 recursion::step_grid_f64 recursion::fly_f32 recursion::fly_f64 | tee "$out/stack.txt" | grep -v '^panic path' 
         echo "($(grep -c '^panic path' "$out/stack.txt" || true) panic-path call sites, listed in $out/stack.txt)"
     else
         python3 .ci/callgraph.py "$out/$mode.dis" | grep -v '^panic path'

@@ -1,6 +1,7 @@
 //! The subject of the no-recursion check and the stack measurement
 //! (`.ci/no_recursion.sh`, method in docs/robustness.md): every public entry
-//! point of the library, instantiated for `f32` and `f64`, behind
+//! point of the library (the trajectory module's behind `fly_*`),
+//! instantiated for `f32` and `f64`, behind
 //! `#[inline(never)]` wrappers whose names the check finds in the release
 //! binary's disassembly. The check builds the call graph of everything these
 //! wrappers reach and fails on any cycle; the measurement sums frame sizes
@@ -10,9 +11,11 @@
 //! a solved plan through each of them).
 
 use dqrrt::nn::Grid;
+use dqrrt::trajectory::{cw_propagate, cw_transfer};
 use dqrrt::{
-    Bounds, Config, ConfigError, DecoupledPath, GoalTolerance, Linear, Metric, Node, PathError,
-    Planner, Pose, Problem, Progress, Quat, Real, Rewire, ScrewPath, Sphere, Steering,
+    Bounds, Config, ConfigError, DecoupledPath, EdgeEffort, EdgeTiming, GoalTolerance, Linear,
+    Metric, Node, Orbit, PathError, Planner, Pose, Problem, Progress, Quat, RateLimits, Real,
+    Rewire, Sample, ScrewPath, Sphere, Steering, Trajectory, TrajectoryError, TwoImpulse,
     UnitDualQuat, Vec3,
 };
 use std::hint::black_box;
@@ -117,6 +120,40 @@ macro_rules! wrappers {
     };
 }
 
+macro_rules! fly_wrapper {
+    ($r:ty, $fly:ident) => {
+        /// Every trajectory entry point: timing, samples, a state, the
+        /// effort, the CW reference and transfer, the orbit constructors.
+        #[inline(never)]
+        #[allow(clippy::too_many_arguments)]
+        fn $fly(
+            path: &[Pose<$r>],
+            steering: Steering,
+            limits: RateLimits<$r>,
+            edges: &mut [EdgeTiming<$r>],
+            samples: &mut [Sample<$r>],
+            effort: &mut [EdgeEffort<$r>],
+            impulses: &mut [TwoImpulse<$r>],
+        ) -> Result<[$r; 4], TrajectoryError> {
+            let orbit = Orbit::<$r>::circular_at_altitude(400e3)?;
+            let orbit = Orbit::new(orbit.mean_motion)?;
+            let tr = Trajectory::new(path, steering, limits, edges)?;
+            tr.sample_len(1.0)?;
+            let n = tr.sample(1.0, Some(&orbit), samples)?;
+            let s = tr.state_at(tr.duration() * 0.5, Some(&orbit))?;
+            let e = tr.effort(&orbit, effort)?;
+            let cw = tr.cw_reference(&orbit, impulses)?;
+            let r = Vec3::new(1.0, 2.0, 3.0);
+            let (p, _) = cw_propagate(&orbit, r, Vec3::ZERO, 100.0)?;
+            let t = cw_transfer(&orbit, r, Vec3::ZERO, p, Vec3::ZERO, 100.0)?;
+            Ok([n as $r + s.t, e.delta_v, cw, t.delta_v()])
+        }
+    };
+}
+
+fly_wrapper!(f32, fly_f32);
+fly_wrapper!(f64, fly_f64);
+
 wrappers!(
     f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32
 );
@@ -162,7 +199,7 @@ fn config<R: Real>(steering: Steering) -> Config<R> {
 }
 
 macro_rules! drive {
-    ($r:ty, $new:ident, $step:ident, $run:ident, $reset:ident, $path:ident, $dense:ident, $math:ident) => {{
+    ($r:ty, $new:ident, $step:ident, $run:ident, $reset:ident, $path:ident, $dense:ident, $math:ident, $fly:ident) => {{
         for steering in [Steering::Screw, Steering::Decoupled] {
             let zones = [Sphere {
                 center: v::<$r>(0.0, 0.0, 0.0),
@@ -189,6 +226,22 @@ macro_rules! drive {
             assert_eq!(p.progress().nodes, 1);
             let m = $math(out[0], out[1], black_box(0.5));
             assert!(m.iter().all(|x| x.is_finite()));
+            let path = &out[..n];
+            let mut edges = vec![EdgeTiming::default(); n];
+            let mut samples = vec![Sample::default(); 10_000];
+            let mut effort = vec![EdgeEffort::default(); n];
+            let mut impulses = vec![TwoImpulse::default(); n];
+            let f = $fly(
+                path,
+                steering,
+                black_box(RateLimits::scenario_defaults()),
+                &mut edges,
+                &mut samples,
+                &mut effort,
+                &mut impulses,
+            )
+            .expect("flown");
+            assert!(f.iter().all(|x| x.is_finite() && *x > 0.0));
         }
     }};
 }
@@ -220,9 +273,9 @@ fn every_wrapped_entry_point_runs() {
     drive_grid!(f32, new_grid_f32, step_grid_f32);
     drive_grid!(f64, new_grid_f64, step_grid_f64);
     drive!(
-        f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32
+        f32, new_f32, step_f32, run_f32, reset_f32, path_f32, dense_f32, math_f32, fly_f32
     );
     drive!(
-        f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64
+        f64, new_f64, step_f64, run_f64, reset_f64, path_f64, dense_f64, math_f64, fly_f64
     );
 }
