@@ -86,12 +86,15 @@ impl<R: Real> Orbit<R> {
         a - self.natural_acceleration(r, v)
     }
 
-    /// `true` when `|u|` of a motion within `reach` (m) of the origin, at
-    /// speeds up to `v_max` and accelerations up to `a_max`, is finite with
-    /// room (16 times the bound `3 n^2 reach + 2 n v_max + a_max`).
-    pub(crate) fn bounds_control(&self, reach: R, v_max: R, a_max: R) -> bool {
+    /// `true` when the control of a motion within `reach` (m) of the
+    /// origin, at speeds up to `v_max` and accelerations up to `a_max`, for
+    /// `duration` seconds, stays finite with room: 16 times the bound
+    /// `b = 3 n^2 reach + 2 n v_max + a_max` on `|u|`, its square (norms
+    /// square their components) and `b` times the duration (the delta-v)
+    /// must all be finite.
+    pub(crate) fn bounds_control(&self, reach: R, v_max: R, a_max: R, duration: R) -> bool {
         let n = self.mean_motion;
-        let b = R::from_f64(3.0) * n * n * reach + R::TWO * n * v_max + a_max;
-        (b * R::from_f64(16.0)).is_finite()
+        let b = (R::from_f64(3.0) * n * n * reach + R::TWO * n * v_max + a_max) * R::from_f64(16.0);
+        b.is_finite() && (b * b).is_finite() && (b * duration).is_finite()
     }
 }

@@ -273,14 +273,16 @@ impl<'a, R: Real> Trajectory<'a, R> {
 
     /// `Err(MeanMotionInvalid)` when `orbit`'s mean motion is not one
     /// [`Orbit::new`] accepts, or when the control acceleration of this
-    /// path could overflow under it: `3 n^2 |p| + 2 n v_max + a_max`, with
-    /// room, must be finite.
+    /// path could overflow under it: the bound
+    /// `3 n^2 |p| + 2 n v_max + a_max` on `|u|`, with room, its square and
+    /// its product with the duration must be finite.
     pub(super) fn check_orbit(&self, orbit: Option<&Orbit<R>>) -> Result<(), TrajectoryError> {
         match orbit {
             Some(o) => {
                 // the fields are public: check what `Orbit::new` checks
                 Orbit::new(o.mean_motion)?;
-                if o.bounds_control(self.reach, self.limits.v_max, self.limits.a_max) {
+                let l = &self.limits;
+                if o.bounds_control(self.reach, l.v_max, l.a_max, self.duration) {
                     Ok(())
                 } else {
                     Err(TrajectoryError::MeanMotionInvalid)
