@@ -1117,3 +1117,101 @@ fn the_scenario_timing_keys() {
     assert!((n - orbit_400km().mean_motion).abs() < 1e-18, "{n}");
     assert!(rv.limits.is_some());
 }
+
+/// Any input, however extreme: every call either refuses it or returns
+/// finite numbers (no NaN, no infinity, no panic). Magnitudes log-uniform
+/// over most of each format's range, for the path, the limits, the orbit
+/// and the step.
+fn extreme_inputs<R: Real>(range: f64) -> usize {
+    let mut rng = dqrrt::Rng::new(99);
+    let mut mag = |lo: f64, hi: f64| -> R {
+        let u: f64 = rng.unit();
+        R::from_f64(10f64.powf(lo + (hi - lo) * u))
+    };
+    let mut rng2 = dqrrt::Rng::new(100);
+    let mut accepted = 0;
+    let one = R::ONE;
+    for case in 0..400 {
+        let scale = mag(-range, range);
+        let mut path = Vec::new();
+        for _ in 0..1 + case % 4 {
+            let t = rng2.point_in_box(Vec3::new(-one, -one, -one), Vec3::new(one, one, one));
+            path.push(Pose {
+                translation: t.scale(scale),
+                rotation: rng2.rotation(),
+            });
+        }
+        if case % 7 == 0 && path.len() > 1 {
+            path[1] = path[0]; // an edge that does not move
+        }
+        let r = 0.75 * range;
+        let lim = RateLimits {
+            v_max: mag(-r, r),
+            w_max: mag(-r, r),
+            a_max: mag(-r, r),
+            alpha_max: mag(-r, r),
+        };
+        let orbit = Orbit::new(mag(-range / 2.0, range / 2.0)).ok();
+        let mut edges = vec![EdgeTiming::default(); path.len()];
+        let steering = STEERINGS[case % 2];
+        let Ok(tr) = Trajectory::new(&path, steering, lim, &mut edges) else {
+            continue;
+        };
+        accepted += 1;
+        assert!(
+            tr.duration().is_finite() && tr.duration() >= R::ZERO,
+            "case {case}"
+        );
+        for e in tr.edges() {
+            let all = [e.start, e.duration, e.ramp, e.cruise, e.peak_rate, e.accel];
+            assert!(all.iter().all(|x| x.is_finite()), "case {case}: {e:?}");
+        }
+        let finite = |s: &Sample<R>| {
+            s.t.is_finite()
+                && s.pose.is_finite()
+                && s.velocity.is_finite()
+                && s.angular_velocity.is_finite()
+                && s.control.is_finite()
+        };
+        for k in 0..=8u32 {
+            let t = tr.duration() * R::from_u32(k) / R::from_f64(8.0);
+            if let Ok(s) = tr.state_at(t, orbit.as_ref()) {
+                assert!(finite(&s), "case {case}: {s:?}");
+            }
+        }
+        let dt = tr.duration().max(R::MIN_POSITIVE) / mag(0.0, 3.0);
+        if let Ok(n) = tr.sample_len(dt)
+            && n <= 2000
+        {
+            let mut out = vec![Sample::default(); n];
+            if let Ok(w) = tr.sample(dt, orbit.as_ref(), &mut out) {
+                let bad = out[..w].iter().find(|s| !finite(s));
+                assert!(bad.is_none(), "case {case}: {bad:?}");
+            }
+        }
+        if let Some(o) = orbit.as_ref() {
+            let mut eff = vec![EdgeEffort::default(); tr.edges().len()];
+            if let Ok(e) = tr.effort(o, &mut eff) {
+                assert!(
+                    e.delta_v.is_finite() && e.peak_control.is_finite(),
+                    "case {case}"
+                );
+            }
+            let mut imp = vec![TwoImpulse::default(); tr.edges().len()];
+            if let Ok(v) = tr.cw_reference(o, &mut imp) {
+                assert!(v.is_finite(), "case {case}");
+            }
+        }
+    }
+    accepted
+}
+
+#[test]
+fn extreme_inputs_are_refused_or_give_finite_numbers() {
+    for accepted in [extreme_inputs::<f64>(200.0), extreme_inputs::<f32>(25.0)] {
+        assert!(
+            accepted > 50,
+            "{accepted} of 400 accepted: the cases exercise little"
+        );
+    }
+}
