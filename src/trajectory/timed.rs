@@ -110,6 +110,35 @@ pub fn validate_time_step<R: Real>(dt: R) -> Result<(), TrajectoryError> {
 /// Every edge starts and ends at rest; the pose at time `t` is the planner's
 /// edge pose ([`Edge::at`](crate::Edge::at)) at `s(t)`, so the timed motion
 /// is the motion the planner checked for collisions.
+///
+/// ```
+/// use dqrrt::{EdgeEffort, EdgeTiming, Orbit, Pose, Quat, RateLimits, Sample};
+/// use dqrrt::{Steering, Trajectory, TwoImpulse, Vec3};
+/// // a path as `Planner::path` writes it: 8 m along y, then a quarter turn
+/// let turn = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), core::f64::consts::FRAC_PI_2);
+/// let path = [
+///     Pose { translation: Vec3::new(0.0, 0.0, 0.0), rotation: Quat::IDENTITY },
+///     Pose { translation: Vec3::new(0.0, 8.0, 0.0), rotation: Quat::IDENTITY },
+///     Pose { translation: Vec3::new(0.0, 8.0, 0.0), rotation: turn },
+/// ];
+/// let limits = RateLimits::scenario_defaults(); // 0.1 m/s, 0.02 rad/s, 0.01 m/s^2, 0.002 rad/s^2
+/// let mut edges = [EdgeTiming::default(); 2]; // caller memory: one per edge
+/// let tr = Trajectory::new(&path, Steering::Screw, limits, &mut edges).unwrap();
+/// // 8 m at 0.1 m/s with 10 s ramps: 90 s; pi/2 at 0.02 rad/s with 10 s ramps
+/// assert!((tr.duration() - (90.0 + (core::f64::consts::FRAC_PI_2 / 0.02 + 10.0))).abs() < 1e-9);
+///
+/// let orbit = Orbit::circular_at_altitude(400e3).unwrap(); // the Hill frame of a 400 km orbit
+/// let mut rows = [Sample::default(); 256];
+/// let n = tr.sample(1.0, Some(&orbit), &mut rows).unwrap(); // one row a second, plus the nodes
+/// assert_eq!(rows[n - 1].t, tr.duration());
+/// let mut per_edge = [EdgeEffort::default(); 2];
+/// let effort = tr.effort(&orbit, &mut per_edge).unwrap();
+/// // start and stop at 0.1 m/s cost at least 0.2 m/s on the first edge
+/// assert!(per_edge[0].delta_v > 0.2 && effort.delta_v >= per_edge[0].delta_v);
+/// let mut impulses = [TwoImpulse::default(); 2];
+/// let cw = tr.cw_reference(&orbit, &mut impulses).unwrap(); // natural-motion arcs
+/// assert!(cw < effort.delta_v);
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Trajectory<'a, R> {
     pub(super) path: &'a [Pose<R>],
