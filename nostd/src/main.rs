@@ -1,8 +1,10 @@
 //! The no_std proof: this binary links `dqrrt` with no `std`, no libc and no
 //! global allocator (if anything in the dependency graph used `std` or
-//! `alloc`, the link would fail), then plans a small problem and reports
-//! through its exit status: 0 = solved, with a valid path; 3 = not solved;
-//! 4 = bad configuration; 5 = path copy failed.
+//! `alloc`, the link would fail), then plans a small problem, times and
+//! costs its path (the trajectory module, at 400 km), and reports through
+//! its exit status: 0 = solved, with a valid path and trajectory; 3 = not
+//! solved; 4 = bad configuration; 5 = path copy failed; 6 = the trajectory
+//! failed.
 //!
 //! Built by `.ci/run` with
 //! `cargo rustc --release -- -C link-arg=-nostartfiles -C link-arg=-nostdlib -C link-arg=-static`.
@@ -11,7 +13,8 @@
 #![no_builtins]
 
 use dqrrt::{
-    Arena, Bounds, Config, GoalTolerance, Linear, Planner, Pose, Problem, Quat, Sphere, Steering, Vec3,
+    Arena, Bounds, Config, EdgeEffort, EdgeTiming, GoalTolerance, Linear, Orbit, Planner, Pose, Problem, Quat,
+    RateLimits, Sample, Sphere, Steering, Trajectory, Vec3,
 };
 
 core::arch::global_asm!(".globl _start", "_start:", "xor ebp, ebp", "and rsp, -16", "call rust_main", "ud2");
@@ -114,8 +117,22 @@ pub extern "C" fn rust_main() -> ! {
         exit(3);
     }
     let mut path = [Pose::IDENTITY; 64];
-    match planner.path(&mut path) {
-        Ok(n) if n >= 2 && path[0] == planner.problem().start => exit(0),
+    let n = match planner.path(&mut path) {
+        Ok(n) if n >= 2 && path[0] == planner.problem().start => n,
         _ => exit(5),
+    };
+    let mut edges = [EdgeTiming::default(); 64];
+    let mut rows = [Sample::default(); 64];
+    let mut effort = [EdgeEffort::default(); 64];
+    let flown = Trajectory::new(&path[..n], Steering::Screw, RateLimits::scenario_defaults(), &mut edges)
+        .and_then(|tr| {
+            let orbit = Orbit::circular_at_altitude(400e3)?;
+            let rows = tr.sample(tr.duration() / 32.0, Some(&orbit), &mut rows)?;
+            let e = tr.effort(&orbit, &mut effort)?;
+            Ok(rows > 2 && tr.duration() > 0.0 && e.delta_v > 0.0)
+        });
+    match flown {
+        Ok(true) => exit(0),
+        _ => exit(6),
     }
 }
