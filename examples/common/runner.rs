@@ -1,11 +1,21 @@
 //! Runs one scenario with one steering mode and seed, and times it. Shared by
 //! the `plan`, `bench` and `compare` examples.
+//!
+//! A scenario without `body` and `keep_out_ellipsoids` is a point among
+//! keep-out spheres and runs as it always has: `Planner::new`, the sphere
+//! world, the zone order for many zones (the same bits as before both keys
+//! existed). One with either runs in a `BodyWorld` of the body, the spheres
+//! and the ellipsoids, through `Planner::with_world` with an empty
+//! `keep_out` (the world holds every constraint).
 
 #![allow(dead_code)]
 
 use super::scenario::Scenario;
 use dqrrt::nn::Grid;
-use dqrrt::{Arena, Config, Linear, NearestIndex, Node, Planner, Pose, Problem, Real, Steering};
+use dqrrt::{
+    Arena, BodyWorld, Config, Linear, NearestIndex, Node, Planner, Pose, Problem, Real, Steering,
+    World,
+};
 use std::time::Instant;
 
 /// What one planning run produced.
@@ -166,8 +176,16 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
     index_bytes: usize,
     x: Extras,
 ) -> Result<RunResult<R>, String> {
-    let zones = s.spheres::<R>();
     let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
+    let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
+    let mut config = s.config::<R>(o.steering, o.seed);
+    if x.max_neighbours > 0 {
+        config.max_neighbours = x.max_neighbours;
+    }
+    if s.has_body_world() {
+        return run_body::<R, I, K>(s, o, index, index_bytes, x, config, &mut nodes);
+    }
+    let zones = s.spheres::<R>();
     let problem = Problem {
         bounds,
         start,
@@ -175,12 +193,7 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
         goal_tolerance,
         keep_out: &zones,
     };
-    let mut nodes = vec![Node::<R>::EMPTY; s.planner.max_nodes];
     let mut zone_order = vec![0u16; zones.len()];
-    let mut config = s.config::<R>(o.steering, o.seed);
-    if x.max_neighbours > 0 {
-        config.max_neighbours = x.max_neighbours;
-    }
     let mut planner: Planner<'_, R, I, K> = Planner::new(problem, config, &mut nodes, index)
         .map_err(|e| format!("invalid problem: {e}"))?;
     // many zones: each iteration reads only a slab of them (same plan)
@@ -189,6 +202,46 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
     } else {
         0
     };
+    drive(s, o, x, planner, index_bytes + order_bytes)
+}
+
+/// [`run_impl`] for a scenario with a body or ellipsoids: a `BodyWorld` of
+/// the body, the keep-out spheres and the ellipsoids, the problem's
+/// `keep_out` empty.
+fn run_body<R: Real, I: NearestIndex<R>, const K: usize>(
+    s: &Scenario,
+    o: RunOptions,
+    index: I,
+    index_bytes: usize,
+    x: Extras,
+    config: Config<R>,
+    nodes: &mut [Node<R>],
+) -> Result<RunResult<R>, String> {
+    let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
+    let (body, zones, ellipsoids) = (s.body_spheres::<R>(), s.spheres::<R>(), s.ellipsoids::<R>());
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &[],
+    };
+    let world = BodyWorld::new(&body, &zones, &ellipsoids);
+    let planner: Planner<'_, R, I, K, BodyWorld<'_, R>> =
+        Planner::with_world(problem, config, nodes, index, world)
+            .map_err(|e| format!("invalid problem: {e}"))?;
+    drive(s, o, x, planner, index_bytes)
+}
+
+/// Runs `o.iterations` iterations of a built planner and collects what
+/// they produced; `extra_bytes` is the index and zone-order storage.
+fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
+    s: &Scenario,
+    o: RunOptions,
+    x: Extras,
+    mut planner: Planner<'_, R, I, K, W>,
+    extra_bytes: usize,
+) -> Result<RunResult<R>, String> {
     let cpu0 = thread_cpu_ns();
     if x.no_shortcut {
         planner.set_path_shortcut(false);
@@ -226,10 +279,9 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
         path = vec![Pose::IDENTITY; n];
         planner.path(&mut path).map_err(|e| e.to_string())?;
     }
-    let bytes = core::mem::size_of::<Planner<'_, R, I, K>>()
+    let bytes = core::mem::size_of::<Planner<'_, R, I, K, W>>()
         + s.planner.max_nodes * core::mem::size_of::<Node<R>>()
-        + index_bytes
-        + order_bytes;
+        + extra_bytes;
     Ok(RunResult {
         solved: p.solved,
         iterations: p.iterations,

@@ -4,13 +4,18 @@
 
 #![allow(dead_code)]
 
-use dqrrt::{Bounds, Config, GoalTolerance, Pose, Quat, Real, Rewire, Sphere, Steering, Vec3};
-use serde_json::Value;
+use dqrrt::{
+    Bounds, Config, Ellipsoid, GoalTolerance, Pose, Quat, Real, Rewire, Sphere, Steering, Vec3,
+};
+use serde_json::{Map, Value};
 
 /// The built-in default scenario: the seed paper's multi-obstacle scene.
 pub const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/multi-obstacle-3d.json");
 
-/// Every scenario file shipped with the crate, by name.
+/// Every point-chaser scenario file shipped with the crate, by name (no
+/// `body`, no `keep_out_ellipsoids`: `Planner::new` plans them as written).
+/// The files with a body or ellipsoids are [`WITH_BODY`]; [`builtin`] is
+/// both.
 pub const ALL: [(&str, &str); 6] = [
     (
         "multi-obstacle-3d",
@@ -31,6 +36,25 @@ pub const ALL: [(&str, &str); 6] = [
     ),
     ("scale-50k", include_str!("../../scenarios/scale-50k.json")),
 ];
+
+/// The scenario files with a chaser body or keep-out ellipsoids, by name:
+/// planned in a `BodyWorld` (see `runner.rs`).
+pub const WITH_BODY: [(&str, &str); 2] = [
+    (
+        "body-multi-obstacle-3d",
+        include_str!("../../scenarios/body-multi-obstacle-3d.json"),
+    ),
+    (
+        "ellipsoid-keep-out",
+        include_str!("../../scenarios/ellipsoid-keep-out.json"),
+    ),
+];
+
+/// Every scenario file shipped with the crate, by name: [`ALL`], then
+/// [`WITH_BODY`].
+pub fn builtin() -> impl Iterator<Item = (&'static str, &'static str)> {
+    ALL.into_iter().chain(WITH_BODY)
+}
 
 /// The `planner` block of a scenario.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,6 +83,63 @@ pub struct Scenario {
     pub tol_rotation: f64,
     pub keep_out: Vec<([f64; 3], f64)>,
     pub planner: PlannerBlock,
+    /// The chaser's body: spheres `(center, radius)` in the body frame (m).
+    /// Empty (no `body` key): a point chaser.
+    pub body: Vec<([f64; 3], f64)>,
+    /// Keep-out ellipsoids (scenario frame); empty without the key.
+    pub keep_out_ellipsoids: Vec<EllipsoidSpec>,
+}
+
+/// The chaser a run plans for (the `--chaser` flag of `bench` and
+/// `compare`): to see what the body's shape, and its attitude, change on the
+/// same scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Chaser {
+    /// The file's `body` (a point without one).
+    File,
+    /// A point: the file's `body` left out (ellipsoids stay). On a file
+    /// whose only addition is the body this is the point-chaser scenario,
+    /// planned by `Planner::new`, bit for bit.
+    Point,
+    /// One sphere at the body origin enclosing the file's body (radius
+    /// `max_j (|c_j| + rho_j)`): the same reach in every attitude, so
+    /// attitude decides nothing.
+    EnclosingSphere,
+}
+
+impl Chaser {
+    /// Parses `file`, `point` or `enclosing-sphere`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s {
+            "file" => Ok(Self::File),
+            "point" => Ok(Self::Point),
+            "enclosing-sphere" => Ok(Self::EnclosingSphere),
+            _ => Err(format!(
+                "unknown chaser `{s}` (file|point|enclosing-sphere)"
+            )),
+        }
+    }
+
+    /// The name used in flags and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::File => "file",
+            Self::Point => "point",
+            Self::EnclosingSphere => "enclosing-sphere",
+        }
+    }
+}
+
+/// A keep-out ellipsoid as the file writes it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EllipsoidSpec {
+    /// Centre (m), scenario frame.
+    pub center: [f64; 3],
+    /// Semi-axes (m) along the ellipsoid's own x, y, z axes, all positive.
+    pub semi_axes: [f64; 3],
+    /// `[w, x, y, z]`: rotates the ellipsoid's axes into the scenario frame
+    /// (not zero; the planner normalises it).
+    pub orientation: [f64; 4],
 }
 
 fn num(v: &Value, what: &str) -> Result<f64, String> {
@@ -105,15 +186,18 @@ impl Scenario {
     /// an error message naming the field.
     pub fn parse(text: &str) -> Result<Self, String> {
         let v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
+        check_known_keys(&v)?;
         let name = field(&v, "name", "scenario")?
             .as_str()
             .ok_or("name: expected a string")?
             .to_string();
-        let description = v
-            .get("description")
-            .and_then(Value::as_str)
-            .unwrap_or("")
-            .to_string();
+        let description = match v.get("description") {
+            None => String::new(),
+            Some(d) => d
+                .as_str()
+                .ok_or("description: expected a string")?
+                .to_string(),
+        };
         let b = field(&v, "bounds", "scenario")?;
         let tol = field(&v, "goal_tolerance", "scenario")?;
         let zones = field(&v, "keep_out", "scenario")?
@@ -165,6 +249,8 @@ impl Scenario {
             )?,
             keep_out,
             planner,
+            body: parse_body(&v)?,
+            keep_out_ellipsoids: parse_ellipsoids(&v)?,
         })
     }
 
@@ -189,6 +275,58 @@ impl Scenario {
             .map(|(c, r)| Sphere {
                 center: v3(*c),
                 radius: R::from_f64(*r),
+            })
+            .collect()
+    }
+
+    /// The scenario planned for another chaser (see [`Chaser`]); the name,
+    /// zones and settings stay.
+    pub fn with_chaser(&self, chaser: Chaser) -> Self {
+        let mut s = self.clone();
+        match chaser {
+            Chaser::File => {}
+            Chaser::Point => s.body.clear(),
+            Chaser::EnclosingSphere => {
+                if !s.body.is_empty() {
+                    let extent = s
+                        .body
+                        .iter()
+                        .map(|(c, r)| (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt() + r)
+                        .fold(0.0, f64::max);
+                    s.body = vec![([0.0; 3], extent)];
+                }
+            }
+        }
+        s
+    }
+
+    /// `true` when the scenario needs a `BodyWorld`: it has a body or
+    /// keep-out ellipsoids (else it is a point among spheres, as before
+    /// both keys existed).
+    pub fn has_body_world(&self) -> bool {
+        !self.body.is_empty() || !self.keep_out_ellipsoids.is_empty()
+    }
+
+    /// The body spheres (body frame) in precision `R`; empty: a point.
+    pub fn body_spheres<R: Real>(&self) -> Vec<Sphere<R>> {
+        self.body
+            .iter()
+            .map(|(c, r)| Sphere {
+                center: v3(*c),
+                radius: R::from_f64(*r),
+            })
+            .collect()
+    }
+
+    /// The keep-out ellipsoids in precision `R` (orientations as written;
+    /// the library normalises them).
+    pub fn ellipsoids<R: Real>(&self) -> Vec<Ellipsoid<R>> {
+        self.keep_out_ellipsoids
+            .iter()
+            .map(|e| Ellipsoid {
+                center: v3(e.center),
+                semi_axes: v3(e.semi_axes),
+                orientation: quat_of(e.orientation),
             })
             .collect()
     }
@@ -229,17 +367,21 @@ pub fn v3<R: Real>(a: [f64; 3]) -> Vec3<R> {
     Vec3::new(R::from_f64(a[0]), R::from_f64(a[1]), R::from_f64(a[2]))
 }
 
+/// A quaternion from the file's `[w, x, y, z]` (as written, not normalised).
+pub fn quat_of<R: Real>(q: [f64; 4]) -> Quat<R> {
+    Quat::new(
+        R::from_f64(q[0]),
+        R::from_f64(q[1]),
+        R::from_f64(q[2]),
+        R::from_f64(q[3]),
+    )
+}
+
 /// A pose from the file's position and `[w, x, y, z]` orientation.
 pub fn pose_of<R: Real>(p: ([f64; 3], [f64; 4])) -> Pose<R> {
-    let q = p.1;
     Pose {
         translation: v3(p.0),
-        rotation: Quat::new(
-            R::from_f64(q[0]),
-            R::from_f64(q[1]),
-            R::from_f64(q[2]),
-            R::from_f64(q[3]),
-        ),
+        rotation: quat_of(p.1),
     }
 }
 
@@ -258,4 +400,247 @@ pub fn steering_name(s: Steering) -> &'static str {
         Steering::Screw => "screw",
         Steering::Decoupled => "decoupled",
     }
+}
+
+// ---------------------------------------------------------------------------
+// Known keys. A key the reader does not know is an error naming it: a
+// misspelt constraint (`keep_out_ellipsoid`) must not be dropped silently.
+
+/// The keys of the top level.
+const TOP_KEYS: &[&str] = &[
+    "name",
+    "description",
+    "bounds",
+    "start",
+    "goal",
+    "goal_tolerance",
+    "keep_out",
+    "planner",
+    "body",
+    "keep_out_ellipsoids",
+    "limits",
+    "orbit",
+];
+const BOUNDS_KEYS: &[&str] = &["min", "max"];
+const POSE_KEYS: &[&str] = &["position", "orientation"];
+const TOLERANCE_KEYS: &[&str] = &["translation", "rotation"];
+const SPHERE_KEYS: &[&str] = &["center", "radius"];
+const PLANNER_KEYS: &[&str] = &[
+    "max_nodes",
+    "max_iterations",
+    "seed",
+    "max_step",
+    "goal_bias",
+    "w_t",
+    "w_r",
+    "edge_resolution",
+    "rewire_radius",
+];
+const BODY_KEYS: &[&str] = &["spheres"];
+const ELLIPSOID_KEYS: &[&str] = &["center", "semi_axes", "orientation"];
+/// The trajectory keys (read by the trajectory code; here only their
+/// names are checked).
+const LIMITS_KEYS: &[&str] = &["v_max", "w_max", "a_max", "alpha_max"];
+const ORBIT_KEYS: &[&str] = &["mean_motion", "altitude_km"];
+
+/// Edit distance (insert, delete, substitute, swap of neighbours) between
+/// two short keys, for the "did you mean" hint.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for j in 0..=b.len() {
+        d[0][j] = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let sub = usize::from(a[i - 1] != b[j - 1]);
+            let mut best = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + sub);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = best;
+        }
+    }
+    d[a.len()][b.len()]
+}
+
+/// `v` as an object whose keys are all in `known`. `place` names it in the
+/// messages: `the scenario` for the top level, else the quoted path
+/// (`"planner"`, `"keep_out[2]"`).
+fn known_object<'a>(
+    v: &'a Value,
+    known: &[&str],
+    place: &str,
+) -> Result<&'a Map<String, Value>, String> {
+    let what = place.trim_matches('"');
+    let m = v
+        .as_object()
+        .ok_or_else(|| format!("{what}: expected an object"))?;
+    for k in m.keys() {
+        if !known.contains(&k.as_str()) {
+            let close = known
+                .iter()
+                .map(|c| (edit_distance(k, c), *c))
+                .filter(|(d, _)| *d <= 2)
+                .min();
+            return Err(match close {
+                Some((_, c)) => format!("unknown key \"{k}\" in {place} (did you mean \"{c}\"?)"),
+                None => format!("unknown key \"{k}\" in {place}"),
+            });
+        }
+    }
+    Ok(m)
+}
+
+/// Checks the optional array `key` of `v` (named `path` in messages):
+/// each element an object with keys in `known` (named `path[i]`).
+fn known_items(v: &Value, key: &str, path: &str, known: &[&str]) -> Result<(), String> {
+    let Some(a) = v.get(key) else {
+        return Ok(());
+    };
+    let a = a
+        .as_array()
+        .ok_or_else(|| format!("{path}: expected an array"))?;
+    for (i, z) in a.iter().enumerate() {
+        known_object(z, known, &format!("\"{path}[{i}]\""))?;
+    }
+    Ok(())
+}
+
+/// Checks every object of the file against its known keys: the top level,
+/// bounds, start, goal, goal_tolerance, the keep_out items, planner, body
+/// and its spheres, the ellipsoid items, limits and orbit. A missing or
+/// mistyped known key is left to the field readers.
+fn check_known_keys(v: &Value) -> Result<(), String> {
+    let top = known_object(v, TOP_KEYS, "the scenario")?;
+    for (key, known) in [
+        ("bounds", BOUNDS_KEYS),
+        ("start", POSE_KEYS),
+        ("goal", POSE_KEYS),
+        ("goal_tolerance", TOLERANCE_KEYS),
+        ("planner", PLANNER_KEYS),
+        ("body", BODY_KEYS),
+    ] {
+        if let Some(x) = top.get(key) {
+            known_object(x, known, &format!("\"{key}\""))?;
+        }
+    }
+    known_items(v, "keep_out", "keep_out", SPHERE_KEYS)?;
+    if let Some(b) = top.get("body") {
+        known_items(b, "spheres", "body.spheres", SPHERE_KEYS)?;
+    }
+    known_items(
+        v,
+        "keep_out_ellipsoids",
+        "keep_out_ellipsoids",
+        ELLIPSOID_KEYS,
+    )?;
+    check_trajectory_keys(top)
+}
+
+/// `limits` and `orbit`: objects with known keys (their values are the
+/// trajectory code's to read).
+fn check_trajectory_keys(top: &Map<String, Value>) -> Result<(), String> {
+    for (key, known) in [("limits", LIMITS_KEYS), ("orbit", ORBIT_KEYS)] {
+        if let Some(x) = top.get(key) {
+            known_object(x, known, &format!("\"{key}\""))?;
+        }
+    }
+    Ok(())
+}
+
+/// A finite number, named `what` in the error.
+fn finite(v: &Value, what: &str) -> Result<f64, String> {
+    let x = num(v, what)?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("{what}: not a finite number"))
+    }
+}
+
+/// `N` finite numbers, named `what` in the error.
+fn finite_arr<const N: usize>(v: &Value, what: &str) -> Result<[f64; N], String> {
+    let a = arr::<N>(v, what)?;
+    if a.iter().all(|x| x.is_finite()) {
+        Ok(a)
+    } else {
+        Err(format!("{what}: not all finite"))
+    }
+}
+
+/// A positive finite number, named `what` in the error.
+fn positive(x: f64, what: &str) -> Result<f64, String> {
+    if x > 0.0 && x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("{what}: must be positive (got {x})"))
+    }
+}
+
+/// The optional `body`: `{"spheres": [{"center", "radius"}, ...]}`, at
+/// least one sphere, each radius positive.
+fn parse_body(v: &Value) -> Result<Vec<([f64; 3], f64)>, String> {
+    let Some(b) = v.get("body") else {
+        return Ok(Vec::new());
+    };
+    let spheres = field(b, "spheres", "body")?
+        .as_array()
+        .ok_or("body.spheres: expected an array")?;
+    if spheres.is_empty() {
+        return Err(
+            "body.spheres: expected at least one sphere (leave out `body` for a point \
+                    chaser)"
+                .into(),
+        );
+    }
+    spheres
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let ctx = format!("body.spheres[{i}]");
+            let center = finite_arr::<3>(field(s, "center", &ctx)?, &format!("{ctx}.center"))?;
+            let what = format!("{ctx}.radius");
+            let radius = positive(finite(field(s, "radius", &ctx)?, &what)?, &what)?;
+            Ok((center, radius))
+        })
+        .collect()
+}
+
+/// The optional `keep_out_ellipsoids`: each with a finite centre, three
+/// positive semi-axes and an orientation that can be normalised.
+fn parse_ellipsoids(v: &Value) -> Result<Vec<EllipsoidSpec>, String> {
+    let Some(a) = v.get("keep_out_ellipsoids") else {
+        return Ok(Vec::new());
+    };
+    let a = a
+        .as_array()
+        .ok_or("keep_out_ellipsoids: expected an array")?;
+    a.iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let ctx = format!("keep_out_ellipsoids[{i}]");
+            let center = finite_arr::<3>(field(e, "center", &ctx)?, &format!("{ctx}.center"))?;
+            let what = format!("{ctx}.semi_axes");
+            let semi_axes = finite_arr::<3>(field(e, "semi_axes", &ctx)?, &what)?;
+            for x in semi_axes {
+                positive(x, &what)?;
+            }
+            let what = format!("{ctx}.orientation");
+            let orientation = finite_arr::<4>(field(e, "orientation", &ctx)?, &what)?;
+            if quat_of::<f64>(orientation).try_normalize().is_none() {
+                return Err(format!("{what}: zero norm (cannot be normalised)"));
+            }
+            Ok(EllipsoidSpec {
+                center,
+                semi_axes,
+                orientation,
+            })
+        })
+        .collect()
 }
