@@ -5,6 +5,7 @@
 //! cargo run --release --example bench -- [--scenario NAME|FILE]... [--seeds 1-10|1,2,5]
 //!     [--steering screw,decoupled] [--index linear,grid] [--iterations N]
 //!     [--precision f64|f32] [--scaling] [--no-shortcut] [--max-neighbours N]
+//!     [--chaser file|point|enclosing-sphere]
 //! ```
 //! `--help` is the manual: every flag with its default, and the keys of the
 //! JSON lines (of a run, and of `--scaling`'s per-block and summary lines).
@@ -19,7 +20,7 @@ mod scenario;
 
 use clap::{Parser, ValueEnum};
 use runner::{Extras, IndexKind, RunOptions, RunResult, run_with};
-use scenario::{ALL, Scenario, steering_name};
+use scenario::{Chaser, Scenario, builtin, steering_name};
 use serde_json::json;
 use std::process::ExitCode;
 
@@ -123,6 +124,18 @@ struct Args {
         verbatim_doc_comment
     )]
     max_neighbours: Option<u32>,
+    /// The chaser to plan for: `file` (each scenario's body; a point without one),
+    /// `point` (the body left out), or `enclosing-sphere` (one sphere at the body
+    /// origin holding the whole body, so that attitude decides nothing). Lines of a
+    /// run with another chaser than `file` carry a `chaser` key.
+    #[arg(
+        long,
+        value_name = "file|point|enclosing-sphere",
+        default_value = "file",
+        value_parser = cli::chaser,
+        verbatim_doc_comment
+    )]
+    chaser: Chaser,
     /// Print this manual.
     #[arg(short, long, action = clap::ArgAction::HelpLong)]
     help: Option<bool>,
@@ -136,7 +149,7 @@ enum Precision {
 }
 
 fn load_scenario(s: &str) -> Result<Scenario, String> {
-    match ALL.iter().find(|(name, _)| *name == s) {
+    match builtin().find(|(name, _)| *name == s) {
         Some((_, text)) => Scenario::parse(text),
         None => Scenario::load(s),
     }
@@ -148,7 +161,7 @@ fn scenarios(a: &Args) -> Result<Vec<Scenario>, String> {
         if a.scaling {
             return Ok(vec![load_scenario("scale-50k")?]);
         }
-        return ALL.iter().map(|(_, text)| Scenario::parse(text)).collect();
+        return builtin().map(|(_, text)| Scenario::parse(text)).collect();
     }
     a.scenario.iter().map(|s| load_scenario(s)).collect()
 }
@@ -189,14 +202,17 @@ fn main() -> ExitCode {
 
 fn real_main() -> Result<(), String> {
     let a: Args = cli::parse_with(|c| {
-        let names: Vec<&str> = ALL.iter().map(|(n, _)| *n).collect();
+        let names: Vec<&str> = builtin().map(|(n, _)| n).collect();
         c.after_help(format!(
             "Built-in scenarios (the files of scenarios/):\n    {}\n\n{}",
             names.join(", "),
             cli::SCENARIO_FORMAT
         ))
     });
-    let scenarios = scenarios(&a)?;
+    let scenarios: Vec<Scenario> = scenarios(&a)?
+        .iter()
+        .map(|s| s.with_chaser(a.chaser))
+        .collect();
     let f32 = a.precision == Precision::F32;
     let precision = if f32 { "f32" } else { "f64" };
     let max_neighbours = a.max_neighbours.unwrap_or(0);
@@ -222,7 +238,7 @@ fn real_main() -> Result<(), String> {
                     } else {
                         one::<f64>(s, o, index, x)?
                     };
-                    let base = json!({
+                    let mut base = json!({
                         "scenario": s.name,
                         "seed": seed,
                         "steering": steering_name(steering),
@@ -235,6 +251,9 @@ fn real_main() -> Result<(), String> {
                             s.config::<f64>(steering, seed).max_neighbours
                         },
                     });
+                    if a.chaser != Chaser::File {
+                        merge(&mut base, json!({ "chaser": a.chaser.name() }));
+                    }
                     if a.scaling {
                         scaling_lines(&base, &r, s.planner.max_nodes);
                         continue;

@@ -9,7 +9,7 @@
 #![allow(dead_code)]
 
 use super::runner::IndexKind;
-use super::scenario::parse_steering;
+use super::scenario::{Chaser, parse_steering};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{Command, Parser};
 use dqrrt::Steering;
@@ -18,9 +18,9 @@ use std::process::exit;
 /// The closing paragraph of every manual: where the scenario format is.
 pub const SCENARIO_FORMAT: &str = "\
 Scenario files are JSON in the format of scenarios/README.md: bounds, start, goal,
-goal tolerance, keep-out spheres, and a `planner` block whose seed, iteration budget
-and settings are the defaults of a run. Distances are in metres, angles in radians,
-times in milliseconds.";
+goal tolerance, keep-out spheres, optionally keep-out ellipsoids and a chaser body,
+and a `planner` block whose seed, iteration budget and settings are the defaults of a
+run. Distances are in metres, angles in radians, times in milliseconds.";
 
 /// Parses the command line into `T` (after `edit` has adjusted the
 /// command, e.g. to add text known only at run time). `--help` prints and
@@ -81,6 +81,11 @@ fn one_line(e: &clap::Error) -> String {
 /// `screw` or `decoupled`.
 pub fn steering(s: &str) -> Result<Steering, String> {
     parse_steering(s)
+}
+
+/// `file`, `point` or `enclosing-sphere`.
+pub fn chaser(s: &str) -> Result<Chaser, String> {
+    Chaser::parse(s)
 }
 
 /// `linear` or `grid`.
