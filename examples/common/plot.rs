@@ -6,7 +6,10 @@
 //! path (x red, y green, z blue), start and goal, and the keep-out zones to
 //! scale, in three orthogonal views (equal scale on both axes) and one
 //! oblique view (orthographic, so a sphere's outline is the great circle
-//! facing the viewer, drawn exactly).
+//! facing the viewer, drawn exactly). Keep-out ellipsoids are drawn as the
+//! outlines of their projections (exact ellipses), and a chaser with a body
+//! as its body spheres, to scale, at every path pose (node) and at the
+//! body-axis arrows between them.
 
 #![allow(dead_code)]
 
@@ -32,6 +35,8 @@ const AXIS_COLOURS: [RGBColor; 3] = [
 const ZONE_FILL: RGBAColor = RGBAColor(200, 70, 70, 0.22);
 const ZONE_EDGE: RGBAColor = RGBAColor(160, 40, 40, 0.7);
 const TREE: RGBColor = RGBColor(200, 200, 200);
+/// Opacity of the body spheres drawn along the path (in the mode colour).
+const BODY_ALPHA: f64 = 0.35;
 const FONT: &str = "sans-serif";
 
 /// One planning run to draw.
@@ -196,6 +201,54 @@ fn circle(c: [f64; 3], r: f64, u: [f64; 3], w: [f64; 3]) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// The outline of the orthographic projection of an ellipsoid onto the
+/// plane spanned by unit `u` and `w` (perpendicular), as 3-D points in the
+/// plane through its centre. The ellipsoid is `{c + M s : |s| <= 1}` with
+/// `M`'s columns `axes` (semi-axis times the rotated unit axis); its shadow
+/// is the ellipse with shape matrix `S = P M M^T P^T` (`P` the rows `u`,
+/// `w`), drawn as `L (cos a, sin a)` with `L L^T = S` (Cholesky).
+fn ellipse(c: [f64; 3], axes: [Vec3<f64>; 3], u: [f64; 3], w: [f64; 3]) -> Vec<[f64; 3]> {
+    let (u, w) = (Vec3::from_array(u), Vec3::from_array(w));
+    let (mut s11, mut s12, mut s22) = (0.0, 0.0, 0.0);
+    for a in axes {
+        let (pu, pw) = (a.dot(u), a.dot(w));
+        s11 += pu * pu;
+        s12 += pu * pw;
+        s22 += pw * pw;
+    }
+    let l11 = s11.sqrt();
+    let l21 = if l11 > 0.0 { s12 / l11 } else { 0.0 };
+    let l22 = (s22 - l21 * l21).max(0.0).sqrt();
+    let (u, w) = (u.to_array(), w.to_array());
+    (0..=60)
+        .map(|k| {
+            let t = std::f64::consts::TAU * f64::from(k) / 60.0;
+            let (x, y) = (l11 * t.cos(), l21 * t.cos() + l22 * t.sin());
+            [0, 1, 2].map(|i| c[i] + x * u[i] + y * w[i])
+        })
+        .collect()
+}
+
+/// The scenario's ellipsoids as `(centre, M's columns)` (see [`ellipse`]).
+fn ellipsoid_axes(s: &Scenario) -> Vec<([f64; 3], [Vec3<f64>; 3])> {
+    s.ellipsoids::<f64>()
+        .iter()
+        .map(|e| {
+            let q = e
+                .orientation
+                .try_normalize()
+                .unwrap_or(dqrrt::Quat::IDENTITY);
+            let a = e.semi_axes;
+            let col = |k: usize, len: f64| {
+                let mut d = [0.0; 3];
+                d[k] = 1.0;
+                q.rotate(Vec3::from_array(d)).scale(len)
+            };
+            (e.center.to_array(), [col(0, a.x), col(1, a.y), col(2, a.z)])
+        })
+        .collect()
+}
+
 /// Everything a view draws, already in 3-D world coordinates.
 struct Layers {
     tour: Vec<[f64; 3]>,
@@ -203,6 +256,12 @@ struct Layers {
     arrows: [Vec<Vec<[f64; 3]>>; 3],
     start: [f64; 3],
     goal: [f64; 3],
+    /// The body spheres `(world centre, radius)` at every path pose (node)
+    /// and at the body-axis arrows' poses between them (none for a point
+    /// chaser).
+    bodies: Vec<([f64; 3], f64)>,
+    /// The keep-out ellipsoids (see [`ellipsoid_axes`]).
+    ellipsoids: Vec<([f64; 3], [Vec3<f64>; 3])>,
 }
 
 fn layers(s: &Scene) -> Layers {
@@ -211,13 +270,99 @@ fn layers(s: &Scene) -> Layers {
     let fr = frames(&d, 10);
     let len = 0.07 * half;
     let arrows = [0, 1, 2].map(|k| fr.iter().map(|p| arrow(p, k, len)).collect());
+    // the body at every node of the path and at the arrows' poses between
+    let bodies = s
+        .path
+        .iter()
+        .chain(fr.iter().skip(1).take(fr.len().saturating_sub(2)))
+        .flat_map(|p| {
+            s.scenario.body.iter().map(|(c, r)| {
+                (
+                    v(p.rotation.rotate(Vec3::from_array(*c)) + p.translation),
+                    *r,
+                )
+            })
+        })
+        .collect();
     Layers {
         tour: tree_tour(s.steering, s.tree),
         path: d.iter().map(|p| v(p.translation)).collect(),
         arrows,
         start: s.scenario.start.0,
         goal: s.scenario.goal.0,
+        bodies,
+        ellipsoids: ellipsoid_axes(s.scenario),
     }
+}
+
+/// The keep-out zones (spheres and ellipsoids) as outlines in the plane of
+/// unit `u`, `w` (the view plane, perpendicular to the viewing direction).
+fn zone_outlines(s: &Scene, l: &Layers, u: [f64; 3], w: [f64; 3]) -> Vec<Vec<[f64; 3]>> {
+    let spheres = s
+        .scenario
+        .keep_out
+        .iter()
+        .map(|(c, r)| circle(*c, *r, u, w));
+    let ellipsoids = l.ellipsoids.iter().map(|(c, a)| ellipse(*c, *a, u, w));
+    spheres.chain(ellipsoids).collect()
+}
+
+/// Draws the zones' outlines, filled.
+fn draw_zones<DB: DrawingBackend, CT: CoordTranslate, F: Fn(&[f64; 3]) -> CT::From>(
+    chart: &mut ChartContext<'_, DB, CT>,
+    outlines: &[Vec<[f64; 3]>],
+    proj: F,
+) -> Result<(), String>
+where
+    CT::From: Clone + 'static,
+{
+    for o in outlines {
+        let pts: Vec<CT::From> = o.iter().map(&proj).collect();
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                pts.clone(),
+                ZONE_FILL.filled(),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                pts,
+                ZONE_EDGE.stroke_width(1),
+            )))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// Draws the body spheres along the path (disks of their radius in the
+/// view plane of `u`, `w`), in the mode colour.
+fn draw_bodies<DB: DrawingBackend, CT: CoordTranslate, F: Fn(&[f64; 3]) -> CT::From>(
+    chart: &mut ChartContext<'_, DB, CT>,
+    s: &Scene,
+    l: &Layers,
+    (u, w): ([f64; 3], [f64; 3]),
+    proj: F,
+) -> Result<(), String>
+where
+    CT::From: Clone + 'static,
+{
+    let colour = mode_colour(s.steering);
+    for (c, r) in &l.bodies {
+        let pts: Vec<CT::From> = circle(*c, *r, u, w).iter().map(&proj).collect();
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                pts.clone(),
+                colour.mix(BODY_ALPHA).filled(),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                pts,
+                colour.mix(0.8).stroke_width(1),
+            )))
+            .map_err(err)?;
+    }
+    Ok(())
 }
 
 /// One orthogonal view: horizontal axis `h`, vertical axis `vv` (0 x, 1 y, 2 z).
@@ -266,21 +411,8 @@ fn draw_ortho<DB: DrawingBackend>(
     u[h] = 1.0;
     w[vv] = 1.0;
     draw_tree(&mut chart, l, p2)?;
-    for (zc, r) in &s.scenario.keep_out {
-        let pts: Vec<(f64, f64)> = circle(*zc, *r, u, w).iter().map(p2).collect();
-        chart
-            .draw_series(std::iter::once(Polygon::new(
-                pts.clone(),
-                ZONE_FILL.filled(),
-            )))
-            .map_err(err)?;
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                pts,
-                ZONE_EDGE.stroke_width(1),
-            )))
-            .map_err(err)?;
-    }
+    draw_zones(&mut chart, &zone_outlines(s, l, u, w), p2)?;
+    draw_bodies(&mut chart, s, l, (u, w), p2)?;
     draw_common(&mut chart, s, l, p2)?;
     Ok(())
 }
@@ -413,21 +545,8 @@ fn draw_oblique<DB: DrawingBackend>(
     let u = n.cross(helper).try_normalize().unwrap_or(helper);
     let w = n.cross(u);
     draw_tree(&mut chart, l, p3)?;
-    for (zc, rad) in &s.scenario.keep_out {
-        let pts: Vec<(f64, f64, f64)> = circle(*zc, *rad, v(u), v(w)).iter().map(p3).collect();
-        chart
-            .draw_series(std::iter::once(Polygon::new(
-                pts.clone(),
-                ZONE_FILL.filled(),
-            )))
-            .map_err(err)?;
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                pts,
-                ZONE_EDGE.stroke_width(1),
-            )))
-            .map_err(err)?;
-    }
+    draw_zones(&mut chart, &zone_outlines(s, l, v(u), v(w)), p3)?;
+    draw_bodies(&mut chart, s, l, (v(u), v(w)), p3)?;
     draw_common(&mut chart, s, l, p3)?;
     // axis names just outside the edges that carry the tick labels
     let lo = |i: usize| c[i] - half;
@@ -473,7 +592,7 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Scene) -> 
     let y = (LEGEND / 2) as i32;
     let text = TextStyle::from((FONT, 14).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
     let mut x = 12;
-    let entries: [(String, u8); 8] = [
+    let mut entries: Vec<(String, u8)> = vec![
         (format!("tree ({} nodes)", s.tree.len()), 0),
         ("best path".into(), 1),
         ("keep-out zone (to scale)".into(), 2),
@@ -483,6 +602,11 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Scene) -> 
         ("start".into(), 6),
         ("goal".into(), 7),
     ];
+    if !s.scenario.body.is_empty() {
+        // one entry for the three axes, to make room for the body's
+        entries.splice(3..6, [("body x, y, z".into(), 3)]);
+        entries.insert(3, ("chaser body".into(), 8));
+    }
     for (label, kind) in entries {
         let line = |c: ShapeStyle| PathElement::new(vec![(x, y), (x + 22, y)], c);
         match kind {
@@ -499,9 +623,23 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Scene) -> 
                         ZONE_EDGE.stroke_width(1),
                     ))
                 }),
+            3 if !s.scenario.body.is_empty() => {
+                AXIS_COLOURS.iter().enumerate().try_for_each(|(i, c)| {
+                    let x0 = x + 8 * i as i32;
+                    area.draw(&PathElement::new(
+                        vec![(x0, y + 6), (x0 + 6, y - 6)],
+                        c.stroke_width(2),
+                    ))
+                })
+            }
             3..=5 => area.draw(&line(AXIS_COLOURS[usize::from(kind - 3)].stroke_width(2))),
             6 => area.draw(&Circle::new((x + 11, y), 6, BLACK.filled())),
-            _ => area.draw(&Circle::new((x + 11, y), 7, BLACK.stroke_width(2))),
+            7 => area.draw(&Circle::new((x + 11, y), 7, BLACK.stroke_width(2))),
+            _ => area.draw(&Circle::new(
+                (x + 11, y),
+                7,
+                colour.mix(BODY_ALPHA).filled(),
+            )),
         }
         .map_err(err)?;
         area.draw(&Text::new(label.clone(), (x + 28, y), text.clone()))
