@@ -5,7 +5,7 @@
 //! ```text
 //! cargo run --release --example compare -- [--scenario FILE] [--seeds N] [--first-seed S]
 //!     [--iterations N] [--csv FILE] [--table FILE] [--svg FILE] [--cost-svg FILE]
-//!     [--picture-seed S]
+//!     [--picture-seed S] [--chaser file|point|enclosing-sphere]
 //! ```
 //! Without `--scenario` it runs the built-in default (the seed paper's
 //! multi-obstacle scene) with 30 seeds (1..=30) and the scenario's iteration
@@ -13,6 +13,10 @@
 //! writes one row per run; `--svg` draws the tree and best path of
 //! `--picture-seed` (default: the first seed) for both modes side by side;
 //! `--cost-svg` plots the best cost against iterations for every seed.
+//! A scenario with a body or keep-out ellipsoids plans in a `BodyWorld`
+//! (see `common/runner.rs`) and its clearance is the body's: the smallest
+//! distance from a body sphere's surface to a zone's. `--chaser point` or
+//! `enclosing-sphere` plans the same scene for another chaser.
 //! `--help` is the manual.
 
 #[path = "common/cli.rs"]
@@ -26,10 +30,13 @@ mod scenario;
 
 use clap::Parser;
 use dqrrt::metrics::{PathMetrics, path_metrics};
-use dqrrt::{Edge, Pose, Rng, SphereWorld, Steering, Vec3};
+use dqrrt::{
+    BodyWorld, Clearance, ConfigError, Edge, EdgeQuery, Limits, Pose, Rng, Scope, Sphere,
+    SphereWorld, Steering, Vec3, World,
+};
 use plot::{CostTraces, Scene};
 use runner::{RunOptions, RunResult, run_linear};
-use scenario::{Scenario, steering_name};
+use scenario::{Chaser, Scenario, steering_name};
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
@@ -94,9 +101,79 @@ struct Args {
     /// The seed --svg draws (one of the seeds run). Default: --first-seed.
     #[arg(long, value_name = "S", verbatim_doc_comment)]
     picture_seed: Option<u64>,
+    /// The chaser to plan for: `file` (the scenario's body; a point without one),
+    /// `point` (the body left out), or `enclosing-sphere` (one sphere at the body
+    /// origin holding the whole body, so that attitude decides nothing).
+    #[arg(
+        long,
+        value_name = "file|point|enclosing-sphere",
+        default_value = "file",
+        value_parser = cli::chaser,
+        verbatim_doc_comment
+    )]
+    chaser: Chaser,
     /// Print this manual.
     #[arg(short, long, action = clap::ArgAction::HelpLong)]
     help: Option<bool>,
+}
+
+/// The clearance `compare` reports for a chaser with a body: the smallest
+/// distance (m) from a body sphere's surface to a keep-out zone's (a lower
+/// bound for ellipsoids), a point's distance for an empty body. It is the
+/// `World` that `path_metrics` asks for clearances; the planner's decisions
+/// stay the `BodyWorld`'s (whose own translation clearance is half of this:
+/// it leaves the other half to rotation).
+struct BodyGap<'a> {
+    world: BodyWorld<'a, f64>,
+}
+
+impl BodyGap<'_> {
+    fn gap(&self, p: &Pose<f64>) -> f64 {
+        let point = [Sphere {
+            center: Vec3::new(0.0, 0.0, 0.0),
+            radius: 0.0,
+        }];
+        let body = if self.world.body().is_empty() {
+            &point[..]
+        } else {
+            self.world.body()
+        };
+        let mut m = f64::INFINITY;
+        for b in body {
+            let w = p.rotation.rotate(b.center) + p.translation;
+            for z in self.world.spheres() {
+                m = m.min(w.distance(z.center) - z.radius - b.radius);
+            }
+            for e in self.world.ellipsoids() {
+                m = m.min(e.distance_lower_bound(w) - b.radius);
+            }
+        }
+        m
+    }
+}
+
+impl World<f64> for BodyGap<'_> {
+    fn validate(&self) -> Result<(), ConfigError> {
+        self.world.validate()
+    }
+    fn is_valid(&self, pose: &Pose<f64>) -> bool {
+        self.world.is_valid(pose)
+    }
+    fn clearance(&self, pose: &Pose<f64>) -> Clearance<f64> {
+        Clearance {
+            translation: self.gap(pose),
+            rotation: f64::INFINITY,
+        }
+    }
+    fn prepare(&mut self, limits: &Limits<f64>, center: &Pose<f64>, reach: f64) {
+        self.world.prepare(limits, center, reach);
+    }
+    fn pose_free(&self, limits: &Limits<f64>, pose: &Pose<f64>, scope: Scope) -> bool {
+        self.world.pose_free(limits, pose, scope)
+    }
+    fn edge_free(&self, limits: &Limits<f64>, edge: &EdgeQuery<'_, f64>) -> bool {
+        self.world.edge_free(limits, edge)
+    }
 }
 
 /// One run: what the runner measured and the path's metrics.
@@ -286,12 +363,16 @@ fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
     let se = ((n1 + n2 + 1.0) / (12.0 * n1.max(1.0) * n2.max(1.0))).sqrt();
     let _ = writeln!(
         t,
-        "Scenario `{}`, seeds {}..={last}, {iterations} iterations per run, {} nodes capacity. \
+        "Scenario `{}`{}, seeds {}..={last}, {iterations} iterations per run, {} nodes capacity. \
          Each cell: median (first quartile - third quartile) over the solved runs (times and node \
          counts: over all runs). Last column: the probability that a random screw run has the lower \
          value (0.5: no difference; with these run counts, values outside {:.2} - {:.2}, two \
          standard errors, are unlikely when there is none).\n",
         sc.name,
+        match args.chaser {
+            Chaser::File => String::new(),
+            c => format!(" (chaser: {})", c.name()),
+        },
         args.first_seed,
         sc.planner.max_nodes,
         0.5 - 2.0 * se,
@@ -399,11 +480,18 @@ fn real_main() -> Result<ExitCode, String> {
     let sc = match &args.scenario {
         Some(p) => Scenario::load(p)?,
         None => Scenario::default_scenario(),
-    };
+    }
+    .with_chaser(args.chaser);
     let iterations = args.iterations.unwrap_or(sc.planner.max_iterations);
     let picture_seed = args.picture_seed.unwrap_or(args.first_seed);
     let zones = sc.spheres::<f64>();
+    let (body, ellipsoids) = (sc.body_spheres::<f64>(), sc.ellipsoids::<f64>());
+    // clearances: to the spheres for a point among spheres (as before
+    // bodies existed), else the body's surface distance
     let world = SphereWorld::new(&zones);
+    let gap = sc.has_body_world().then(|| BodyGap {
+        world: BodyWorld::new(&body, &zones, &ellipsoids),
+    });
     let metric = sc.config::<f64>(Steering::Screw, 0).metric();
     let mut rows = Vec::new();
     for i in 0..u64::from(args.seeds) {
@@ -419,10 +507,11 @@ fn real_main() -> Result<ExitCode, String> {
             };
             let run = run_linear::<f64>(&sc, opts)?;
             let metrics = if run.solved {
-                Some(
-                    path_metrics(&run.path, steering, &metric, &world, CLEARANCE_SPACING)
-                        .map_err(|e| format!("metrics of seed {seed}: {e}"))?,
-                )
+                let m = match &gap {
+                    Some(g) => path_metrics(&run.path, steering, &metric, g, CLEARANCE_SPACING),
+                    None => path_metrics(&run.path, steering, &metric, &world, CLEARANCE_SPACING),
+                };
+                Some(m.map_err(|e| format!("metrics of seed {seed}: {e}"))?)
             } else {
                 None
             };
