@@ -192,9 +192,15 @@ fn arrow(pose: &Pose<f64>, k: usize, len: f64) -> Vec<[f64; 3]> {
 
 /// A circle of radius `r` about `c` in the plane spanned by unit `u`, `w`.
 fn circle(c: [f64; 3], r: f64, u: [f64; 3], w: [f64; 3]) -> Vec<[f64; 3]> {
-    (0..=40)
+    polygon(c, r, u, w, 40)
+}
+
+/// A regular polygon of `n` sides inscribed in that circle (closed: the
+/// first point repeated).
+fn polygon(c: [f64; 3], r: f64, u: [f64; 3], w: [f64; 3], n: u32) -> Vec<[f64; 3]> {
+    (0..=n)
         .map(|k| {
-            let a = std::f64::consts::TAU * f64::from(k) / 40.0;
+            let a = std::f64::consts::TAU * f64::from(k) / f64::from(n);
             let (s, co) = (a.sin(), a.cos());
             [0, 1, 2].map(|i| c[i] + r * (co * u[i] + s * w[i]))
         })
@@ -348,7 +354,8 @@ where
 {
     let colour = mode_colour(s.steering);
     for (c, r) in &l.bodies {
-        let pts: Vec<CT::From> = circle(*c, *r, u, w).iter().map(&proj).collect();
+        // a few pixels across: 16 sides are a circle
+        let pts: Vec<CT::From> = polygon(*c, *r, u, w, 16).iter().map(&proj).collect();
         chart
             .draw_series(std::iter::once(Polygon::new(
                 pts.clone(),
