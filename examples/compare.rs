@@ -152,6 +152,45 @@ impl BodyGap<'_> {
     }
 }
 
+impl BodyGap<'_> {
+    /// The share of the path's poses, sampled every `spacing` m of the
+    /// origin's arc length (and at every node), at which one sphere at the
+    /// origin enclosing the body (radius `extent`) would not clear the
+    /// zones: there the body stays clear only by the room its shape leaves,
+    /// so its attitude decides (for a body whose spheres cover a segment
+    /// from the origin to `extent`, as the wings of body-multi-obstacle-3d
+    /// do, some attitude at that position collides). `None` for an empty
+    /// body or path.
+    fn attitude_share(&self, steering: Steering, path: &[Pose<f64>], spacing: f64) -> Option<f64> {
+        if self.world.body().is_empty() || path.is_empty() {
+            return None;
+        }
+        let extent = self.world.extent();
+        let tight = |p: &Pose<f64>| {
+            let t = p.translation;
+            self.world
+                .spheres()
+                .iter()
+                .any(|z| t.distance(z.center) - z.radius <= extent)
+                || self
+                    .world
+                    .ellipsoids()
+                    .iter()
+                    .any(|e| e.distance_lower_bound(t) <= extent)
+        };
+        let (mut all, mut hit) = (1u32, u32::from(tight(&path[0])));
+        for w in path.windows(2) {
+            let e = Edge::new(steering, &w[0], &w[1]);
+            let n = ((e.translation_length() / spacing).ceil() as u32).max(1);
+            for k in 1..=n {
+                all += 1;
+                hit += u32::from(tight(&e.at(f64::from(k) / f64::from(n))));
+            }
+        }
+        Some(f64::from(hit) / f64::from(all))
+    }
+}
+
 impl World<f64> for BodyGap<'_> {
     fn validate(&self) -> Result<(), ConfigError> {
         self.world.validate()
@@ -182,6 +221,9 @@ struct Row {
     seed: u64,
     run: RunResult<f64>,
     metrics: Option<PathMetrics<f64>>,
+    /// With a body: the share of the path's sampled poses where attitude
+    /// decides (see [`BodyGap::attitude_share`]).
+    attitude: Option<f64>,
 }
 
 impl Row {
@@ -391,7 +433,18 @@ fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
         solved(Steering::Decoupled),
         total(Steering::Decoupled)
     );
-    for (name, f) in measures() {
+    let mut measures = measures();
+    if rows.iter().any(|r| r.attitude.is_some()) {
+        // with a body only (the CSV keeps its columns)
+        let at = measures.len().saturating_sub(2);
+        measures.insert(
+            at,
+            ("path where attitude decides (% of sampled poses)", |r| {
+                r.attitude.map(|a| 100.0 * a)
+            }),
+        );
+    }
+    for (name, f) in measures {
         let values = |s: Steering| -> Vec<f64> {
             rows.iter()
                 .filter(|r| r.steering == s)
@@ -522,11 +575,16 @@ fn real_main() -> Result<ExitCode, String> {
                 run.cost.map_or("-".into(), |c| format!("{c:.3}")),
                 run.wall_ms
             );
+            let attitude = gap
+                .as_ref()
+                .filter(|_| run.solved)
+                .and_then(|g| g.attitude_share(steering, &run.path, CLEARANCE_SPACING));
             rows.push(Row {
                 steering,
                 seed,
                 run,
                 metrics,
+                attitude,
             });
         }
     }
