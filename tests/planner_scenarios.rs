@@ -15,7 +15,8 @@ mod scenario;
 
 use checker::{Expect, Path64, Spec, check_path, check_tree, p64};
 use dqrrt::{
-    Bounds, Config, GoalTolerance, Pose, Problem, Quat, Real, ScrewPath, Sphere, Steering, Vec3,
+    BodyWorld, Bounds, Config, GoalTolerance, Grid, Node, Planner, Pose, Problem, Quat, Real,
+    ScrewPath, Sphere, Steering, Vec3,
 };
 use scenario::Scenario;
 
@@ -357,7 +358,8 @@ fn rebuilt_screw_edges_agree_with_the_crates_sclerp() {
 // ---------------------------------------------------------------------------
 
 fn load(name: &str) -> Scenario {
-    let text = scenario::ALL
+    let text = scenario::builtin()
+        .collect::<Vec<_>>()
         .iter()
         .find(|(n, _)| *n == name)
         .map(|(_, t)| *t)
@@ -463,6 +465,81 @@ scenario_tests! {
     clutter_300_decoupled: "clutter-300", Decoupled;
 }
 
+/// A scenario with a body or ellipsoids, planned in its `BodyWorld` with the
+/// grid index, every seed 1-10: each must solve within the file's budget
+/// and its path pass the independent checker with the body and ellipsoids.
+fn body_scenario_case<R: Real>(name: &str, steering: Steering) {
+    let sc = load(name);
+    assert!(
+        sc.has_body_world(),
+        "{name} has neither a body nor ellipsoids"
+    );
+    let (zones, body, ells) = (
+        sc.spheres::<R>(),
+        sc.body_spheres::<R>(),
+        sc.ellipsoids::<R>(),
+    );
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<R>();
+    let problem = |keep_out| Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out,
+    };
+    let cap = sc.planner.max_nodes;
+    for seed in 1..=10 {
+        let tag = format!(
+            "{name} {steering:?} seed {seed} {}",
+            core::any::type_name::<R>()
+        );
+        let config = sc.config::<R>(steering, seed);
+        let mut nodes = vec![Node::<R>::EMPTY; cap];
+        let mut words =
+            vec![0u32; Grid::<R>::required_words(&bounds, config.neighbour_reach(), cap)];
+        let grid = Grid::from_block(config.neighbour_reach(), cap, &mut words)
+            .unwrap_or_else(|e| panic!("{tag}: grid: {e}"));
+        let mut p = Planner::<R, Grid<'_, R>, 64, BodyWorld<'_, R>>::with_world(
+            problem(&[]),
+            config,
+            &mut nodes,
+            grid,
+            BodyWorld::new(&body, &zones, &ells),
+        )
+        .unwrap_or_else(|e| panic!("{tag}: rejected: {e}"));
+        let progress = p.run(sc.planner.max_iterations);
+        assert!(progress.solved, "{tag}: not solved");
+        let mut path = vec![Pose::IDENTITY; p.path_len().unwrap_or(0)];
+        let n = p.path(&mut path).unwrap_or_else(|e| panic!("{tag}: {e}"));
+        let spec = Spec::new(&problem(&zones), &config).with_body(&body, &ells);
+        check_path(
+            &spec,
+            &path[..n],
+            Expect {
+                cost: Some(progress.best_cost.to_f64()),
+                reaches_goal: true,
+            },
+        )
+        .unwrap_or_else(|e| panic!("{tag}: path fails the checker: {e}"));
+        check_tree(p.nodes(), spec.w_t, spec.w_r, spec.cost_rel_tol())
+            .unwrap_or_else(|e| panic!("{tag}: tree: {e}"));
+    }
+}
+
+#[test]
+fn body_multi_obstacle_3d_both_steerings_ten_seeds() {
+    for steering in [Steering::Screw, Steering::Decoupled] {
+        body_scenario_case::<f64>("body-multi-obstacle-3d", steering);
+    }
+}
+
+#[test]
+fn ellipsoid_keep_out_both_steerings_ten_seeds() {
+    for steering in [Steering::Screw, Steering::Decoupled] {
+        body_scenario_case::<f64>("ellipsoid-keep-out", steering);
+    }
+}
+
 #[test]
 fn every_shipped_scenario_has_a_test() {
     // a new scenario file must get a test case above (or be scale-50k)
@@ -473,8 +550,10 @@ fn every_shipped_scenario_has_a_test() {
         "narrow-gap",
         "clutter-300",
         "scale-50k",
+        "body-multi-obstacle-3d",
+        "ellipsoid-keep-out",
     ];
-    for (name, _) in scenario::ALL {
+    for (name, _) in scenario::builtin() {
         assert!(covered.contains(&name), "scenario {name} has no test");
     }
     let files: Vec<String> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"))
