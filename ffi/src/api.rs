@@ -99,6 +99,8 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
         16 => "GOAL_TOLERANCE\0",
         17 => "KEEP_OUT\0",
         18 => "INDEX\0",
+        19 => "BODY\0",
+        20 => "ELLIPSOID\0",
         99 => "OTHER\0",
         _ => "UNKNOWN\0",
     };
