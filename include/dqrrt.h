@@ -52,11 +52,13 @@ enum dqrrt_status
   /// by `dqrrt_config_check` (for init) or `dqrrt_planner_last_error_field`
   /// (for calls on a planner).
   DQRRT_STATUS_INVALID_CONFIG = 4,
-  /// The start pose lies inside (or on) a keep-out zone.
+  /// The chaser at the start pose (its origin, or with a body any body
+  /// sphere) lies inside (or on) a keep-out zone or ellipsoid.
   DQRRT_STATUS_START_IN_COLLISION = 5,
-  /// The goal pose lies inside (or on) a keep-out zone.
+  /// The chaser at the goal pose, as for `START_IN_COLLISION`.
   DQRRT_STATUS_GOAL_IN_COLLISION = 6,
-  /// More keep-out zones than `max_keep_out` would be stored.
+  /// More keep-out zones, body spheres or ellipsoids than `max_keep_out`,
+  /// `max_body_spheres` or `max_ellipsoids` would be stored.
   DQRRT_STATUS_CAPACITY_REACHED = 7,
   /// No node has reached the goal region yet, so there is no path.
   DQRRT_STATUS_NO_SOLUTION = 8,
@@ -121,8 +123,9 @@ enum dqrrt_config_field
   /// `steering` is not a `dqrrt_steering` value.
   DQRRT_CONFIG_FIELD_STEERING = 13,
   /// The start pose is not finite, has a zero (or too small) quaternion,
-  /// lies outside the bounds, lies in a keep-out zone, or (planar bounds)
-  /// rotates about another axis than the plane's normal.
+  /// lies outside the bounds, puts the chaser in a keep-out zone or
+  /// ellipsoid, or (planar bounds) rotates about another axis than the
+  /// plane's normal.
   DQRRT_CONFIG_FIELD_START = 14,
   /// The goal pose, for the same reasons as `START`.
   DQRRT_CONFIG_FIELD_GOAL = 15,
@@ -135,11 +138,17 @@ enum dqrrt_config_field
   /// this capacity.
   DQRRT_CONFIG_FIELD_INDEX = 18,
   /// A body sphere of the chaser has a non-finite offset or a radius that
-  /// is not positive and finite.
+  /// is not positive and finite (or the body's extent, the largest
+  /// `|offset| + radius`, overflows).
   DQRRT_CONFIG_FIELD_BODY = 19,
   /// A keep-out ellipsoid has a non-finite centre, a semi-axis that is
   /// not positive and finite, or an orientation that cannot be normalised.
   DQRRT_CONFIG_FIELD_ELLIPSOID = 20,
+  /// The memory `max_body_spheres` body spheres need overflows `size_t`.
+  DQRRT_CONFIG_FIELD_MAX_BODY_SPHERES = 21,
+  /// The memory `max_ellipsoids` keep-out ellipsoids need overflows
+  /// `size_t`.
+  DQRRT_CONFIG_FIELD_MAX_ELLIPSOIDS = 22,
   /// A reason this version of the library has no name for.
   DQRRT_CONFIG_FIELD_OTHER = 99,
 };
@@ -245,16 +254,37 @@ typedef struct dqrrt_config {
   uint32_t steering;
   /// A `dqrrt_rewire` value.
   uint32_t rewire;
+  /// Body sphere capacity (0, the default: a point chaser); sizes the
+  /// memory.
+  uint32_t max_body_spheres;
+  /// Keep-out ellipsoid capacity (0, the default); sizes the memory.
+  uint32_t max_ellipsoids;
 } dqrrt_config;
 
-/// A spherical keep-out zone (double): every pose's position must stay
-/// strictly outside.
+/// A sphere (double): a keep-out zone (`dqrrt_planner_add_keep_out`; the
+/// chaser, each of its body spheres or its origin, must stay strictly
+/// outside), or a body sphere of the chaser
+/// (`dqrrt_planner_add_body_spheres`; `center` is then its offset in the
+/// body frame).
 typedef struct dqrrt_sphere {
-  /// Center `x, y, z` (m).
+  /// Center `x, y, z` (m): world frame for a zone, body frame for a body
+  /// sphere.
   double center[3];
   /// Radius (m), positive.
   double radius;
 } dqrrt_sphere;
+
+/// A keep-out ellipsoid (double): every body sphere (the body origin, for a
+/// point chaser) must stay farther than its own radius from it.
+typedef struct dqrrt_ellipsoid {
+  /// Center `x, y, z` (m), world frame.
+  double center[3];
+  /// Semi-axes (m) along the ellipsoid's own `x, y, z` axes, positive.
+  double semi_axes[3];
+  /// `w, x, y, z` (scalar first), rotating the ellipsoid's axes into the
+  /// world frame. Normalised by the library; must not be zero.
+  double orientation[4];
+} dqrrt_ellipsoid;
 
 /// A rigid pose (double): position, then attitude as a unit quaternion.
 typedef struct dqrrt_pose {
@@ -329,15 +359,29 @@ typedef struct dqrrt_config_f32 {
   uint32_t steering;
   /// A `dqrrt_rewire` value.
   uint32_t rewire;
+  /// Body sphere capacity (0: a point chaser).
+  uint32_t max_body_spheres;
+  /// Keep-out ellipsoid capacity.
+  uint32_t max_ellipsoids;
 } dqrrt_config_f32;
 
-/// A spherical keep-out zone (float): as `dqrrt_sphere`.
+/// A sphere (float): as `dqrrt_sphere`.
 typedef struct dqrrt_sphere_f32 {
   /// Center `x, y, z` (m).
   float center[3];
   /// Radius (m), positive.
   float radius;
 } dqrrt_sphere_f32;
+
+/// A keep-out ellipsoid (float): as `dqrrt_ellipsoid`.
+typedef struct dqrrt_ellipsoid_f32 {
+  /// Center `x, y, z` (m).
+  float center[3];
+  /// Semi-axes (m), positive.
+  float semi_axes[3];
+  /// `w, x, y, z` (scalar first).
+  float orientation[4];
+} dqrrt_ellipsoid_f32;
 
 /// A rigid pose (float): as `dqrrt_pose`.
 typedef struct dqrrt_pose_f32 {
@@ -395,12 +439,27 @@ const char *dqrrt_status_name(int32_t status);
 /// Never NULL.
 const char *dqrrt_config_field_name(int32_t field);
 
-/// Bytes of memory a double-precision planner with these capacities needs
-/// (header, `max_nodes` tree nodes, the grid index's 6 bytes per node,
-/// `max_keep_out` zones). Returns 0 when no
-/// planner can have them (`max_nodes` 0 or above 2097151, or the size
-/// overflows `size_t`). Pure; the same on every call.
+/// Bytes of memory a double-precision planner with these capacities and no
+/// room for body spheres or keep-out ellipsoids needs (header, `max_nodes`
+/// tree nodes, the grid index's 6 bytes per node, `max_keep_out` zones):
+/// `dqrrt_planner_size_for` of a configuration whose `max_body_spheres` and
+/// `max_ellipsoids` are 0. Returns 0 when no planner can have them
+/// (`max_nodes` 0 or above 2097151, or the size overflows `size_t`). Pure;
+/// the same on every call.
 size_t dqrrt_planner_size(uint32_t max_nodes, uint32_t max_keep_out);
+
+/// Bytes of memory `dqrrt_planner_init` needs for this configuration: from
+/// its capacities `max_nodes`, `max_keep_out`, `max_body_spheres` and
+/// `max_ellipsoids` only (the other fields are not read or checked). With
+/// `max_body_spheres` and `max_ellipsoids` both 0 it is
+/// `dqrrt_planner_size(max_nodes, max_keep_out)`; with either above 0 the
+/// block also holds the body spheres and ellipsoids and a larger header
+/// (see the C API's README for the figures). Returns 0 for a NULL or
+/// misaligned `cfg` and when no planner can have these capacities. Pure.
+///
+/// # Safety
+/// `cfg` is NULL or points to a readable `dqrrt_config`.
+size_t dqrrt_planner_size_for(const struct dqrrt_config *cfg);
 
 /// The alignment (bytes, a power of two) the memory block of a
 /// double-precision planner needs. `malloc` and `static uint64_t` arrays
@@ -411,8 +470,9 @@ size_t dqrrt_planner_align(void);
 /// (`max_step` 8, `goal_bias` 0.05, `w_t` 1, `w_r` 10, `edge_resolution`
 /// 0.5, fixed `rewire_radius` 20, `rewire_gamma` 20 (untuned),
 /// `max_neighbours` 64, seed 1, screw steering), `max_nodes` 4096,
-/// `max_keep_out` 64, and their bounds `[0, 100]^3` m. Set the bounds of
-/// your own problem.
+/// `max_keep_out` 64, `max_body_spheres` and `max_ellipsoids` 0 (a point
+/// chaser among spheres), and their bounds `[0, 100]^3` m. Set the bounds
+/// of your own problem.
 ///
 /// Returns `OK`, or `NULL_POINTER` / `BAD_ALIGNMENT` for `out`.
 ///
@@ -441,9 +501,9 @@ dqrrt_status dqrrt_config_check(const struct dqrrt_config *cfg, dqrrt_config_fie
 /// Checks, in this order: `mem`, `out`, `cfg` not NULL (`NULL_POINTER`);
 /// `out`, `mem` (to `dqrrt_planner_align()`) and `cfg` aligned
 /// (`BAD_ALIGNMENT`); the configuration (`INVALID_CONFIG`, field from
-/// `dqrrt_config_check`); `len >= dqrrt_planner_size(cfg->max_nodes,
-/// cfg->max_keep_out)` (`BUFFER_TOO_SMALL`). On any error nothing is
-/// written: a live planner already in `mem` stays usable.
+/// `dqrrt_config_check`); `len >= dqrrt_planner_size_for(cfg)`
+/// (`BUFFER_TOO_SMALL`). On any error nothing is written: a live planner
+/// already in `mem` stays usable.
 ///
 /// Work: O(`max_nodes`) (every node slot is initialised), plus a
 /// validation on a one-node planner built on the stack (the call used
@@ -463,8 +523,10 @@ dqrrt_status dqrrt_planner_init(void *mem,
                                 const struct dqrrt_config *cfg,
                                 struct dqrrt_planner **out);
 
-/// Copies `n` keep-out zones into the planner (after those added before).
-/// `zones` may be NULL when `n` is 0 (then nothing happens).
+/// Copies `n` keep-out zones into the planner (after those added before):
+/// every body sphere (the body origin, for a point chaser) must stay
+/// farther than its radius from each zone. `zones` may be NULL when `n` is
+/// 0 (then nothing happens).
 ///
 /// Errors: `CAPACITY_REACHED` when the total would exceed `max_keep_out`;
 /// `INVALID_CONFIG` (field `KEEP_OUT`) for a zone with a non-finite center
@@ -483,6 +545,61 @@ dqrrt_status dqrrt_planner_add_keep_out(struct dqrrt_planner *p,
                                         const struct dqrrt_sphere *zones,
                                         size_t n);
 
+/// Copies `n` body spheres of the chaser into the planner (after those
+/// added before): `center` is the sphere's offset in the **body** frame
+/// (m), `radius` its radius (m). A pose is then valid when every body
+/// sphere, placed by the pose's attitude and position, is farther than its
+/// radius from every keep-out zone and ellipsoid; the bounds still
+/// constrain the body origin (the pose's position) only. No body sphere
+/// (the default) is a point chaser. `spheres` may be NULL when `n` is 0
+/// (then nothing happens).
+///
+/// Errors: `CAPACITY_REACHED` when the total would exceed
+/// `max_body_spheres` (always, for `n > 0`, when it is 0);
+/// `INVALID_CONFIG` (field `BODY`) for a sphere with a non-finite offset or
+/// a radius that is not positive and finite, or a body whose extent (the
+/// largest `|offset| + radius`) overflows. After the start and goal are
+/// set, the planner is rebuilt with the new body (the tree restarts from
+/// the seed), so also `START_IN_COLLISION` / `GOAL_IN_COLLISION` (field
+/// `START` / `GOAL`) when the body at the start or goal pose meets a zone
+/// or an ellipsoid. On any error no sphere is added and the planner is as
+/// it was.
+///
+/// Work: O(body spheres), plus O(body spheres x (zones + ellipsoids)) to
+/// re-validate when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `spheres` is NULL or points to
+/// `n` readable `dqrrt_sphere`.
+dqrrt_status dqrrt_planner_add_body_spheres(struct dqrrt_planner *p,
+                                            const struct dqrrt_sphere *spheres,
+                                            size_t n);
+
+/// Copies `n` keep-out ellipsoids into the planner (after those added
+/// before). Every body sphere (the body origin, for a point chaser) must
+/// stay farther than its radius from each; the test is on a proven lower
+/// bound of the distance, so it is conservative. `ellipsoids` may be NULL
+/// when `n` is 0 (then nothing happens).
+///
+/// Errors: `CAPACITY_REACHED` when the total would exceed `max_ellipsoids`
+/// (always, for `n > 0`, when it is 0); `INVALID_CONFIG` (field
+/// `ELLIPSOID`) for an ellipsoid with a non-finite center, a semi-axis that
+/// is not positive and finite, or an orientation that cannot be normalised
+/// (zero, not finite, too small or too large). After the start and goal
+/// are set, the planner is rebuilt (the tree restarts from the seed), so
+/// also `START_IN_COLLISION` / `GOAL_IN_COLLISION`. On any error no
+/// ellipsoid is added and the planner is as it was.
+///
+/// Work: O(n), plus O(body spheres x (zones + ellipsoids)) to re-validate
+/// when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `ellipsoids` is NULL or points
+/// to `n` readable `dqrrt_ellipsoid`.
+dqrrt_status dqrrt_planner_add_keep_out_ellipsoids(struct dqrrt_planner *p,
+                                                   const struct dqrrt_ellipsoid *ellipsoids,
+                                                   size_t n);
+
 /// Sets the start, goal and goal region, and (re)starts the tree from the
 /// start with the seed: the planner becomes ready to run. May be called
 /// again to plan a new problem with the same zones.
@@ -491,10 +608,13 @@ dqrrt_status dqrrt_planner_add_keep_out(struct dqrrt_planner *p,
 /// zero. Errors: `INVALID_CONFIG` (field `START`, `GOAL` or
 /// `GOAL_TOLERANCE` from `dqrrt_planner_last_error_field`) for a
 /// non-finite or zero pose, a pose outside the bounds, or an out-of-plane
-/// rotation in a planar problem; `START_IN_COLLISION`, `GOAL_IN_COLLISION`.
-/// On any error the planner is as it was.
+/// rotation in a planar problem; `START_IN_COLLISION`, `GOAL_IN_COLLISION`
+/// (field `START` / `GOAL`) when the chaser at that pose (its body spheres,
+/// or its origin without a body) meets a keep-out zone or ellipsoid. On any
+/// error the planner is as it was.
 ///
-/// Work: O(zones).
+/// Work: O(zones), times the body spheres with a body, plus the
+/// ellipsoids'.
 ///
 /// # Safety
 /// `p` as in `dqrrt_planner_add_keep_out`; `start`, `goal`, `tol` are NULL
@@ -597,6 +717,12 @@ dqrrt_status dqrrt_planner_deinit(struct dqrrt_planner *p);
 /// index instead of 78).
 size_t dqrrt_planner_size_f32(uint32_t max_nodes, uint32_t max_keep_out);
 
+/// Float twin of `dqrrt_planner_size_for`.
+///
+/// # Safety
+/// `cfg` is NULL or points to a readable `dqrrt_config_f32`.
+size_t dqrrt_planner_size_for_f32(const struct dqrrt_config_f32 *cfg);
+
 /// Float twin of `dqrrt_planner_align`.
 size_t dqrrt_planner_align_f32(void);
 
@@ -633,6 +759,23 @@ dqrrt_status dqrrt_planner_init_f32(void *mem,
 dqrrt_status dqrrt_planner_add_keep_out_f32(struct dqrrt_planner_f32 *p,
                                             const struct dqrrt_sphere_f32 *zones,
                                             size_t n);
+
+/// Float twin of `dqrrt_planner_add_body_spheres`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_body_spheres`, with `dqrrt_sphere_f32` spheres.
+dqrrt_status dqrrt_planner_add_body_spheres_f32(struct dqrrt_planner_f32 *p,
+                                                const struct dqrrt_sphere_f32 *spheres,
+                                                size_t n);
+
+/// Float twin of `dqrrt_planner_add_keep_out_ellipsoids`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_out_ellipsoids`, with `dqrrt_ellipsoid_f32`
+/// ellipsoids.
+dqrrt_status dqrrt_planner_add_keep_out_ellipsoids_f32(struct dqrrt_planner_f32 *p,
+                                                       const struct dqrrt_ellipsoid_f32 *ellipsoids,
+                                                       size_t n);
 
 /// Float twin of `dqrrt_planner_set_start_goal`.
 ///

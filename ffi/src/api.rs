@@ -101,6 +101,8 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
         18 => "INDEX\0",
         19 => "BODY\0",
         20 => "ELLIPSOID\0",
+        21 => "MAX_BODY_SPHERES\0",
+        22 => "MAX_ELLIPSOIDS\0",
         99 => "OTHER\0",
         _ => "UNKNOWN\0",
     };
@@ -110,14 +112,38 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
 // ---------------------------------------------------------------------------
 // Double precision
 
-/// Bytes of memory a double-precision planner with these capacities needs
-/// (header, `max_nodes` tree nodes, the grid index's 6 bytes per node,
-/// `max_keep_out` zones). Returns 0 when no
-/// planner can have them (`max_nodes` 0 or above 2097151, or the size
-/// overflows `size_t`). Pure; the same on every call.
+/// Bytes of memory a double-precision planner with these capacities and no
+/// room for body spheres or keep-out ellipsoids needs (header, `max_nodes`
+/// tree nodes, the grid index's 6 bytes per node, `max_keep_out` zones):
+/// `dqrrt_planner_size_for` of a configuration whose `max_body_spheres` and
+/// `max_ellipsoids` are 0. Returns 0 when no planner can have them
+/// (`max_nodes` 0 or above 2097151, or the size overflows `size_t`). Pure;
+/// the same on every call.
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_size(max_nodes: u32, max_keep_out: u32) -> usize {
-    block::block_size::<F64>(max_nodes, max_keep_out)
+    block::block_size::<F64>(block::Caps {
+        nodes: max_nodes,
+        keep_out: max_keep_out,
+        body: 0,
+        ellipsoids: 0,
+    })
+}
+
+/// Bytes of memory `dqrrt_planner_init` needs for this configuration: from
+/// its capacities `max_nodes`, `max_keep_out`, `max_body_spheres` and
+/// `max_ellipsoids` only (the other fields are not read or checked). With
+/// `max_body_spheres` and `max_ellipsoids` both 0 it is
+/// `dqrrt_planner_size(max_nodes, max_keep_out)`; with either above 0 the
+/// block also holds the body spheres and ellipsoids and a larger header
+/// (see the C API's README for the figures). Returns 0 for a NULL or
+/// misaligned `cfg` and when no planner can have these capacities. Pure.
+///
+/// # Safety
+/// `cfg` is NULL or points to a readable `dqrrt_config`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_size_for(cfg: *const dqrrt_config) -> usize {
+    // SAFETY: forwarded contract.
+    unsafe { state::size_for::<F64>(cfg) }
 }
 
 /// The alignment (bytes, a power of two) the memory block of a
@@ -132,8 +158,9 @@ pub extern "C" fn dqrrt_planner_align() -> usize {
 /// (`max_step` 8, `goal_bias` 0.05, `w_t` 1, `w_r` 10, `edge_resolution`
 /// 0.5, fixed `rewire_radius` 20, `rewire_gamma` 20 (untuned),
 /// `max_neighbours` 64, seed 1, screw steering), `max_nodes` 4096,
-/// `max_keep_out` 64, and their bounds `[0, 100]^3` m. Set the bounds of
-/// your own problem.
+/// `max_keep_out` 64, `max_body_spheres` and `max_ellipsoids` 0 (a point
+/// chaser among spheres), and their bounds `[0, 100]^3` m. Set the bounds
+/// of your own problem.
 ///
 /// Returns `OK`, or `NULL_POINTER` / `BAD_ALIGNMENT` for `out`.
 ///
@@ -173,9 +200,9 @@ pub unsafe extern "C" fn dqrrt_config_check(
 /// Checks, in this order: `mem`, `out`, `cfg` not NULL (`NULL_POINTER`);
 /// `out`, `mem` (to `dqrrt_planner_align()`) and `cfg` aligned
 /// (`BAD_ALIGNMENT`); the configuration (`INVALID_CONFIG`, field from
-/// `dqrrt_config_check`); `len >= dqrrt_planner_size(cfg->max_nodes,
-/// cfg->max_keep_out)` (`BUFFER_TOO_SMALL`). On any error nothing is
-/// written: a live planner already in `mem` stays usable.
+/// `dqrrt_config_check`); `len >= dqrrt_planner_size_for(cfg)`
+/// (`BUFFER_TOO_SMALL`). On any error nothing is written: a live planner
+/// already in `mem` stays usable.
 ///
 /// Work: O(`max_nodes`) (every node slot is initialised), plus a
 /// validation on a one-node planner built on the stack (the call used
@@ -201,8 +228,10 @@ pub unsafe extern "C" fn dqrrt_planner_init(
     unsafe { state::init::<F64>(mem.cast(), len, cfg, out.cast()) }
 }
 
-/// Copies `n` keep-out zones into the planner (after those added before).
-/// `zones` may be NULL when `n` is 0 (then nothing happens).
+/// Copies `n` keep-out zones into the planner (after those added before):
+/// every body sphere (the body origin, for a point chaser) must stay
+/// farther than its radius from each zone. `zones` may be NULL when `n` is
+/// 0 (then nothing happens).
 ///
 /// Errors: `CAPACITY_REACHED` when the total would exceed `max_keep_out`;
 /// `INVALID_CONFIG` (field `KEEP_OUT`) for a zone with a non-finite center
@@ -227,6 +256,73 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out(
     unsafe { state::add_keep_out::<F64>(p.cast(), zones, n) }
 }
 
+/// Copies `n` body spheres of the chaser into the planner (after those
+/// added before): `center` is the sphere's offset in the **body** frame
+/// (m), `radius` its radius (m). A pose is then valid when every body
+/// sphere, placed by the pose's attitude and position, is farther than its
+/// radius from every keep-out zone and ellipsoid; the bounds still
+/// constrain the body origin (the pose's position) only. No body sphere
+/// (the default) is a point chaser. `spheres` may be NULL when `n` is 0
+/// (then nothing happens).
+///
+/// Errors: `CAPACITY_REACHED` when the total would exceed
+/// `max_body_spheres` (always, for `n > 0`, when it is 0);
+/// `INVALID_CONFIG` (field `BODY`) for a sphere with a non-finite offset or
+/// a radius that is not positive and finite, or a body whose extent (the
+/// largest `|offset| + radius`) overflows. After the start and goal are
+/// set, the planner is rebuilt with the new body (the tree restarts from
+/// the seed), so also `START_IN_COLLISION` / `GOAL_IN_COLLISION` (field
+/// `START` / `GOAL`) when the body at the start or goal pose meets a zone
+/// or an ellipsoid. On any error no sphere is added and the planner is as
+/// it was.
+///
+/// Work: O(body spheres), plus O(body spheres x (zones + ellipsoids)) to
+/// re-validate when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `spheres` is NULL or points to
+/// `n` readable `dqrrt_sphere`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_body_spheres(
+    p: *mut dqrrt_planner,
+    spheres: *const dqrrt_sphere,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_body_spheres::<F64>(p.cast(), spheres, n) }
+}
+
+/// Copies `n` keep-out ellipsoids into the planner (after those added
+/// before). Every body sphere (the body origin, for a point chaser) must
+/// stay farther than its radius from each; the test is on a proven lower
+/// bound of the distance, so it is conservative. `ellipsoids` may be NULL
+/// when `n` is 0 (then nothing happens).
+///
+/// Errors: `CAPACITY_REACHED` when the total would exceed `max_ellipsoids`
+/// (always, for `n > 0`, when it is 0); `INVALID_CONFIG` (field
+/// `ELLIPSOID`) for an ellipsoid with a non-finite center, a semi-axis that
+/// is not positive and finite, or an orientation that cannot be normalised
+/// (zero, not finite, too small or too large). After the start and goal
+/// are set, the planner is rebuilt (the tree restarts from the seed), so
+/// also `START_IN_COLLISION` / `GOAL_IN_COLLISION`. On any error no
+/// ellipsoid is added and the planner is as it was.
+///
+/// Work: O(n), plus O(body spheres x (zones + ellipsoids)) to re-validate
+/// when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `ellipsoids` is NULL or points
+/// to `n` readable `dqrrt_ellipsoid`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_out_ellipsoids(
+    p: *mut dqrrt_planner,
+    ellipsoids: *const dqrrt_ellipsoid,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_keep_out_ellipsoids::<F64>(p.cast(), ellipsoids, n) }
+}
+
 /// Sets the start, goal and goal region, and (re)starts the tree from the
 /// start with the seed: the planner becomes ready to run. May be called
 /// again to plan a new problem with the same zones.
@@ -235,10 +331,13 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out(
 /// zero. Errors: `INVALID_CONFIG` (field `START`, `GOAL` or
 /// `GOAL_TOLERANCE` from `dqrrt_planner_last_error_field`) for a
 /// non-finite or zero pose, a pose outside the bounds, or an out-of-plane
-/// rotation in a planar problem; `START_IN_COLLISION`, `GOAL_IN_COLLISION`.
-/// On any error the planner is as it was.
+/// rotation in a planar problem; `START_IN_COLLISION`, `GOAL_IN_COLLISION`
+/// (field `START` / `GOAL`) when the chaser at that pose (its body spheres,
+/// or its origin without a body) meets a keep-out zone or ellipsoid. On any
+/// error the planner is as it was.
 ///
-/// Work: O(zones).
+/// Work: O(zones), times the body spheres with a body, plus the
+/// ellipsoids'.
 ///
 /// # Safety
 /// `p` as in `dqrrt_planner_add_keep_out`; `start`, `goal`, `tol` are NULL

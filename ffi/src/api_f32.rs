@@ -14,7 +14,22 @@ use core::ffi::c_void;
 /// index instead of 78).
 #[unsafe(no_mangle)]
 pub extern "C" fn dqrrt_planner_size_f32(max_nodes: u32, max_keep_out: u32) -> usize {
-    block::block_size::<F32>(max_nodes, max_keep_out)
+    block::block_size::<F32>(block::Caps {
+        nodes: max_nodes,
+        keep_out: max_keep_out,
+        body: 0,
+        ellipsoids: 0,
+    })
+}
+
+/// Float twin of `dqrrt_planner_size_for`.
+///
+/// # Safety
+/// `cfg` is NULL or points to a readable `dqrrt_config_f32`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_size_for_f32(cfg: *const dqrrt_config_f32) -> usize {
+    // SAFETY: forwarded contract.
+    unsafe { state::size_for::<F32>(cfg) }
 }
 
 /// Float twin of `dqrrt_planner_align`.
@@ -77,6 +92,35 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out_f32(
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
     unsafe { state::add_keep_out::<F32>(p.cast(), zones, n) }
+}
+
+/// Float twin of `dqrrt_planner_add_body_spheres`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_body_spheres`, with `dqrrt_sphere_f32` spheres.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_body_spheres_f32(
+    p: *mut dqrrt_planner_f32,
+    spheres: *const dqrrt_sphere_f32,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_body_spheres::<F32>(p.cast(), spheres, n) }
+}
+
+/// Float twin of `dqrrt_planner_add_keep_out_ellipsoids`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_out_ellipsoids`, with `dqrrt_ellipsoid_f32`
+/// ellipsoids.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_out_ellipsoids_f32(
+    p: *mut dqrrt_planner_f32,
+    ellipsoids: *const dqrrt_ellipsoid_f32,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_keep_out_ellipsoids::<F32>(p.cast(), ellipsoids, n) }
 }
 
 /// Float twin of `dqrrt_planner_set_start_goal`.

@@ -2,31 +2,232 @@
 //! aligned the block must be, the header at offset 0, and the regions made
 //! into slices; the only code that offsets into a block.
 //!
+//! # Two kinds of block
+//! A configuration with no room for body spheres and keep-out ellipsoids
+//! (`max_body_spheres` and `max_ellipsoids` both 0) makes a **point block**:
+//! its header is `Inner<P, PointKind>`, byte for byte the header of the
+//! blocks before bodies existed, and it holds today's planner. Any other
+//! makes a **body block**: header `Inner<P, BodyKind>` (the regions of the
+//! body spheres and ellipsoids, and a planner of either world, `kind.rs`),
+//! and those two regions at the end. The magic word at offset 0 tells them
+//! apart (`P::MAGIC`, `P::MAGIC_BODY`); every header field before `kind`
+//! has the same offset in both (`#[repr(C)]`).
+//!
 //! # Layout
 //! ```text
-//! offset 0          Inner<P>   magic, state, settings, the Planner value
-//! layout.nodes      max_nodes      x Node<R>     (the tree arena)
-//! layout.zones      max_keep_out   x Sphere<R>   (keep-out zones)
-//! layout.index      index_words    x u32         (NN index storage: the grid's links and heads)
-//! layout.order      max_keep_out   x u16         (the zone order)
+//! offset 0          Inner<P, _>    magic, state, settings, the Planner value
+//! layout.nodes      max_nodes        x Node<R>       (the tree arena)
+//! layout.zones      max_keep_out     x Sphere<R>     (keep-out zones)
+//! layout.index      index_words      x u32           (NN index storage: the grid's links and heads)
+//! layout.order      max_keep_out     x u16           (the zone order)
+//! body blocks only:
+//! body.at           max_body_spheres x Sphere<R>     (body spheres, body frame)
+//! ellipsoids.at     max_ellipsoids   x Ellipsoid<R>  (keep-out ellipsoids)
 //! ```
-//! The `Planner` inside `Inner` borrows the arena and the zones of the same
-//! block. Rust cannot name that lifetime, so it is erased to `'static`; this
-//! is sound because (a) the slices are made only from the block's own
-//! pointer, (b) the planner is dropped (set to `None`) before any slice is
-//! made again ([`Inner::take_regions`]), (c) every call first checks that
-//! the handle is still the address init was given (a moved block is refused
-//! with `MemoryMoved`, in `handle.rs`), and (d) the C contract says the
-//! block must stay valid and unmoved, and must not be touched by the
-//! caller, from init to deinit.
+//! The `Planner` inside `Inner` borrows the arena, the zones, the body
+//! spheres and the ellipsoids of the same block. Rust cannot name that
+//! lifetime, so it is erased to `'static`; this is sound because (a) the
+//! slices are made only from the block's own pointer, (b) the planner is
+//! dropped (set to `None`) before any slice is made again
+//! ([`Inner::take_regions`]), and the shapes it borrows (zones, body
+//! spheres, ellipsoids) are only ever borrowed shared and written only in
+//! slots past the stored count, which no slice covers, (c) every call first
+//! checks that the handle is still the address init was given (a moved
+//! block is refused with `MemoryMoved`, in `handle.rs`), and (d) the C
+//! contract says the block must stay valid and unmoved, and must not be
+//! touched by the caller, from init to deinit.
 
 use crate::index::FfiIndex;
+use crate::kind::{self, Either, Live, PointPlanner, Shapes, Storage};
 use crate::precision::Precision;
-use crate::settings::{Ends, Settings};
-use crate::types::{K, dqrrt_config_field as Field};
+use crate::settings::{Ends, RawConfig, Settings};
+use crate::types::dqrrt_config_field as Field;
 use core::mem::{align_of, size_of};
 use core::ptr;
-use dqrrt::{Node, Planner, Sphere, validate_capacity};
+use dqrrt::{ConfigError, Ellipsoid, Node, Sphere, validate_capacity};
+
+/// The capacities that size a block.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Caps {
+    pub nodes: u32,
+    pub keep_out: u32,
+    pub body: u32,
+    pub ellipsoids: u32,
+}
+
+impl Caps {
+    /// The capacities of a C config.
+    pub fn of<R>(c: &RawConfig<R>) -> Self {
+        Self {
+            nodes: c.max_nodes,
+            keep_out: c.max_keep_out,
+            body: c.max_body_spheres,
+            ellipsoids: c.max_ellipsoids,
+        }
+    }
+
+    /// `true` for a body block: room for a body sphere or an ellipsoid.
+    pub fn body_block(&self) -> bool {
+        self.body > 0 || self.ellipsoids > 0
+    }
+}
+
+/// One region of shapes a block stores.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shape {
+    /// Keep-out spheres (`add_keep_out`).
+    Zone,
+    /// Body spheres (`add_body_spheres`).
+    Body,
+    /// Keep-out ellipsoids (`add_keep_out_ellipsoids`).
+    Ellipsoid,
+}
+
+/// How many shapes of each region a planner sees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Counts {
+    pub zones: u32,
+    pub body: u32,
+    pub ellipsoids: u32,
+}
+
+impl Counts {
+    /// The count of one region.
+    pub fn get(&self, s: Shape) -> usize {
+        (match s {
+            Shape::Zone => self.zones,
+            Shape::Body => self.body,
+            Shape::Ellipsoid => self.ellipsoids,
+        }) as usize
+    }
+
+    /// These counts with region `s` at `n` (saturating at `u32::MAX`; the
+    /// callers stay within the capacities, which are `u32`).
+    pub fn with(self, s: Shape, n: usize) -> Self {
+        let n = u32::try_from(n).unwrap_or(u32::MAX);
+        match s {
+            Shape::Zone => Self { zones: n, ..self },
+            Shape::Body => Self { body: n, ..self },
+            Shape::Ellipsoid => Self {
+                ellipsoids: n,
+                ..self
+            },
+        }
+    }
+}
+
+/// A shape to store in its region.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Item<R> {
+    /// A keep-out zone or a body sphere.
+    Sphere(Sphere<R>),
+    /// A keep-out ellipsoid.
+    Ellipsoid(Ellipsoid<R>),
+}
+
+/// One region of a body block: where it starts, its capacity, and how many
+/// shapes the planner sees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Room {
+    pub at: usize,
+    pub max: u32,
+    pub count: u32,
+}
+
+impl Room {
+    const NONE: Self = Self {
+        at: 0,
+        max: 0,
+        count: 0,
+    };
+}
+
+/// A point block's header has nothing more than the common fields.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct PointKind;
+
+/// A body block's header also holds its two shape regions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct BodyKind {
+    pub body: Room,
+    pub ellipsoids: Room,
+}
+
+impl BodyKind {
+    const NONE: Self = Self {
+        body: Room::NONE,
+        ellipsoids: Room::NONE,
+    };
+}
+
+/// What differs between the two kinds of block.
+pub(crate) trait Kind<P: Precision>: Copy + 'static {
+    /// The planner the block holds.
+    type Live: Live<P::R>;
+    /// The magic word of a live block of this kind.
+    const MAGIC: u64;
+    /// The shape regions ([`BodyKind::NONE`] in a point block).
+    fn rooms(&self) -> BodyKind;
+    /// This kind's header data, from the layout's shape regions.
+    fn from_rooms(r: BodyKind) -> Self;
+    /// Records the counts of body spheres and ellipsoids the planner sees.
+    fn set_counts(&mut self, body: u32, ellipsoids: u32);
+    /// Builds the planner over validated inputs (`kind.rs`).
+    fn build(
+        s: &Settings<P::R>,
+        zones: &'static [Sphere<P::R>],
+        shapes: &Shapes<P::R>,
+        ends: &Ends<P::R>,
+        storage: Storage<P>,
+    ) -> Result<Self::Live, ConfigError>;
+}
+
+impl<P: Precision> Kind<P> for PointKind {
+    type Live = PointPlanner<P>;
+    const MAGIC: u64 = P::MAGIC;
+    fn rooms(&self) -> BodyKind {
+        BodyKind::NONE
+    }
+    fn from_rooms(_: BodyKind) -> Self {
+        Self
+    }
+    /// No room: the counts are 0.
+    fn set_counts(&mut self, _: u32, _: u32) {}
+    /// The shapes are empty: a point block has no room for them.
+    fn build(
+        s: &Settings<P::R>,
+        zones: &'static [Sphere<P::R>],
+        _: &Shapes<P::R>,
+        ends: &Ends<P::R>,
+        storage: Storage<P>,
+    ) -> Result<Self::Live, ConfigError> {
+        kind::point(s, zones, ends, storage)
+    }
+}
+
+impl<P: Precision> Kind<P> for BodyKind {
+    type Live = Either<P>;
+    const MAGIC: u64 = P::MAGIC_BODY;
+    fn rooms(&self) -> BodyKind {
+        *self
+    }
+    fn from_rooms(r: BodyKind) -> Self {
+        r
+    }
+    fn set_counts(&mut self, body: u32, ellipsoids: u32) {
+        self.body.count = body;
+        self.ellipsoids.count = ellipsoids;
+    }
+    fn build(
+        s: &Settings<P::R>,
+        zones: &'static [Sphere<P::R>],
+        shapes: &Shapes<P::R>,
+        ends: &Ends<P::R>,
+        storage: Storage<P>,
+    ) -> Result<Self::Live, ConfigError> {
+        kind::either(s, zones, shapes, ends, storage)
+    }
+}
 
 /// Where each region of the block starts, and its total size.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,48 +249,101 @@ const fn align_up(x: usize, a: usize) -> Option<usize> {
     }
 }
 
-/// The block layout for these capacities, or the field whose size
-/// overflows `usize`.
-pub(crate) fn layout<P: Precision>(max_nodes: u32, max_keep_out: u32) -> Result<Layout, Field> {
-    let nodes = align_up(size_of::<Inner<P>>(), align_of::<Node<P::R>>()).ok_or(Field::MaxNodes)?;
-    let nodes_end = (max_nodes as usize)
+/// The block layout of a block of kind `K` with these capacities (the
+/// shape regions with their counts at 0; none for a point block), or the
+/// field whose size overflows `usize`.
+pub(crate) fn layout<P: Precision, K: Kind<P>>(c: Caps) -> Result<(Layout, BodyKind), Field> {
+    let nodes =
+        align_up(size_of::<Inner<P, K>>(), align_of::<Node<P::R>>()).ok_or(Field::MaxNodes)?;
+    let nodes_end = (c.nodes as usize)
         .checked_mul(size_of::<Node<P::R>>())
         .and_then(|b| b.checked_add(nodes))
         .ok_or(Field::MaxNodes)?;
     let zones = align_up(nodes_end, align_of::<Sphere<P::R>>()).ok_or(Field::MaxNodes)?;
-    let zones_end = (max_keep_out as usize)
+    let zones_end = (c.keep_out as usize)
         .checked_mul(size_of::<Sphere<P::R>>())
         .and_then(|b| b.checked_add(zones))
         .ok_or(Field::MaxKeepOut)?;
     let index = align_up(zones_end, align_of::<u32>()).ok_or(Field::MaxKeepOut)?;
     let index_words =
-        <P::Index as FfiIndex<P::R>>::storage_words(max_nodes).ok_or(Field::MaxNodes)?;
+        <P::Index as FfiIndex<P::R>>::storage_words(c.nodes).ok_or(Field::MaxNodes)?;
     let order = index_words
         .checked_mul(size_of::<u32>())
         .and_then(|b| b.checked_add(index))
         .ok_or(Field::MaxNodes)?;
-    let total = (max_keep_out as usize)
+    let order_end = (c.keep_out as usize)
         .checked_mul(size_of::<u16>())
         .and_then(|b| b.checked_add(order))
         .ok_or(Field::MaxKeepOut)?;
-    Ok(Layout {
+    if !c.body_block() {
+        let lay = Layout {
+            nodes,
+            zones,
+            index,
+            index_words,
+            order,
+            total: order_end,
+        };
+        return Ok((lay, BodyKind::NONE));
+    }
+    let body = align_up(order_end, align_of::<Sphere<P::R>>()).ok_or(Field::MaxBodySpheres)?;
+    let body_end = (c.body as usize)
+        .checked_mul(size_of::<Sphere<P::R>>())
+        .and_then(|b| b.checked_add(body))
+        .ok_or(Field::MaxBodySpheres)?;
+    let ellipsoids =
+        align_up(body_end, align_of::<Ellipsoid<P::R>>()).ok_or(Field::MaxEllipsoids)?;
+    let total = (c.ellipsoids as usize)
+        .checked_mul(size_of::<Ellipsoid<P::R>>())
+        .and_then(|b| b.checked_add(ellipsoids))
+        .ok_or(Field::MaxEllipsoids)?;
+    let lay = Layout {
         nodes,
         zones,
         index,
         index_words,
         order,
         total,
-    })
+    };
+    let rooms = BodyKind {
+        body: Room {
+            at: body,
+            max: c.body,
+            count: 0,
+        },
+        ellipsoids: Room {
+            at: ellipsoids,
+            max: c.ellipsoids,
+            count: 0,
+        },
+    };
+    Ok((lay, rooms))
 }
 
-/// The alignment the block needs.
+/// The layout of the block these capacities make (a point block or a body
+/// block), or the field whose size overflows `usize`.
+pub(crate) fn layout_of<P: Precision>(c: Caps) -> Result<Layout, Field> {
+    if c.body_block() {
+        layout::<P, BodyKind>(c).map(|l| l.0)
+    } else {
+        layout::<P, PointKind>(c).map(|l| l.0)
+    }
+}
+
+/// The alignment the block needs (the same for both kinds).
 pub(crate) const fn block_align<P: Precision>() -> usize {
-    let mut a = align_of::<Inner<P>>();
+    let mut a = align_of::<Inner<P, PointKind>>();
+    if align_of::<Inner<P, BodyKind>>() > a {
+        a = align_of::<Inner<P, BodyKind>>();
+    }
     if align_of::<Node<P::R>>() > a {
         a = align_of::<Node<P::R>>();
     }
     if align_of::<Sphere<P::R>>() > a {
         a = align_of::<Sphere<P::R>>();
+    }
+    if align_of::<Ellipsoid<P::R>>() > a {
+        a = align_of::<Ellipsoid<P::R>>();
     }
     if align_of::<u32>() > a {
         a = align_of::<u32>();
@@ -98,17 +352,19 @@ pub(crate) const fn block_align<P: Precision>() -> usize {
 }
 
 /// Bytes for these capacities, 0 when no planner can have them.
-pub(crate) fn block_size<P: Precision>(max_nodes: u32, max_keep_out: u32) -> usize {
-    if validate_capacity(max_nodes as usize).is_err() {
+pub(crate) fn block_size<P: Precision>(c: Caps) -> usize {
+    if validate_capacity(c.nodes as usize).is_err() {
         return 0;
     }
-    layout::<P>(max_nodes, max_keep_out).map_or(0, |l| l.total)
+    layout_of::<P>(c).map_or(0, |l| l.total)
 }
 
-/// The header at offset 0 of the caller's block.
+/// The header at offset 0 of the caller's block. With `K = PointKind` (a
+/// zero-sized field) it is the header of the blocks before bodies existed,
+/// byte for byte.
 #[repr(C)]
-pub(crate) struct Inner<P: Precision> {
-    /// `P::MAGIC` while live; first, so it can be read before anything else.
+pub(crate) struct Inner<P: Precision, K: Kind<P>> {
+    /// `K::MAGIC` while live; first, so it can be read before anything else.
     pub magic: u64,
     /// The block's address at init.
     pub base: usize,
@@ -122,7 +378,9 @@ pub(crate) struct Inner<P: Precision> {
     pub settings: Settings<P::R>,
     /// The start, goal and tolerance of the planner, once set.
     pub ends: Option<Ends<P::R>>,
-    pub planner: Option<Planner<'static, P::R, P::Index, K>>,
+    /// The shape regions of a body block (nothing in a point block).
+    pub kind: K,
+    pub planner: Option<K::Live>,
 }
 
 /// The arena, the index storage and the zone order of a block, as slices.
@@ -133,14 +391,16 @@ pub(crate) struct Regions<R: 'static> {
 }
 
 /// Makes a planner block at `mem`: empty nodes, zeroed index storage and
-/// zone order, then the header (no zones, no ends, no planner) at offset 0.
+/// zone order, then the header (no shapes, no ends, no planner) at offset 0.
 ///
 /// # Safety
 /// `mem` is valid for `lay.total` writable bytes and aligned to
-/// [`block_align`]; `lay` is [`layout`] of the settings' capacities.
-pub(crate) unsafe fn create<P: Precision>(
+/// [`block_align`]; `lay` and `rooms` are [`layout`] of the settings'
+/// capacities for kind `K`.
+pub(crate) unsafe fn create<P: Precision, K: Kind<P>>(
     mem: *mut u8,
     lay: Layout,
+    rooms: BodyKind,
     settings: Settings<P::R>,
     state: u32,
 ) {
@@ -157,8 +417,8 @@ pub(crate) unsafe fn create<P: Precision>(
         let order = mem.add(lay.order) as *mut u16;
         ptr::write_bytes(order, 0, settings.max_keep_out as usize);
     }
-    let inner = Inner::<P> {
-        magic: P::MAGIC,
+    let inner = Inner::<P, K> {
+        magic: K::MAGIC,
         base: mem as usize,
         state,
         last_field: Field::None,
@@ -166,42 +426,121 @@ pub(crate) unsafe fn create<P: Precision>(
         layout: lay,
         settings,
         ends: None,
+        kind: K::from_rooms(rooms),
         planner: None,
     };
     // SAFETY: offset 0 is aligned for `Inner` and the block holds it
     // (`lay.nodes >= size_of::<Inner>()`).
-    unsafe { ptr::write(mem as *mut Inner<P>, inner) };
+    unsafe { ptr::write(mem as *mut Inner<P, K>, inner) };
 }
 
-impl<P: Precision> Inner<P> {
-    /// The zones stored so far plus `extra` more, as a slice of the block.
+impl<P: Precision, K: Kind<P>> Inner<P, K> {
+    /// How many shapes of each region the planner sees.
+    pub fn counts(&self) -> Counts {
+        let r = self.kind.rooms();
+        Counts {
+            zones: self.zone_count,
+            body: r.body.count,
+            ellipsoids: r.ellipsoids.count,
+        }
+    }
+
+    /// The capacity of a region.
+    pub fn capacity(&self, s: Shape) -> usize {
+        let r = self.kind.rooms();
+        (match s {
+            Shape::Zone => self.settings.max_keep_out,
+            Shape::Body => r.body.max,
+            Shape::Ellipsoid => r.ellipsoids.max,
+        }) as usize
+    }
+
+    /// Records the counts of a planner just built.
+    pub fn set_counts(&mut self, c: Counts) {
+        self.zone_count = c.zones;
+        self.kind.set_counts(c.body, c.ellipsoids);
+    }
+
+    /// The first `n` zones, as a slice of the block.
     ///
     /// # Safety
     /// `base` is this header's block pointer (checked by `handle::header`),
-    /// and `zone_count + extra <= max_keep_out` zones have been written.
-    pub unsafe fn zones(&self, base: *mut u8, extra: usize) -> &'static [Sphere<P::R>] {
-        let n = (self.zone_count as usize).saturating_add(extra);
-        // SAFETY: the zone region holds `max_keep_out >= n` slots (checked
-        // by the callers), the first `n` written; only shared slices of it
-        // exist.
+    /// and the first `n` zone slots have been written.
+    pub unsafe fn zones(&self, base: *mut u8, n: usize) -> &'static [Sphere<P::R>] {
+        let n = n.min(self.settings.max_keep_out as usize);
+        // SAFETY: the zone region holds `max_keep_out >= n` slots, the
+        // first `n` written; only shared slices of it exist.
         unsafe {
             core::slice::from_raw_parts(base.add(self.layout.zones) as *const Sphere<P::R>, n)
         }
     }
 
-    /// Writes zone slot `slot`, which no slice covers yet.
+    /// The first `c.body` body spheres and `c.ellipsoids` ellipsoids, as
+    /// slices of the block (empty in a point block).
     ///
     /// # Safety
-    /// `base` is this header's block pointer, and
-    /// `zone_count <= slot < max_keep_out`.
-    pub unsafe fn put_zone(&self, base: *mut u8, slot: usize, z: Sphere<P::R>) {
-        // SAFETY: slot `slot < max_keep_out` lies in the zone region,
-        // outside every live slice (those cover `..zone_count`).
+    /// `base` is this header's block pointer, and those slots have been
+    /// written.
+    pub unsafe fn shapes(&self, base: *mut u8, c: Counts) -> Shapes<P::R> {
+        let r = self.kind.rooms();
+        let (nb, ne) = (c.body.min(r.body.max), c.ellipsoids.min(r.ellipsoids.max));
+        // SAFETY: a region with room (`max > 0`) lies inside the block at
+        // `at` (`layout`) and holds `max >= n` slots, the first `n` written;
+        // only shared slices of the shape regions exist. A region without
+        // room is the empty slice.
         unsafe {
-            (base.add(self.layout.zones) as *mut Sphere<P::R>)
-                .add(slot)
-                .write(z)
-        };
+            Shapes {
+                body: if nb == 0 {
+                    &[]
+                } else {
+                    core::slice::from_raw_parts(
+                        base.add(r.body.at) as *const Sphere<P::R>,
+                        nb as usize,
+                    )
+                },
+                ellipsoids: if ne == 0 {
+                    &[]
+                } else {
+                    core::slice::from_raw_parts(
+                        base.add(r.ellipsoids.at) as *const Ellipsoid<P::R>,
+                        ne as usize,
+                    )
+                },
+            }
+        }
+    }
+
+    /// Writes `item` to slot `slot` of region `s`, which no slice covers.
+    /// `false`, writing nothing, when the slot is not past the region's
+    /// count and below its capacity, or the item is not the region's type.
+    ///
+    /// # Safety
+    /// `base` is this header's block pointer.
+    pub unsafe fn put(&self, base: *mut u8, s: Shape, slot: usize, item: Item<P::R>) -> bool {
+        if slot < self.counts().get(s) || slot >= self.capacity(s) {
+            return false;
+        }
+        let r = self.kind.rooms();
+        // SAFETY: `count <= slot < capacity` (checked): the slot lies in its
+        // region (`layout`), outside every live slice (those cover
+        // `..count`).
+        unsafe {
+            match (s, item) {
+                (Shape::Zone, Item::Sphere(z)) => (base.add(self.layout.zones)
+                    as *mut Sphere<P::R>)
+                    .add(slot)
+                    .write(z),
+                (Shape::Body, Item::Sphere(b)) => (base.add(r.body.at) as *mut Sphere<P::R>)
+                    .add(slot)
+                    .write(b),
+                (Shape::Ellipsoid, Item::Ellipsoid(e)) => (base.add(r.ellipsoids.at)
+                    as *mut Ellipsoid<P::R>)
+                    .add(slot)
+                    .write(e),
+                _ => return false,
+            }
+        }
+        true
     }
 
     /// Drops the planner, ending its borrows of the arena and the index

@@ -23,8 +23,9 @@
 //! `types` (the C value types), `settings` (C config and problem into the
 //! library's values, validated; library errors as C status and field),
 //! `index` (the nearest-neighbour index in the block), `precision` (double
-//! and float bindings), `block` (the memory block's layout, header and
-//! regions), `handle` (pointer and handle checks), `state` (each export's
+//! and float bindings), `kind` (the planner a block holds: today's point
+//! chaser among spheres, or a body world), `block` (the memory block's two
+//! kinds, layout, header and regions), `handle` (pointer and handle checks), `state` (each export's
 //! work as a state machine), `api` (double-precision and shared exports),
 //! `api_f32` (float exports); `panic` (the optional handler) stands apart.
 //! The unsafe code is in `block`, `handle` and `state`, plus the thin
@@ -51,6 +52,7 @@ pub mod api_f32;
 mod block;
 mod handle;
 mod index;
+mod kind;
 mod panic;
 mod precision;
 mod settings;

@@ -4,7 +4,7 @@
 use crate::index::FfiIndex;
 use crate::settings::RawConfig;
 use crate::types::*;
-use dqrrt::{Bounds, GoalTolerance, Grid, Pose, Progress, Quat, Real, Sphere, Vec3};
+use dqrrt::{Bounds, Ellipsoid, GoalTolerance, Grid, Pose, Progress, Quat, Real, Sphere, Vec3};
 
 /// The C types of one precision and their conversions.
 pub(crate) trait Precision: 'static {
@@ -14,6 +14,8 @@ pub(crate) trait Precision: 'static {
     type Pose: Copy;
     /// `dqrrt_sphere[_f32]`.
     type Sphere: Copy;
+    /// `dqrrt_ellipsoid[_f32]`.
+    type Ellipsoid: Copy;
     /// `dqrrt_goal_tolerance[_f32]`.
     type Tol: Copy;
     /// `dqrrt_config[_f32]`.
@@ -22,12 +24,17 @@ pub(crate) trait Precision: 'static {
     type Progress: Copy;
     /// The nearest-neighbour index (see `index.rs`).
     type Index: FfiIndex<Self::R>;
-    /// The magic word at offset 0 of a live block of this precision.
+    /// The magic word at offset 0 of a live point block of this precision.
     const MAGIC: u64;
+    /// The magic word at offset 0 of a live body block of this precision
+    /// (`block.rs`).
+    const MAGIC_BODY: u64;
     /// C pose to Rust pose.
     fn pose_in(c: &Self::Pose) -> Pose<Self::R>;
     /// C sphere to Rust sphere.
     fn sphere_in(c: &Self::Sphere) -> Sphere<Self::R>;
+    /// C ellipsoid to Rust ellipsoid.
+    fn ellipsoid_in(c: &Self::Ellipsoid) -> Ellipsoid<Self::R>;
     /// C tolerance to Rust tolerance.
     fn tol_in(c: &Self::Tol) -> GoalTolerance<Self::R>;
     /// C config to its raw parts.
@@ -44,16 +51,19 @@ pub(crate) struct F64;
 pub(crate) struct F32;
 
 macro_rules! precision {
-    ($p:ident, $r:ty, $magic:expr, $pose:ty, $sphere:ty, $tol:ty, $cfg:ty, $bounds:ident, $progress:ty) => {
+    ($p:ident, $r:ty, $magic:expr, $magic_body:expr, $pose:ty, $sphere:ty, $ellipsoid:ty, $tol:ty,
+     $cfg:ty, $bounds:ident, $progress:ty) => {
         impl Precision for $p {
             type R = $r;
             type Pose = $pose;
             type Sphere = $sphere;
+            type Ellipsoid = $ellipsoid;
             type Tol = $tol;
             type Config = $cfg;
             type Progress = $progress;
             type Index = Grid<'static, $r>;
             const MAGIC: u64 = $magic;
+            const MAGIC_BODY: u64 = $magic_body;
 
             fn pose_in(c: &$pose) -> Pose<$r> {
                 let [x, y, z] = c.position;
@@ -68,6 +78,15 @@ macro_rules! precision {
                 Sphere {
                     center: Vec3::from_array(c.center),
                     radius: c.radius,
+                }
+            }
+
+            fn ellipsoid_in(c: &$ellipsoid) -> Ellipsoid<$r> {
+                let [qw, qx, qy, qz] = c.orientation;
+                Ellipsoid {
+                    center: Vec3::from_array(c.center),
+                    semi_axes: Vec3::from_array(c.semi_axes),
+                    orientation: Quat::new(qw, qx, qy, qz),
                 }
             }
 
@@ -97,6 +116,8 @@ macro_rules! precision {
                     max_neighbours: c.max_neighbours,
                     steering: c.steering,
                     rewire: c.rewire,
+                    max_body_spheres: c.max_body_spheres,
+                    max_ellipsoids: c.max_ellipsoids,
                 }
             }
 
@@ -129,6 +150,8 @@ macro_rules! precision {
                     max_neighbours: r.max_neighbours,
                     steering: r.steering,
                     rewire: r.rewire,
+                    max_body_spheres: r.max_body_spheres,
+                    max_ellipsoids: r.max_ellipsoids,
                 }
             }
         }
@@ -152,8 +175,10 @@ precision!(
     F64,
     f64,
     0x6471_7272_7446_3634, // "dqrrtF64"
+    0x6471_7272_7442_3634, // "dqrrtB64"
     dqrrt_pose,
     dqrrt_sphere,
+    dqrrt_ellipsoid,
     dqrrt_goal_tolerance,
     dqrrt_config,
     dqrrt_bounds,
@@ -163,8 +188,10 @@ precision!(
     F32,
     f32,
     0x6471_7272_7446_3332, // "dqrrtF32"
+    0x6471_7272_7442_3332, // "dqrrtB32"
     dqrrt_pose_f32,
     dqrrt_sphere_f32,
+    dqrrt_ellipsoid_f32,
     dqrrt_goal_tolerance_f32,
     dqrrt_config_f32,
     dqrrt_bounds_f32,

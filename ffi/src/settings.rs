@@ -1,13 +1,14 @@
 //! The caller's configuration and problem in the library's terms: a raw C
-//! config checked into [`Settings`], a start, goal and zones checked against
-//! them, each with the library's own validation (no planner is built to
-//! check), and every library error named as a C status and field.
+//! config checked into [`Settings`], a start, goal, zones, body spheres and
+//! ellipsoids checked against them, each with the library's own validation
+//! (no planner is built to check), and every library error named as a C
+//! status and field.
 
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use dqrrt::error::ConfigInput;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Pose, Problem, Real, Rewire, Sphere, Steering,
-    validate_capacity,
+    BodyWorld, Bounds, Config, ConfigError, Ellipsoid, GoalTolerance, Pose, Problem, Real, Rewire,
+    Sphere, Steering, validate_capacity,
 };
 
 /// A C config with its enumerations still raw.
@@ -27,6 +28,8 @@ pub(crate) struct RawConfig<R> {
     pub max_neighbours: u32,
     pub steering: u32,
     pub rewire: u32,
+    pub max_body_spheres: u32,
+    pub max_ellipsoids: u32,
 }
 
 impl<R: Real> RawConfig<R> {
@@ -57,11 +60,15 @@ impl<R: Real> RawConfig<R> {
             max_neighbours: c.max_neighbours,
             steering: crate::types::dqrrt_steering::Screw as u32,
             rewire: crate::types::dqrrt_rewire::Fixed as u32,
+            max_body_spheres: 0,
+            max_ellipsoids: 0,
         }
     }
 }
 
-/// A validated configuration.
+/// A validated configuration. The body and ellipsoid capacities are not
+/// here: they are the body block's (`block.rs`), so that a block without
+/// them keeps its size.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Settings<R> {
     pub config: Config<R>,
@@ -189,6 +196,22 @@ impl<R: Real> Settings<R> {
     pub fn check(&self, zones: &[Sphere<R>], e: &Ends<R>) -> Result<(), (Status, Field)> {
         self.problem(zones, e)
             .validate(&self.config, K)
+            .map_err(|err| self.name(err, e))
+    }
+
+    /// [`check`](Self::check) for a chaser with `body` spheres among the
+    /// zones and `ellipsoids`: [`Problem::validate_in`] with the
+    /// [`BodyWorld`] the planner will have (the problem itself holds no
+    /// zone), building nothing.
+    pub fn check_body(
+        &self,
+        zones: &[Sphere<R>],
+        body: &[Sphere<R>],
+        ellipsoids: &[Ellipsoid<R>],
+        e: &Ends<R>,
+    ) -> Result<(), (Status, Field)> {
+        self.problem(&[], e)
+            .validate_in(&self.config, K, &BodyWorld::new(body, zones, ellipsoids))
             .map_err(|err| self.name(err, e))
     }
 

@@ -3,20 +3,25 @@
 //! `CONFIGURED` and `READY` and the calls allowed in each.
 //!
 //! # States
-//! `CONFIGURED` (after init: zones may be added, start/goal may be set) and
-//! `READY` (start and goal set: run, read, reset). Adding zones or setting
-//! start/goal in `READY` rebuilds the planner (the tree restarts from the
-//! seed). Every failing call changes nothing but the last-error field.
+//! `CONFIGURED` (after init: zones, body spheres and ellipsoids may be
+//! added, start/goal may be set) and `READY` (start and goal set: run, read,
+//! reset). Adding shapes or setting start/goal in `READY` rebuilds the
+//! planner (the tree restarts from the seed). Every failing call changes
+//! nothing but the last-error field.
+//!
+//! Each call on a planner looks up its block's kind (`handle.rs`) and runs
+//! the same generic code on either header.
 
-use crate::block::{self, Inner, block_align, layout};
-use crate::handle::{check_ptr, header, header_ref, read_in};
+use crate::block::{self, Caps, Counts, Inner, Item, Kind, Shape, block_align, layout_of};
+use crate::handle::{Block, BlockRef, check_ptr, header, header_ref, read_in};
 use crate::index::FfiIndex;
+use crate::kind::{self, Live, Storage};
 use crate::precision::Precision;
-use crate::settings::{Ends, RawConfig, settings};
-use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
+use crate::settings::{Ends, RawConfig, Settings, settings};
+use crate::types::{dqrrt_config_field as Field, dqrrt_status as Status};
 use core::mem::{align_of, size_of};
 use core::ptr;
-use dqrrt::{PathError, Planner, Pose};
+use dqrrt::{BodyWorld, Ellipsoid, PathError, Pose, Sphere, World};
 
 /// State: after init.
 const CONFIGURED: u32 = 1;
@@ -50,7 +55,7 @@ pub(crate) unsafe fn config_check<P: Precision>(
     };
     let raw = P::config_in(&c);
     let (st, f) = match settings(&raw) {
-        Ok(s) => match layout::<P>(s.max_nodes, s.max_keep_out) {
+        Ok(s) => match layout_of::<P>(Caps::of(&raw)) {
             Ok(_) => {
                 match <P::Index as FfiIndex<P::R>>::validate(&s.bounds, &s.config, s.max_nodes) {
                     Ok(()) => (Status::Ok, Field::None),
@@ -79,6 +84,18 @@ pub(crate) unsafe fn config_default<P: Precision>(out: *mut P::Config) -> Status
     Status::Ok
 }
 
+/// `dqrrt_planner_size_for`.
+///
+/// # Safety
+/// `cfg` NULL or readable.
+pub(crate) unsafe fn size_for<P: Precision>(cfg: *const P::Config) -> usize {
+    // SAFETY: forwarded contract.
+    match unsafe { read_in(cfg) } {
+        Ok(c) => block::block_size::<P>(Caps::of(&P::config_in(&c))),
+        Err(_) => 0,
+    }
+}
+
 /// `dqrrt_planner_init`.
 ///
 /// # Safety
@@ -100,11 +117,34 @@ pub(crate) unsafe fn init<P: Precision>(
         Ok(c) => c,
         Err(s) => return s,
     };
-    let s = match settings(&P::config_in(&c)) {
+    let raw = P::config_in(&c);
+    let s = match settings(&raw) {
         Ok(s) => s,
         Err(_) => return Status::InvalidConfig,
     };
-    let lay = match layout::<P>(s.max_nodes, s.max_keep_out) {
+    let caps = Caps::of(&raw);
+    // SAFETY: forwarded, with `mem` and `out` checked.
+    unsafe {
+        if caps.body_block() {
+            init_kind::<P, block::BodyKind>(mem, len, caps, s, out)
+        } else {
+            init_kind::<P, block::PointKind>(mem, len, caps, s, out)
+        }
+    }
+}
+
+/// The rest of init, for a block of kind `K`.
+///
+/// # Safety
+/// As `init`; `mem` and `out` are non-NULL and aligned.
+unsafe fn init_kind<P: Precision, K: Kind<P>>(
+    mem: *mut u8,
+    len: usize,
+    caps: Caps,
+    s: Settings<P::R>,
+    out: *mut *mut u8,
+) -> Status {
+    let (lay, rooms) = match block::layout::<P, K>(caps) {
         Ok(l) => l,
         Err(_) => return Status::InvalidConfig,
     };
@@ -117,51 +157,64 @@ pub(crate) unsafe fn init<P: Precision>(
     // From here on the call succeeds; nothing above wrote to the block (a
     // live planner in it is untouched by a failed init).
     // SAFETY: `mem` is valid for `len >= lay.total` writable bytes (the
-    // contract) and aligned to `block_align` (checked), `lay` is the layout
-    // of these settings; `out` was checked.
+    // contract) and aligned to `block_align` (checked), `lay` and `rooms`
+    // are the layout of these settings for kind `K`; `out` was checked.
     unsafe {
-        block::create::<P>(mem, lay, s, CONFIGURED);
+        block::create::<P, K>(mem, lay, rooms, s, CONFIGURED);
         out.write(mem);
     }
     Status::Ok
 }
 
-/// Validates then (re)builds the planner over the block.
+/// Validates then (re)builds the planner over the block, seeing `counts`
+/// shapes of each region; on success the counts are the block's.
 ///
 /// # Safety
 /// `base` is the block pointer of `inner` (checked by `handle::header`),
-/// and `zone_count + extra <= max_keep_out` zones have been written.
-unsafe fn rebuild<P: Precision>(
-    inner: &mut Inner<P>,
+/// and the first `counts` slots of each region (within their capacities)
+/// have been written.
+unsafe fn rebuild<P: Precision, K: Kind<P>>(
+    inner: &mut Inner<P, K>,
     base: *mut u8,
-    extra: usize,
+    counts: Counts,
     ends: Ends<P::R>,
 ) -> Result<(), Status> {
     // SAFETY: forwarded.
-    let zones = unsafe { inner.zones(base, extra) };
-    if let Err((st, f)) = inner.settings.check(zones, &ends) {
+    let (zones, shapes) = unsafe {
+        (
+            inner.zones(base, counts.get(Shape::Zone)),
+            inner.shapes(base, counts),
+        )
+    };
+    if let Err((st, f)) = kind::check(&inner.settings, zones, &shapes, &ends) {
         inner.last_field = f;
         return Err(st);
     }
     // SAFETY: forwarded; the planner's slices are the only ones alive (the
-    // zones are not among the regions).
+    // zones and shapes are not among the regions).
     let regions = unsafe { inner.take_regions(base) };
     let s = &inner.settings;
-    let built = <P::Index as FfiIndex<P::R>>::over(regions.index, &s.config, s.max_nodes)
-        .and_then(|index| Planner::new(s.problem(zones, &ends), s.config, regions.nodes, index));
+    let built = <P::Index as FfiIndex<P::R>>::over(regions.index, &s.config, s.max_nodes).and_then(
+        |index| {
+            let storage = Storage {
+                nodes: regions.nodes,
+                index,
+                order: regions.order,
+            };
+            K::build(s, zones, &shapes, &ends, storage)
+        },
+    );
     match built {
-        Ok(mut p) => {
-            // many zones: each iteration reads a slab of them (same plan)
-            p.order_zones(regions.order);
+        Ok(p) => {
             inner.planner = Some(p);
             inner.ends = Some(ends);
-            inner.zone_count = inner.zone_count.saturating_add(extra as u32);
+            inner.set_counts(counts);
             inner.state = READY;
             inner.last_field = Field::None;
             Ok(())
         }
         Err(e) => {
-            // Unreachable: `Settings::check` made the same checks; only the
+            // Unreachable: `kind::check` made the same checks; only the
             // capacity (checked by init) and the index setup (checked by
             // init through `FfiIndex::validate`) differ. Report it and fall
             // back to CONFIGURED (the old tree is gone).
@@ -170,6 +223,100 @@ unsafe fn rebuild<P: Precision>(
             inner.ends = None;
             inner.last_field = f;
             Err(st)
+        }
+    }
+}
+
+/// Whether the shapes of region `shape` from slot `from` up to `counts`
+/// are valid, by the library's value checks: each zone and each ellipsoid,
+/// and the whole body (its spheres and its extent, `BodyWorld::validate`).
+///
+/// # Safety
+/// As [`rebuild`].
+unsafe fn new_shapes_valid<P: Precision, K: Kind<P>>(
+    inner: &Inner<P, K>,
+    base: *mut u8,
+    shape: Shape,
+    from: usize,
+    counts: Counts,
+) -> bool {
+    // SAFETY: forwarded.
+    let (zones, shapes) = unsafe {
+        (
+            inner.zones(base, counts.get(Shape::Zone)),
+            inner.shapes(base, counts),
+        )
+    };
+    match shape {
+        Shape::Zone => zones
+            .get(from..)
+            .is_some_and(|z| z.iter().all(Sphere::is_valid)),
+        Shape::Body => BodyWorld::new(shapes.body, &[], &[]).validate().is_ok(),
+        Shape::Ellipsoid => shapes
+            .ellipsoids
+            .get(from..)
+            .is_some_and(|e| e.iter().all(Ellipsoid::is_valid)),
+    }
+}
+
+/// Adds `n` shapes of region `shape` (C values at `items`, converted by
+/// `convert`) to a block of kind `K`: the work of `add_keep_out`,
+/// `add_body_spheres` and `add_keep_out_ellipsoids`.
+///
+/// # Safety
+/// `h` is the block pointer of `inner` (checked by `handle::header`);
+/// `items` is NULL or points to `n` readable C values.
+unsafe fn add<P: Precision, K: Kind<P>, C: Copy>(
+    inner: &mut Inner<P, K>,
+    h: *mut u8,
+    items: *const C,
+    n: usize,
+    shape: Shape,
+    convert: impl Fn(&C) -> Item<P::R>,
+) -> Status {
+    if n == 0 {
+        return Status::Ok;
+    }
+    if let Err(s) = check_ptr(items) {
+        return s;
+    }
+    let old = inner.counts();
+    let count = old.get(shape);
+    if count.saturating_add(n) > inner.capacity(shape) {
+        return Status::CapacityReached;
+    }
+    // Copy the new shapes behind the stored ones: slots the planner does not
+    // see (it borrows only the first `count`), so nothing changes until the
+    // count is raised.
+    for i in 0..n {
+        // SAFETY: `items` points to `n` readable values (contract), `i < n`;
+        // they are plain numbers.
+        let c = unsafe { ptr::read(items.add(i)) };
+        // SAFETY: `h` is the block pointer (checked by `header`).
+        if !unsafe { inner.put(h, shape, count + i, convert(&c)) } {
+            // not reached: `count + n <= capacity` was checked above
+            return Status::CapacityReached;
+        }
+    }
+    let counts = old.with(shape, count + n);
+    // SAFETY: `h` is the block pointer; the first `counts` slots are written.
+    if !unsafe { new_shapes_valid(inner, h, shape, count, counts) } {
+        inner.last_field = match shape {
+            Shape::Zone => Field::KeepOut,
+            Shape::Body => Field::Body,
+            Shape::Ellipsoid => Field::Ellipsoid,
+        };
+        return Status::InvalidConfig;
+    }
+    match inner.ends {
+        Some(ends) => {
+            // SAFETY: `h` is the block pointer; the first `counts` written.
+            status(unsafe { rebuild(inner, h, counts, ends) })
+        }
+        None => {
+            inner.set_counts(counts);
+            inner.last_field = Field::None;
+            Status::Ok
         }
     }
 }
@@ -183,48 +330,53 @@ pub(crate) unsafe fn add_keep_out<P: Precision>(
     zones: *const P::Sphere,
     n: usize,
 ) -> Status {
-    // SAFETY: forwarded contract.
-    let inner = match unsafe { header::<P>(h) } {
-        Ok(i) => i,
-        Err(s) => return s,
-    };
-    if n == 0 {
-        return Status::Ok;
-    }
-    if let Err(s) = check_ptr(zones) {
-        return s;
-    }
-    let count = inner.zone_count as usize;
-    if count.saturating_add(n) > inner.settings.max_keep_out as usize {
-        return Status::CapacityReached;
-    }
-    // Copy the new zones behind the stored ones: slots the planner does not
-    // see (it borrows only the first `count`), so nothing changes until the
-    // count is raised.
-    let mut any_invalid = false;
-    for i in 0..n {
-        // SAFETY: `zones` points to `n` readable spheres (contract), `i < n`;
-        // spheres are plain numbers.
-        let c = unsafe { ptr::read(zones.add(i)) };
-        let z = P::sphere_in(&c);
-        any_invalid |= !z.is_valid();
-        // SAFETY: `h` is the block pointer (checked by `header`), and
-        // `zone_count = count <= count + i < max_keep_out` (checked above).
-        unsafe { inner.put_zone(h, count + i, z) };
-    }
-    if any_invalid {
-        inner.last_field = Field::KeepOut;
-        return Status::InvalidConfig;
-    }
-    match inner.ends {
-        Some(ends) => {
-            // SAFETY: `h` is the block pointer; `count + n` zones written.
-            status(unsafe { rebuild(inner, h, n, ends) })
+    let convert = |c: &P::Sphere| Item::Sphere(P::sphere_in(c));
+    // SAFETY: forwarded contract; `h` is the header's block pointer.
+    unsafe {
+        match header::<P>(h) {
+            Ok(Block::Point(i)) => add(i, h, zones, n, Shape::Zone, convert),
+            Ok(Block::Body(i)) => add(i, h, zones, n, Shape::Zone, convert),
+            Err(s) => s,
         }
-        None => {
-            inner.zone_count = (count + n) as u32;
-            inner.last_field = Field::None;
-            Status::Ok
+    }
+}
+
+/// `dqrrt_planner_add_body_spheres`.
+///
+/// # Safety
+/// See the exported function.
+pub(crate) unsafe fn add_body_spheres<P: Precision>(
+    h: *mut u8,
+    spheres: *const P::Sphere,
+    n: usize,
+) -> Status {
+    let convert = |c: &P::Sphere| Item::Sphere(P::sphere_in(c));
+    // SAFETY: forwarded contract; `h` is the header's block pointer.
+    unsafe {
+        match header::<P>(h) {
+            Ok(Block::Point(i)) => add(i, h, spheres, n, Shape::Body, convert),
+            Ok(Block::Body(i)) => add(i, h, spheres, n, Shape::Body, convert),
+            Err(s) => s,
+        }
+    }
+}
+
+/// `dqrrt_planner_add_keep_out_ellipsoids`.
+///
+/// # Safety
+/// See the exported function.
+pub(crate) unsafe fn add_keep_out_ellipsoids<P: Precision>(
+    h: *mut u8,
+    ellipsoids: *const P::Ellipsoid,
+    n: usize,
+) -> Status {
+    let convert = |c: &P::Ellipsoid| Item::Ellipsoid(P::ellipsoid_in(c));
+    // SAFETY: forwarded contract; `h` is the header's block pointer.
+    unsafe {
+        match header::<P>(h) {
+            Ok(Block::Point(i)) => add(i, h, ellipsoids, n, Shape::Ellipsoid, convert),
+            Ok(Block::Body(i)) => add(i, h, ellipsoids, n, Shape::Ellipsoid, convert),
+            Err(s) => s,
         }
     }
 }
@@ -240,8 +392,8 @@ pub(crate) unsafe fn set_start_goal<P: Precision>(
     tol: *const P::Tol,
 ) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header::<P>(h) } {
-        Ok(i) => i,
+    let block = match unsafe { header::<P>(h) } {
+        Ok(b) => b,
         Err(s) => return s,
     };
     // SAFETY: forwarded contract.
@@ -254,19 +406,24 @@ pub(crate) unsafe fn set_start_goal<P: Precision>(
         goal: P::pose_in(&g),
         tol: P::tol_in(&t),
     };
-    // SAFETY: `h` is the block pointer; `zone_count` zones written.
-    status(unsafe { rebuild(inner, h, 0, ends) })
+    // SAFETY: `h` is the block pointer; the stored counts are written.
+    status(unsafe {
+        match block {
+            Block::Point(i) => rebuild(i, h, i.counts(), ends),
+            Block::Body(i) => rebuild(i, h, i.counts(), ends),
+        }
+    })
 }
 
 /// The planner, or `WrongState` before start/goal.
-fn ready<P: Precision>(inner: &Inner<P>) -> Result<&Planner<'static, P::R, P::Index, K>, Status> {
+fn ready<P: Precision, K: Kind<P>>(inner: &Inner<P, K>) -> Result<&K::Live, Status> {
     match (&inner.planner, inner.state) {
         (Some(p), READY) => Ok(p),
         _ => Err(Status::WrongState),
     }
 }
 
-fn progress_of<P: Precision>(p: &Planner<'static, P::R, P::Index, K>) -> P::Progress {
+fn progress_of<P: Precision>(p: &impl Live<P::R>) -> P::Progress {
     P::progress_out(&p.progress(), p.first_solution_iteration())
 }
 
@@ -280,10 +437,24 @@ pub(crate) unsafe fn run<P: Precision>(
     progress_out: *mut P::Progress,
 ) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header::<P>(h) } {
-        Ok(i) => i,
-        Err(s) => return s,
-    };
+    unsafe {
+        match header::<P>(h) {
+            Ok(Block::Point(i)) => run_on::<P, _>(i, iterations, progress_out),
+            Ok(Block::Body(i)) => run_on::<P, _>(i, iterations, progress_out),
+            Err(s) => s,
+        }
+    }
+}
+
+/// `run` on a block of kind `K`.
+///
+/// # Safety
+/// `progress_out` is NULL or writable for one progress.
+unsafe fn run_on<P: Precision, K: Kind<P>>(
+    inner: &mut Inner<P, K>,
+    iterations: u32,
+    progress_out: *mut P::Progress,
+) -> Status {
     if !progress_out.is_null() && !progress_out.is_aligned() {
         return Status::BadAlignment;
     }
@@ -305,20 +476,25 @@ pub(crate) unsafe fn run<P: Precision>(
 /// See the exported function.
 pub(crate) unsafe fn progress<P: Precision>(h: *const u8, out: *mut P::Progress) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header_ref::<P>(h) } {
-        Ok(i) => i,
+    let block = match unsafe { header_ref::<P>(h) } {
+        Ok(b) => b,
         Err(s) => return s,
     };
     if let Err(s) = check_ptr(out) {
         return s;
     }
-    let p = match ready(inner) {
-        Ok(p) => p,
-        Err(s) => return s,
+    let pr = match block {
+        BlockRef::Point(i) => ready(i).map(progress_of::<P>),
+        BlockRef::Body(i) => ready(i).map(progress_of::<P>),
     };
-    // SAFETY: checked; writable by the contract.
-    unsafe { out.write(progress_of::<P>(p)) };
-    Status::Ok
+    match pr {
+        Ok(pr) => {
+            // SAFETY: checked; writable by the contract.
+            unsafe { out.write(pr) };
+            Status::Ok
+        }
+        Err(s) => s,
+    }
 }
 
 // The C pose and the Rust pose have one layout, so paths are written
@@ -361,8 +537,8 @@ pub(crate) unsafe fn path<P: Precision>(
     len_out: *mut usize,
 ) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header_ref::<P>(h) } {
-        Ok(i) => i,
+    let block = match unsafe { header_ref::<P>(h) } {
+        Ok(b) => b,
         Err(s) => return s,
     };
     if let Err(s) = check_ptr(len_out) {
@@ -373,6 +549,27 @@ pub(crate) unsafe fn path<P: Precision>(
     {
         return s;
     }
+    // SAFETY: forwarded contract; the pointers were checked.
+    unsafe {
+        match block {
+            BlockRef::Point(i) => path_on::<P, _>(i, which, buf, len, len_out),
+            BlockRef::Body(i) => path_on::<P, _>(i, which, buf, len, len_out),
+        }
+    }
+}
+
+/// `path` on a block of kind `K`.
+///
+/// # Safety
+/// `len_out` is non-NULL, aligned and writable; `buf` is non-NULL, aligned
+/// and writable for `len` poses when `len > 0`.
+unsafe fn path_on<P: Precision, K: Kind<P>>(
+    inner: &Inner<P, K>,
+    which: Which<P::R>,
+    buf: *mut P::Pose,
+    len: usize,
+    len_out: *mut usize,
+) -> Status {
     let p = match ready(inner) {
         Ok(p) => p,
         Err(s) => return s,
@@ -422,10 +619,15 @@ pub(crate) unsafe fn path<P: Precision>(
 /// See the exported function.
 pub(crate) unsafe fn reset<P: Precision>(h: *mut u8) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header::<P>(h) } {
-        Ok(i) => i,
-        Err(s) => return s,
-    };
+    match unsafe { header::<P>(h) } {
+        Ok(Block::Point(i)) => reset_on::<P, _>(i),
+        Ok(Block::Body(i)) => reset_on::<P, _>(i),
+        Err(s) => s,
+    }
+}
+
+/// `reset` on a block of kind `K`.
+fn reset_on<P: Precision, K: Kind<P>>(inner: &mut Inner<P, K>) -> Status {
     match (&mut inner.planner, inner.state) {
         (Some(p), READY) => {
             p.reset();
@@ -441,15 +643,16 @@ pub(crate) unsafe fn reset<P: Precision>(h: *mut u8) -> Status {
 /// See the exported function.
 pub(crate) unsafe fn last_error_field<P: Precision>(h: *const u8, out: *mut Field) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header_ref::<P>(h) } {
-        Ok(i) => i,
+    let field = match unsafe { header_ref::<P>(h) } {
+        Ok(BlockRef::Point(i)) => i.last_field,
+        Ok(BlockRef::Body(i)) => i.last_field,
         Err(s) => return s,
     };
     if let Err(s) = check_ptr(out) {
         return s;
     }
     // SAFETY: checked; writable by the contract.
-    unsafe { out.write(inner.last_field) };
+    unsafe { out.write(field) };
     Status::Ok
 }
 
@@ -459,10 +662,15 @@ pub(crate) unsafe fn last_error_field<P: Precision>(h: *const u8, out: *mut Fiel
 /// See the exported function.
 pub(crate) unsafe fn deinit<P: Precision>(h: *mut u8) -> Status {
     // SAFETY: forwarded contract.
-    let inner = match unsafe { header::<P>(h) } {
-        Ok(i) => i,
-        Err(s) => return s,
-    };
+    match unsafe { header::<P>(h) } {
+        Ok(Block::Point(i)) => deinit_on::<P, _>(i),
+        Ok(Block::Body(i)) => deinit_on::<P, _>(i),
+        Err(s) => s,
+    }
+}
+
+/// `deinit` on a block of kind `K`.
+fn deinit_on<P: Precision, K: Kind<P>>(inner: &mut Inner<P, K>) -> Status {
     inner.planner = None;
     inner.ends = None;
     inner.state = 0;

@@ -1,11 +1,11 @@
 //! The C value types: status codes, field names, enumerations, and the
 //! `#[repr(C)]` structs in both precisions.
 //!
-//! Every struct that C fills in (config, pose, sphere, tolerance) holds only
-//! numbers, so any bit pattern a C caller leaves in it is a valid Rust value;
-//! enumerations inside those structs are therefore plain `uint32_t` fields
-//! that the library checks. Enumerations that only the library writes
-//! (status, field) are real C enums of `int32_t` size.
+//! Every struct that C fills in (config, pose, sphere, ellipsoid, tolerance)
+//! holds only numbers, so any bit pattern a C caller leaves in it is a valid
+//! Rust value; enumerations inside those structs are therefore plain
+//! `uint32_t` fields that the library checks. Enumerations that only the
+//! library writes (status, field) are real C enums of `int32_t` size.
 //!
 //! Numbering: every status and field value is written out explicitly and
 //! never reused. A retired value stays here as a comment.
@@ -40,11 +40,13 @@ pub enum dqrrt_status {
     /// by `dqrrt_config_check` (for init) or `dqrrt_planner_last_error_field`
     /// (for calls on a planner).
     InvalidConfig = 4,
-    /// The start pose lies inside (or on) a keep-out zone.
+    /// The chaser at the start pose (its origin, or with a body any body
+    /// sphere) lies inside (or on) a keep-out zone or ellipsoid.
     StartInCollision = 5,
-    /// The goal pose lies inside (or on) a keep-out zone.
+    /// The chaser at the goal pose, as for `START_IN_COLLISION`.
     GoalInCollision = 6,
-    /// More keep-out zones than `max_keep_out` would be stored.
+    /// More keep-out zones, body spheres or ellipsoids than `max_keep_out`,
+    /// `max_body_spheres` or `max_ellipsoids` would be stored.
     CapacityReached = 7,
     /// No node has reached the goal region yet, so there is no path.
     NoSolution = 8,
@@ -100,8 +102,9 @@ pub enum dqrrt_config_field {
     /// `steering` is not a `dqrrt_steering` value.
     Steering = 13,
     /// The start pose is not finite, has a zero (or too small) quaternion,
-    /// lies outside the bounds, lies in a keep-out zone, or (planar bounds)
-    /// rotates about another axis than the plane's normal.
+    /// lies outside the bounds, puts the chaser in a keep-out zone or
+    /// ellipsoid, or (planar bounds) rotates about another axis than the
+    /// plane's normal.
     Start = 14,
     /// The goal pose, for the same reasons as `START`.
     Goal = 15,
@@ -114,11 +117,17 @@ pub enum dqrrt_config_field {
     /// this capacity.
     Index = 18,
     /// A body sphere of the chaser has a non-finite offset or a radius that
-    /// is not positive and finite.
+    /// is not positive and finite (or the body's extent, the largest
+    /// `|offset| + radius`, overflows).
     Body = 19,
     /// A keep-out ellipsoid has a non-finite centre, a semi-axis that is
     /// not positive and finite, or an orientation that cannot be normalised.
     Ellipsoid = 20,
+    /// The memory `max_body_spheres` body spheres need overflows `size_t`.
+    MaxBodySpheres = 21,
+    /// The memory `max_ellipsoids` keep-out ellipsoids need overflows
+    /// `size_t`.
+    MaxEllipsoids = 22,
     /// A reason this version of the library has no name for.
     Other = 99,
 }
@@ -204,18 +213,22 @@ pub struct dqrrt_bounds_f32 {
     pub max: [f32; 3],
 }
 
-/// A spherical keep-out zone (double): every pose's position must stay
-/// strictly outside.
+/// A sphere (double): a keep-out zone (`dqrrt_planner_add_keep_out`; the
+/// chaser, each of its body spheres or its origin, must stay strictly
+/// outside), or a body sphere of the chaser
+/// (`dqrrt_planner_add_body_spheres`; `center` is then its offset in the
+/// body frame).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct dqrrt_sphere {
-    /// Center `x, y, z` (m).
+    /// Center `x, y, z` (m): world frame for a zone, body frame for a body
+    /// sphere.
     pub center: [f64; 3],
     /// Radius (m), positive.
     pub radius: f64,
 }
 
-/// A spherical keep-out zone (float): as `dqrrt_sphere`.
+/// A sphere (float): as `dqrrt_sphere`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct dqrrt_sphere_f32 {
@@ -223,6 +236,32 @@ pub struct dqrrt_sphere_f32 {
     pub center: [f32; 3],
     /// Radius (m), positive.
     pub radius: f32,
+}
+
+/// A keep-out ellipsoid (double): every body sphere (the body origin, for a
+/// point chaser) must stay farther than its own radius from it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_ellipsoid {
+    /// Center `x, y, z` (m), world frame.
+    pub center: [f64; 3],
+    /// Semi-axes (m) along the ellipsoid's own `x, y, z` axes, positive.
+    pub semi_axes: [f64; 3],
+    /// `w, x, y, z` (scalar first), rotating the ellipsoid's axes into the
+    /// world frame. Normalised by the library; must not be zero.
+    pub orientation: [f64; 4],
+}
+
+/// A keep-out ellipsoid (float): as `dqrrt_ellipsoid`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_ellipsoid_f32 {
+    /// Center `x, y, z` (m).
+    pub center: [f32; 3],
+    /// Semi-axes (m), positive.
+    pub semi_axes: [f32; 3],
+    /// `w, x, y, z` (scalar first).
+    pub orientation: [f32; 4],
 }
 
 /// The goal region (double): both tolerances must hold.
@@ -287,6 +326,11 @@ pub struct dqrrt_config {
     pub steering: u32,
     /// A `dqrrt_rewire` value.
     pub rewire: u32,
+    /// Body sphere capacity (0, the default: a point chaser); sizes the
+    /// memory.
+    pub max_body_spheres: u32,
+    /// Keep-out ellipsoid capacity (0, the default); sizes the memory.
+    pub max_ellipsoids: u32,
 }
 
 /// Every planner setting (float): as `dqrrt_config`.
@@ -321,6 +365,10 @@ pub struct dqrrt_config_f32 {
     pub steering: u32,
     /// A `dqrrt_rewire` value.
     pub rewire: u32,
+    /// Body sphere capacity (0: a point chaser).
+    pub max_body_spheres: u32,
+    /// Keep-out ellipsoid capacity.
+    pub max_ellipsoids: u32,
 }
 
 /// The planner's state after a call (double).

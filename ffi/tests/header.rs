@@ -55,7 +55,7 @@ fn status_constants_match_the_library() {
 #[test]
 fn field_constants_match_the_library() {
     let c = constants(&header(), "DQRRT_CONFIG_FIELD_");
-    assert_eq!(c.len(), 22, "{c:?}");
+    assert_eq!(c.len(), 24, "{c:?}");
     let mut seen = std::collections::HashSet::new();
     for (n, v) in &c {
         assert!(seen.insert(*v), "field number {v} used twice");
@@ -127,9 +127,24 @@ fn exports_of(file: &str) -> Vec<String> {
         .collect()
 }
 
+/// Per-precision exports the C-API fuzz target does not bind yet: the body
+/// and ellipsoid calls of issue 22, added in this crate while `fuzz/` is
+/// extended to bodies and ellipsoids separately. Each entry must still be
+/// missing from the target (the test fails once the target binds it), so
+/// the list can only shrink; the harness must bind them all.
+const NOT_YET_IN_THE_FUZZ_TARGET: &[&str] = &[
+    "dqrrt_planner_size_for",
+    "dqrrt_planner_size_for_f32",
+    "dqrrt_planner_add_body_spheres",
+    "dqrrt_planner_add_body_spheres_f32",
+    "dqrrt_planner_add_keep_out_ellipsoids",
+    "dqrrt_planner_add_keep_out_ellipsoids_f32",
+];
+
 /// The shared test harness (`tests/common`) and the C-API fuzz target bind
 /// the per-precision functions by name in lists kept by hand: a function
-/// missing from one of them would go untested in that precision there.
+/// missing from one of them would go untested in that precision there
+/// (for the fuzz target, but for [`NOT_YET_IN_THE_FUZZ_TARGET`]).
 #[test]
 fn every_per_precision_export_is_bound_by_the_harness_and_the_fuzz_target() {
     let f32_names = exports_of("api_f32.rs");
@@ -138,15 +153,28 @@ fn every_per_precision_export_is_bound_by_the_harness_and_the_fuzz_target() {
         .filter(|e| f32_names.contains(&format!("{e}_f32")))
         .flat_map(|e| [format!("{e}_f32"), e])
         .collect();
-    assert!(per_precision.len() >= 28, "{per_precision:?}");
+    assert!(per_precision.len() >= 34, "{per_precision:?}");
+    for e in NOT_YET_IN_THE_FUZZ_TARGET {
+        assert!(per_precision.iter().any(|p| p == e), "{e} is not an export");
+    }
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    for user in ["tests/common/mod.rs", "../fuzz/fuzz_targets/capi.rs"] {
+    for (user, exempt) in [
+        ("tests/common/mod.rs", &[][..]),
+        ("../fuzz/fuzz_targets/capi.rs", NOT_YET_IN_THE_FUZZ_TARGET),
+    ] {
         let text = std::fs::read_to_string(dir.join(user)).expect("binding list");
         let words: std::collections::HashSet<&str> = text
             .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
             .collect();
         for e in &per_precision {
-            assert!(words.contains(e.as_str()), "{user} does not bind {e}");
+            if exempt.contains(&e.as_str()) {
+                assert!(
+                    !words.contains(e.as_str()),
+                    "{user} binds {e} now: drop it from NOT_YET_IN_THE_FUZZ_TARGET"
+                );
+            } else {
+                assert!(words.contains(e.as_str()), "{user} does not bind {e}");
+            }
         }
     }
 }
@@ -179,6 +207,7 @@ fn float_structs_have_the_double_structs_fields() {
         "dqrrt_bounds",
         "dqrrt_config",
         "dqrrt_sphere",
+        "dqrrt_ellipsoid",
         "dqrrt_pose",
         "dqrrt_goal_tolerance",
         "dqrrt_progress",

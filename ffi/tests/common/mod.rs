@@ -22,6 +22,8 @@ pub trait Api {
     type Pose: Copy + Default + PartialEq + core::fmt::Debug;
     /// C sphere.
     type Sphere: Copy;
+    /// C ellipsoid.
+    type Ellipsoid: Copy;
     /// C goal tolerance.
     type Tol: Copy;
     /// C config.
@@ -34,6 +36,7 @@ pub trait Api {
     fn config(c: &dqrrt_config) -> Self::Config;
     fn pose(p: &dqrrt_pose) -> Self::Pose;
     fn sphere(s: &dqrrt_sphere) -> Self::Sphere;
+    fn ellipsoid(e: &dqrrt_ellipsoid) -> Self::Ellipsoid;
     fn tol(t: &dqrrt_goal_tolerance) -> Self::Tol;
     /// The seven numbers of a pose as `f64` (exact).
     fn pose_f64(p: &Self::Pose) -> [f64; 7];
@@ -43,6 +46,7 @@ pub trait Api {
     fn parts(p: &Self::Progress) -> (u32, u32, f64, bool, bool, u32);
 
     fn size(max_nodes: u32, max_keep_out: u32) -> usize;
+    unsafe fn size_for(c: *const Self::Config) -> usize;
     fn align() -> usize;
     unsafe fn config_default(out: *mut Self::Config) -> dqrrt_status;
     unsafe fn config_check(c: *const Self::Config, f: *mut dqrrt_config_field) -> dqrrt_status;
@@ -54,6 +58,16 @@ pub trait Api {
     ) -> dqrrt_status;
     unsafe fn add_keep_out(p: *mut Self::Planner, z: *const Self::Sphere, n: usize)
     -> dqrrt_status;
+    unsafe fn add_body_spheres(
+        p: *mut Self::Planner,
+        b: *const Self::Sphere,
+        n: usize,
+    ) -> dqrrt_status;
+    unsafe fn add_keep_out_ellipsoids(
+        p: *mut Self::Planner,
+        e: *const Self::Ellipsoid,
+        n: usize,
+    ) -> dqrrt_status;
     unsafe fn set_start_goal(
         p: *mut Self::Planner,
         s: *const Self::Pose,
@@ -84,10 +98,11 @@ pub trait Api {
 }
 
 macro_rules! api {
-    ($name:ident, $label:literal, $r:ty, $pose:ident, $sphere:ident, $tol:ident, $cfg:ident, $bounds:ident,
-     $progress:ident, $planner:ident, $size:ident, $align:ident, $default:ident, $check:ident, $init:ident,
-     $add:ident, $set:ident, $run:ident, $prog:ident, $path:ident, $dense:ident, $reset:ident,
-     $last:ident, $deinit:ident) => {
+    ($name:ident, $label:literal, $r:ty, $pose:ident, $sphere:ident, $ellipsoid:ident, $tol:ident,
+     $cfg:ident, $bounds:ident, $progress:ident, $planner:ident, $size:ident, $size_for:ident,
+     $align:ident, $default:ident, $check:ident, $init:ident, $add:ident, $add_body:ident,
+     $add_ellipsoids:ident, $set:ident, $run:ident, $prog:ident, $path:ident, $dense:ident,
+     $reset:ident, $last:ident, $deinit:ident) => {
         /// The C API in this precision.
         pub struct $name;
 
@@ -96,6 +111,7 @@ macro_rules! api {
             type R = $r;
             type Pose = $pose;
             type Sphere = $sphere;
+            type Ellipsoid = $ellipsoid;
             type Tol = $tol;
             type Config = $cfg;
             type Progress = $progress;
@@ -126,6 +142,14 @@ macro_rules! api {
                     radius: s.radius as $r,
                 }
             }
+            fn ellipsoid(e: &dqrrt_ellipsoid) -> $ellipsoid {
+                let (c, a, q) = (e.center, e.semi_axes, e.orientation);
+                $ellipsoid {
+                    center: [c[0] as $r, c[1] as $r, c[2] as $r],
+                    semi_axes: [a[0] as $r, a[1] as $r, a[2] as $r],
+                    orientation: [q[0] as $r, q[1] as $r, q[2] as $r, q[3] as $r],
+                }
+            }
             fn tol(t: &dqrrt_goal_tolerance) -> $tol {
                 $tol {
                     translation: t.translation as $r,
@@ -153,6 +177,9 @@ macro_rules! api {
             fn size(n: u32, k: u32) -> usize {
                 $size(n, k)
             }
+            unsafe fn size_for(c: *const $cfg) -> usize {
+                unsafe { $size_for(c) }
+            }
             fn align() -> usize {
                 $align()
             }
@@ -172,6 +199,20 @@ macro_rules! api {
             }
             unsafe fn add_keep_out(p: *mut $planner, z: *const $sphere, n: usize) -> dqrrt_status {
                 unsafe { $add(p, z, n) }
+            }
+            unsafe fn add_body_spheres(
+                p: *mut $planner,
+                b: *const $sphere,
+                n: usize,
+            ) -> dqrrt_status {
+                unsafe { $add_body(p, b, n) }
+            }
+            unsafe fn add_keep_out_ellipsoids(
+                p: *mut $planner,
+                e: *const $ellipsoid,
+                n: usize,
+            ) -> dqrrt_status {
+                unsafe { $add_ellipsoids(p, e, n) }
             }
             unsafe fn set_start_goal(
                 p: *mut $planner,
@@ -253,6 +294,8 @@ impl From<Cfg<dqrrt_bounds_f32>> for dqrrt_config_f32 {
             max_neighbours: c.max_neighbours,
             steering: c.steering,
             rewire: c.rewire,
+            max_body_spheres: c.max_body_spheres,
+            max_ellipsoids: c.max_ellipsoids,
         }
     }
 }
@@ -263,17 +306,21 @@ api!(
     f64,
     dqrrt_pose,
     dqrrt_sphere,
+    dqrrt_ellipsoid,
     dqrrt_goal_tolerance,
     dqrrt_config,
     dqrrt_bounds,
     dqrrt_progress,
     dqrrt_planner,
     dqrrt_planner_size,
+    dqrrt_planner_size_for,
     dqrrt_planner_align,
     dqrrt_config_default,
     dqrrt_config_check,
     dqrrt_planner_init,
     dqrrt_planner_add_keep_out,
+    dqrrt_planner_add_body_spheres,
+    dqrrt_planner_add_keep_out_ellipsoids,
     dqrrt_planner_set_start_goal,
     dqrrt_planner_run,
     dqrrt_planner_progress,
@@ -289,17 +336,21 @@ api!(
     f32,
     dqrrt_pose_f32,
     dqrrt_sphere_f32,
+    dqrrt_ellipsoid_f32,
     dqrrt_goal_tolerance_f32,
     dqrrt_config_f32,
     dqrrt_bounds_f32,
     dqrrt_progress_f32,
     dqrrt_planner_f32,
     dqrrt_planner_size_f32,
+    dqrrt_planner_size_for_f32,
     dqrrt_planner_align_f32,
     dqrrt_config_default_f32,
     dqrrt_config_check_f32,
     dqrrt_planner_init_f32,
     dqrrt_planner_add_keep_out_f32,
+    dqrrt_planner_add_body_spheres_f32,
+    dqrrt_planner_add_keep_out_ellipsoids_f32,
     dqrrt_planner_set_start_goal_f32,
     dqrrt_planner_run_f32,
     dqrrt_planner_progress_f32,
