@@ -1,8 +1,8 @@
 //! The C API's status codes, called from Rust: NULL, short and misaligned
 //! memory and buffers, every bad configuration field, calls before init,
-//! in the wrong state, after reset and after deinit, a moved block, and the
-//! rule that an error leaves the planner as it was. Every test runs in both
-//! precisions.
+//! in the wrong state, after reset and after deinit, a moved block, bad
+//! body spheres and ellipsoids, and the rule that an error leaves the
+//! planner as it was. Every test runs in both precisions.
 
 mod common;
 
@@ -32,6 +32,11 @@ both!(
     run_with_misaligned_progress_runs_nothing,
     handles_of_the_other_precision_are_refused,
     default_config_is_the_rust_default,
+    size_for_counts_every_capacity,
+    point_blocks_have_no_room_for_shapes,
+    body_and_ellipsoid_errors_add_nothing,
+    shapes_that_collide_at_the_ends_change_nothing,
+    body_blocks_are_checked_like_point_blocks,
 );
 
 use dqrrt_status as S;
@@ -748,4 +753,486 @@ fn default_config_is_the_rust_default<A: Api>() {
     assert_eq!(d.steering, dqrrt_steering::Screw as u32);
     let mut f = dqrrt_config_field::Other;
     unsafe { assert_eq!(A::config_check(&c, &mut f), S::Ok) };
+}
+
+// ---------------------------------------------------------------------------
+// Body spheres and keep-out ellipsoids
+
+/// The test problem's config with room for `body` body spheres and
+/// `ellipsoids` ellipsoids.
+fn shape_config(body: u32, ellipsoids: u32) -> dqrrt_config {
+    let mut c = base_config();
+    c.max_body_spheres = body;
+    c.max_ellipsoids = ellipsoids;
+    c
+}
+
+fn sphere(center: [f64; 3], radius: f64) -> dqrrt_sphere {
+    dqrrt_sphere { center, radius }
+}
+
+/// A 2 m bus at the origin and one wing sphere: clear of the middle zone at
+/// the test problem's start and goal.
+fn small_body() -> [dqrrt_sphere; 2] {
+    [sphere([0.0; 3], 2.0), sphere([0.0, 3.0, 0.0], 0.5)]
+}
+
+fn ellipsoid(center: [f64; 3], semi_axes: [f64; 3], orientation: [f64; 4]) -> dqrrt_ellipsoid {
+    dqrrt_ellipsoid {
+        center,
+        semi_axes,
+        orientation,
+    }
+}
+
+/// A turned ellipsoid far from the test problem's start, goal and zone.
+fn far_ellipsoid() -> dqrrt_ellipsoid {
+    ellipsoid([80.0, 20.0, 80.0], [6.0, 3.0, 2.0], [0.9, 0.1, 0.3, 0.2])
+}
+
+/// Inits a planner with config `c` in `b`.
+fn init_in<A: Api>(b: &mut Block, c: &dqrrt_config) -> *mut A::Planner {
+    let cfg = A::config(c);
+    let mut p: *mut A::Planner = null_mut();
+    unsafe { assert_eq!(A::init(b.ptr(0), b.len(), &cfg, &mut p), S::Ok) };
+    p
+}
+
+fn field_of<A: Api>(p: *const A::Planner) -> dqrrt_config_field {
+    let mut f = dqrrt_config_field::Other;
+    unsafe { assert_eq!(A::last_error_field(p, &mut f), S::Ok) };
+    f
+}
+
+fn size_for_counts_every_capacity<A: Api>() {
+    let size_for = |c: &dqrrt_config| unsafe { A::size_for(&A::config(c)) };
+    unsafe { assert_eq!(A::size_for(null()), 0, "NULL") };
+    let mut raw = words_for::<A::Config>(1);
+    let odd = misaligned::<A::Config>(&mut raw);
+    unsafe {
+        odd.write_unaligned(A::config(&shape_config(2, 1)));
+        assert_eq!(A::size_for(odd), 0, "misaligned");
+    }
+    // no room for shapes: exactly dqrrt_planner_size
+    for (n, k) in [(1, 0), (2, 1), (300, 4), (4096, 30), (100_000, 300)] {
+        let mut c = shape_config(0, 0);
+        c.max_nodes = n;
+        c.max_keep_out = k;
+        assert_eq!(size_for(&c), A::size(n, k), "{} {n} {k}", A::NAME);
+    }
+    let mut none = shape_config(0, 0);
+    none.max_nodes = 0;
+    assert_eq!(size_for(&none), 0, "no planner without nodes");
+    none.max_body_spheres = 3;
+    assert_eq!(size_for(&none), 0, "no planner without nodes, body or not");
+    // a body block: a larger header, then the spheres and the ellipsoids
+    let scalar = std::mem::size_of::<A::R>();
+    let point = A::size(300, 4);
+    let one = size_for(&shape_config(1, 0));
+    let header = one - point - 4 * scalar;
+    assert!(
+        header > 0 && header < 1024,
+        "{}: a body block's header costs {header} bytes more",
+        A::NAME
+    );
+    assert_eq!(
+        size_for(&shape_config(2, 0)) - one,
+        4 * scalar,
+        "a body sphere"
+    );
+    assert_eq!(
+        size_for(&shape_config(2, 2)) - size_for(&shape_config(2, 1)),
+        10 * scalar,
+        "an ellipsoid: center, semi-axes, orientation"
+    );
+    assert_eq!(
+        size_for(&shape_config(0, 1)),
+        point + header + 10 * scalar,
+        "ellipsoids alone make a body block"
+    );
+    // init needs exactly that much
+    let c = shape_config(3, 2);
+    let need = size_for(&c);
+    let mut b = Block::new(need, 0);
+    let cfg = A::config(&c);
+    let mut p: *mut A::Planner = null_mut();
+    let mut f = dqrrt_config_field::Other;
+    unsafe {
+        assert_eq!(A::config_check(&cfg, &mut f), S::Ok);
+        assert_eq!(f, dqrrt_config_field::None);
+        assert_eq!(
+            A::init(b.ptr(0), A::size(300, 4), &cfg, &mut p),
+            S::BufferTooSmall
+        );
+        assert_eq!(A::init(b.ptr(0), need - 1, &cfg, &mut p), S::BufferTooSmall);
+        assert!(p.is_null());
+        assert_eq!(A::init(b.ptr(0), need, &cfg, &mut p), S::Ok);
+    }
+}
+
+fn point_blocks_have_no_room_for_shapes<A: Api>() {
+    let mut b = Block::new(A::size(300, 4), 0);
+    let p = ready::<A>(&mut b, &base_config());
+    unsafe { assert_eq!(A::run(p, 50, null_mut()), S::Ok) };
+    let before = progress::<A>(p);
+    let body = A::sphere(&small_body()[0]);
+    let e = A::ellipsoid(&far_ellipsoid());
+    unsafe {
+        assert_eq!(A::add_body_spheres(p, &body, 1), S::CapacityReached);
+        assert_eq!(A::add_keep_out_ellipsoids(p, &e, 1), S::CapacityReached);
+        assert_eq!(A::add_body_spheres(p, null(), 1), S::NullPointer);
+        assert_eq!(A::add_keep_out_ellipsoids(p, null(), 1), S::NullPointer);
+        assert_eq!(A::add_body_spheres(p, null(), 0), S::Ok);
+        assert_eq!(A::add_keep_out_ellipsoids(p, null(), 0), S::Ok);
+    }
+    assert_eq!(progress::<A>(p), before, "nothing was rebuilt");
+    assert_eq!(field_of::<A>(p), dqrrt_config_field::None);
+}
+
+/// One bad body sphere per way to be bad.
+fn bad_body_spheres() -> Vec<(&'static str, dqrrt_sphere)> {
+    vec![
+        ("radius 0", sphere([0.0; 3], 0.0)),
+        ("radius -0", sphere([0.0; 3], -0.0)),
+        ("radius negative", sphere([0.0; 3], -1.0)),
+        ("radius NaN", sphere([0.0; 3], f64::NAN)),
+        ("radius infinite", sphere([0.0; 3], f64::INFINITY)),
+        ("offset NaN", sphere([0.0, f64::NAN, 0.0], 1.0)),
+        (
+            "offset infinite",
+            sphere([f64::NEG_INFINITY, 0.0, 0.0], 1.0),
+        ),
+        // finite in double, but |offset| overflows (infinite in float)
+        ("extent overflows", sphere([1e300, 1e300, 0.0], 1.0)),
+    ]
+}
+
+/// One bad ellipsoid per way to be bad.
+fn bad_ellipsoids() -> Vec<(&'static str, dqrrt_ellipsoid)> {
+    let ok = far_ellipsoid();
+    let with_axes = |a: [f64; 3]| dqrrt_ellipsoid { semi_axes: a, ..ok };
+    let with_q = |q: [f64; 4]| dqrrt_ellipsoid {
+        orientation: q,
+        ..ok
+    };
+    vec![
+        ("semi-axis 0", with_axes([6.0, 0.0, 2.0])),
+        ("semi-axis negative", with_axes([6.0, 3.0, -2.0])),
+        ("semi-axis NaN", with_axes([f64::NAN, 3.0, 2.0])),
+        ("semi-axis infinite", with_axes([6.0, f64::INFINITY, 2.0])),
+        (
+            "center NaN",
+            dqrrt_ellipsoid {
+                center: [80.0, f64::NAN, 80.0],
+                ..ok
+            },
+        ),
+        ("orientation zero", with_q([0.0; 4])),
+        ("orientation NaN", with_q([f64::NAN, 0.0, 0.0, 0.0])),
+        (
+            "orientation infinite",
+            with_q([1.0, f64::INFINITY, 0.0, 0.0]),
+        ),
+        ("orientation too small", with_q([1e-200, 0.0, 0.0, 0.0])),
+    ]
+}
+
+fn body_and_ellipsoid_errors_add_nothing<A: Api>() {
+    use dqrrt_config_field as F;
+    let c = shape_config(2, 2);
+    let mut b = Block::new(unsafe { A::size_for(&A::config(&c)) }, 0);
+    let p = init_in::<A>(&mut b, &c);
+    let good = A::sphere(&small_body()[1]);
+    let e = A::ellipsoid(&far_ellipsoid());
+    unsafe {
+        assert_eq!(A::add_body_spheres(p, null(), 1), S::NullPointer);
+        assert_eq!(A::add_keep_out_ellipsoids(p, null(), 1), S::NullPointer);
+        for (what, bad) in bad_body_spheres() {
+            // a valid sphere followed by a bad one: neither is added
+            let pair = [good, A::sphere(&bad)];
+            assert_eq!(
+                A::add_body_spheres(p, pair.as_ptr(), 2),
+                S::InvalidConfig,
+                "{}: {what}",
+                A::NAME
+            );
+            assert_eq!(field_of::<A>(p), F::Body, "{}: {what}", A::NAME);
+        }
+        for (what, bad) in bad_ellipsoids() {
+            let pair = [e, A::ellipsoid(&bad)];
+            assert_eq!(
+                A::add_keep_out_ellipsoids(p, pair.as_ptr(), 2),
+                S::InvalidConfig,
+                "{}: {what}",
+                A::NAME
+            );
+            assert_eq!(field_of::<A>(p), F::Ellipsoid, "{}: {what}", A::NAME);
+        }
+        let three = [good; 3];
+        assert_eq!(
+            A::add_body_spheres(p, three.as_ptr(), 3),
+            S::CapacityReached
+        );
+        let three = [e; 3];
+        assert_eq!(
+            A::add_keep_out_ellipsoids(p, three.as_ptr(), 3),
+            S::CapacityReached
+        );
+        // nothing was added by the failures: both slots of each are free
+        let two = [good; 2];
+        assert_eq!(A::add_body_spheres(p, two.as_ptr(), 2), S::Ok);
+        assert_eq!(field_of::<A>(p), F::None);
+        assert_eq!(A::add_body_spheres(p, two.as_ptr(), 1), S::CapacityReached);
+        let two = [e; 2];
+        assert_eq!(A::add_keep_out_ellipsoids(p, two.as_ptr(), 2), S::Ok);
+        assert_eq!(
+            A::add_keep_out_ellipsoids(p, two.as_ptr(), 1),
+            S::CapacityReached
+        );
+        // and the planner built from them plans
+        let z = A::sphere(&middle_zone());
+        assert_eq!(A::add_keep_out(p, &z, 1), S::Ok);
+        let (s, g, t) = (A::pose(&start()), A::pose(&goal()), A::tol(&tolerance()));
+        assert_eq!(A::set_start_goal(p, &s, &g, &t), S::Ok);
+        assert_eq!(A::run(p, 10, null_mut()), S::Ok);
+    }
+    assert_eq!(A::parts(&progress::<A>(p)).0, 10);
+}
+
+/// A planner of the test problem with the small body, the middle zone and
+/// a far ellipsoid, with room for one more body sphere and ellipsoid.
+fn ready_body<A: Api>(b: &mut Block) -> *mut A::Planner {
+    let p = init_in::<A>(b, &shape_config(3, 2));
+    let body = small_body().map(|s| A::sphere(&s));
+    let (z, e) = (A::sphere(&middle_zone()), A::ellipsoid(&far_ellipsoid()));
+    let (s, g, t) = (A::pose(&start()), A::pose(&goal()), A::tol(&tolerance()));
+    unsafe {
+        assert_eq!(A::add_keep_out(p, &z, 1), S::Ok);
+        assert_eq!(A::add_body_spheres(p, body.as_ptr(), 2), S::Ok);
+        assert_eq!(A::add_keep_out_ellipsoids(p, &e, 1), S::Ok);
+        assert_eq!(A::set_start_goal(p, &s, &g, &t), S::Ok);
+    }
+    p
+}
+
+fn body_block<A: Api>() -> Block {
+    Block::new(unsafe { A::size_for(&A::config(&shape_config(3, 2))) }, 0)
+}
+
+fn shapes_that_collide_at_the_ends_change_nothing<A: Api>() {
+    use dqrrt_config_field as F;
+    let mut b = body_block::<A>();
+    let p = ready_body::<A>(&mut b);
+    let mut pr = A::Progress::default();
+    let mut rounds = 0;
+    while !A::parts(&pr).3 && rounds < 40 {
+        unsafe { assert_eq!(A::run(p, 100, &mut pr), S::Ok) };
+        rounds += 1;
+    }
+    assert!(A::parts(&pr).3, "{}: the body problem is solved", A::NAME);
+    let before = progress::<A>(p);
+    let path_before = path::<A>(p);
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    // at the start (identity) this body sphere lies in the middle zone; at
+    // the goal (a quarter turn about z) the other one does
+    let over_start = A::sphere(&sphere([25.0, 25.0, 22.0], 1.0));
+    let over_goal = A::sphere(&sphere([-30.0, 30.0, -30.0], 1.0));
+    let around_goal = A::ellipsoid(&ellipsoid(
+        [60.0, 61.0, 60.0],
+        [3.0, 2.0, 1.5],
+        [h, 0.0, h, 0.0],
+    ));
+    let around_start = A::ellipsoid(&ellipsoid(
+        [5.0, 5.0, 8.0],
+        [2.0, 2.0, 2.0],
+        [1.0, 0.0, 0.0, 0.0],
+    ));
+    let bad = A::sphere(&sphere([0.0; 3], -1.0));
+    let bad_e = A::ellipsoid(&ellipsoid([0.0; 3], [1.0; 3], [0.0; 4]));
+    let cases: Vec<(&str, S, F, Box<dyn Fn() -> S>)> = vec![
+        (
+            "body sphere over the start",
+            S::StartInCollision,
+            F::Start,
+            Box::new(move || unsafe { A::add_body_spheres(p, &over_start, 1) }),
+        ),
+        (
+            "body sphere over the goal",
+            S::GoalInCollision,
+            F::Goal,
+            Box::new(move || unsafe { A::add_body_spheres(p, &over_goal, 1) }),
+        ),
+        (
+            "ellipsoid around the goal",
+            S::GoalInCollision,
+            F::Goal,
+            Box::new(move || unsafe { A::add_keep_out_ellipsoids(p, &around_goal, 1) }),
+        ),
+        (
+            "ellipsoid over the start's body",
+            S::StartInCollision,
+            F::Start,
+            Box::new(move || unsafe { A::add_keep_out_ellipsoids(p, &around_start, 1) }),
+        ),
+        (
+            "bad body sphere",
+            S::InvalidConfig,
+            F::Body,
+            Box::new(move || unsafe { A::add_body_spheres(p, &bad, 1) }),
+        ),
+        (
+            "bad ellipsoid",
+            S::InvalidConfig,
+            F::Ellipsoid,
+            Box::new(move || unsafe { A::add_keep_out_ellipsoids(p, &bad_e, 1) }),
+        ),
+        (
+            "two body spheres, room for one",
+            S::CapacityReached,
+            F::Ellipsoid,
+            Box::new(move || unsafe { A::add_body_spheres(p, [over_start; 2].as_ptr(), 2) }),
+        ),
+        // the bus (2 m) meets the zone where the point would not
+        (
+            "start whose body meets the zone",
+            S::StartInCollision,
+            F::Start,
+            Box::new(move || {
+                let s = A::pose(&pose([30.0, 30.0, 39.5], IDENTITY));
+                let (g, t) = (A::pose(&goal()), A::tol(&tolerance()));
+                unsafe { A::set_start_goal(p, &s, &g, &t) }
+            }),
+        ),
+        (
+            "goal whose wing meets the zone",
+            S::GoalInCollision,
+            F::Goal,
+            Box::new(move || {
+                // a quarter turn about z puts the wing at -x: 8.25 m from the
+                // zone's centre where the point is 8.5 m away
+                let g = A::pose(&pose([41.0, 30.0, 30.0], [h, 0.0, 0.0, h]));
+                let (s, t) = (A::pose(&start()), A::tol(&tolerance()));
+                unsafe { A::set_start_goal(p, &s, &g, &t) }
+            }),
+        ),
+    ];
+    for (what, status, field, call) in cases {
+        assert_eq!(call(), status, "{}: {what}", A::NAME);
+        // CAPACITY_REACHED leaves the last error field as it was
+        assert_eq!(field_of::<A>(p), field, "{}: {what}", A::NAME);
+        assert_eq!(
+            progress::<A>(p),
+            before,
+            "{}: {what} changed the planner",
+            A::NAME
+        );
+        assert_eq!(
+            path::<A>(p),
+            path_before,
+            "{}: {what} changed the path",
+            A::NAME
+        );
+    }
+    // the planner goes on where it was
+    unsafe { assert_eq!(A::run(p, 1, null_mut()), S::Ok) };
+    assert_eq!(A::parts(&progress::<A>(p)).0, A::parts(&before).0 + 1);
+    // the point chaser may start where the body may not
+    let mut pb = Block::new(A::size(300, 4), 0);
+    let q = ready::<A>(&mut pb, &base_config());
+    let s = A::pose(&pose([30.0, 30.0, 39.5], IDENTITY));
+    let (g, t) = (A::pose(&goal()), A::tol(&tolerance()));
+    unsafe { assert_eq!(A::set_start_goal(q, &s, &g, &t), S::Ok) };
+    // a harmless shape rebuilds the body planner from the start
+    let wing = A::sphere(&sphere([0.0, -3.0, 0.0], 0.5));
+    unsafe { assert_eq!(A::add_body_spheres(p, &wing, 1), S::Ok) };
+    assert_eq!(field_of::<A>(p), F::None);
+    let (it, nodes, _, _, _, _) = A::parts(&progress::<A>(p));
+    assert_eq!((it, nodes), (0, 1));
+}
+
+fn body_blocks_are_checked_like_point_blocks<A: Api>() {
+    let mut b = body_block::<A>();
+    let p = ready_body::<A>(&mut b);
+    let mut first = A::Progress::default();
+    unsafe { assert_eq!(A::run(p, 1500, &mut first), S::Ok) };
+    // reset repeats the run bit for bit
+    let bits = |v: &[A::Pose]| v.iter().map(A::pose_bits).collect::<Vec<_>>();
+    let path1 = if A::parts(&first).3 {
+        bits(&path::<A>(p))
+    } else {
+        Vec::new()
+    };
+    unsafe { assert_eq!(A::reset(p), S::Ok) };
+    assert_eq!(A::parts(&progress::<A>(p)).1, 1);
+    let mut again = A::Progress::default();
+    unsafe { assert_eq!(A::run(p, 1500, &mut again), S::Ok) };
+    assert_eq!(again, first);
+    if !path1.is_empty() {
+        assert_eq!(bits(&path::<A>(p)), path1);
+    }
+    // a failed init leaves it usable
+    let mut bad = shape_config(3, 2);
+    bad.max_step = -1.0;
+    let mut q: *mut A::Planner = null_mut();
+    unsafe {
+        assert_eq!(
+            A::init(b.ptr(0), b.len(), &A::config(&bad), &mut q),
+            S::InvalidConfig
+        );
+        assert_eq!(
+            A::init(
+                b.ptr(0),
+                b.len() - 8,
+                &A::config(&shape_config(3, 3)),
+                &mut q
+            ),
+            S::BufferTooSmall
+        );
+    }
+    assert_eq!(progress::<A>(p), again, "a failed init wrote to the block");
+    // the other precision's functions refuse the handle
+    let mut pr64 = dqrrt_progress::default();
+    let mut pr32 = dqrrt_progress_f32::default();
+    let s64 = unsafe { dqrrt_planner_progress(b.ptr(0).cast(), &mut pr64) };
+    let s32 = unsafe { dqrrt_planner_progress_f32(b.ptr(0).cast(), &mut pr32) };
+    match A::NAME {
+        "f64" => assert_eq!((s64, s32), (S::Ok, S::NotInitialized)),
+        _ => assert_eq!((s64, s32), (S::NotInitialized, S::Ok)),
+    }
+    // a byte copy is refused
+    let mut copy = body_block::<A>();
+    unsafe {
+        std::ptr::copy_nonoverlapping(b.ptr(0).cast::<u8>(), copy.ptr(0).cast::<u8>(), b.len());
+    }
+    let moved = copy.ptr(0).cast::<A::Planner>();
+    let body = A::sphere(&small_body()[1]);
+    let mut n = 0usize;
+    unsafe {
+        assert_eq!(A::run(moved, 1, null_mut()), S::MemoryMoved);
+        assert_eq!(A::add_body_spheres(moved, &body, 1), S::MemoryMoved);
+        assert_eq!(A::path(moved, null_mut(), 0, &mut n), S::MemoryMoved);
+        assert_eq!(A::deinit(moved), S::MemoryMoved);
+    }
+    // after deinit nothing works, and the memory makes a point block again
+    let e = A::ellipsoid(&far_ellipsoid());
+    unsafe {
+        assert_eq!(A::deinit(p), S::Ok);
+        assert_eq!(A::run(p, 1, null_mut()), S::NotInitialized);
+        assert_eq!(A::add_body_spheres(p, &body, 1), S::NotInitialized);
+        assert_eq!(A::add_keep_out_ellipsoids(p, &e, 1), S::NotInitialized);
+    }
+    let q = ready::<A>(&mut b, &base_config());
+    unsafe { assert_eq!(A::add_body_spheres(q, &body, 1), S::CapacityReached) };
+    // calls on memory that was never a planner
+    for fill in [0u8, 0xAB] {
+        let mut never = Block::new(
+            unsafe { A::size_for(&A::config(&shape_config(3, 2))) },
+            fill,
+        );
+        let h = never.ptr(0).cast::<A::Planner>();
+        unsafe {
+            assert_eq!(A::add_body_spheres(h, &body, 1), S::NotInitialized);
+            assert_eq!(A::add_keep_out_ellipsoids(h, &e, 1), S::NotInitialized);
+        }
+    }
 }
