@@ -8,10 +8,10 @@
 //! its header is `Inner<P, PointKind>`, byte for byte the header of the
 //! blocks before bodies existed, and it holds today's planner. Any other
 //! makes a **body block**: header `Inner<P, BodyKind>` (the regions of the
-//! body spheres and ellipsoids, and a planner of either world, `kind.rs`),
-//! and those two regions at the end. The magic word at offset 0 tells them
-//! apart (`P::MAGIC`, `P::MAGIC_BODY`); every header field before `kind`
-//! has the same offset in both (`#[repr(C)]`).
+//! body spheres and ellipsoids, and a slot for the planner of each world,
+//! `kind.rs`), and those two regions at the end. The magic word at offset 0
+//! tells them apart (`P::MAGIC`, `P::MAGIC_BODY`); every header field
+//! before `kind` has the same offset in both (`#[repr(C)]`).
 //!
 //! # Layout
 //! ```text
@@ -28,7 +28,7 @@
 //! spheres and the ellipsoids of the same block. Rust cannot name that
 //! lifetime, so it is erased to `'static`; this is sound because (a) the
 //! slices are made only from the block's own pointer, (b) the planner is
-//! dropped (set to `None`) before any slice is made again
+//! dropped (its slot emptied) before any slice is made again
 //! ([`Inner::take_regions`]), and the shapes it borrows (zones, body
 //! spheres, ellipsoids) are only ever borrowed shared and written only in
 //! slots past the stored count, which no slice covers, (c) every call first
@@ -38,7 +38,7 @@
 //! touched by the caller, from init to deinit.
 
 use crate::index::FfiIndex;
-use crate::kind::{self, Either, Live, PointPlanner, Shapes, Storage};
+use crate::kind::{self, BodySlots, LiveMut, LiveRef, PointPlanner, Shapes, Storage};
 use crate::precision::Precision;
 use crate::settings::{Ends, RawConfig, Settings};
 use crate::types::dqrrt_config_field as Field;
@@ -146,7 +146,8 @@ impl Room {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct PointKind;
 
-/// A body block's header also holds its two shape regions.
+/// A body block's header also holds its two shape regions (and its planner
+/// slots are [`BodySlots`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct BodyKind {
     pub body: Room,
@@ -162,8 +163,10 @@ impl BodyKind {
 
 /// What differs between the two kinds of block.
 pub(crate) trait Kind<P: Precision>: Copy + 'static {
-    /// The planner the block holds.
-    type Live: Live<P::R>;
+    /// Where the block keeps its planner.
+    type Slot;
+    /// The slot without a planner.
+    const EMPTY: Self::Slot;
     /// The magic word of a live block of this kind.
     const MAGIC: u64;
     /// The shape regions ([`BodyKind::NONE`] in a point block).
@@ -172,18 +175,26 @@ pub(crate) trait Kind<P: Precision>: Copy + 'static {
     fn from_rooms(r: BodyKind) -> Self;
     /// Records the counts of body spheres and ellipsoids the planner sees.
     fn set_counts(&mut self, body: u32, ellipsoids: u32);
-    /// Builds the planner over validated inputs (`kind.rs`).
-    fn build(
+    /// The planner in the slot, if any.
+    fn live(slot: &Self::Slot) -> Option<LiveRef<'_, P>>;
+    /// The planner in the slot, if any, exclusive.
+    fn live_mut(slot: &mut Self::Slot) -> Option<LiveMut<'_, P>>;
+    /// Builds the planner over validated inputs into the slot, emptied by
+    /// [`Inner::take_regions`] (`kind.rs`); on error it stays empty.
+    fn build_into(
+        slot: &mut Self::Slot,
         s: &Settings<P::R>,
         zones: &'static [Sphere<P::R>],
         shapes: &Shapes<P::R>,
         ends: &Ends<P::R>,
         storage: Storage<P>,
-    ) -> Result<Self::Live, ConfigError>;
+    ) -> Result<(), ConfigError>;
 }
 
 impl<P: Precision> Kind<P> for PointKind {
-    type Live = PointPlanner<P>;
+    /// Today's: the point planner.
+    type Slot = Option<PointPlanner<P>>;
+    const EMPTY: Self::Slot = None;
     const MAGIC: u64 = P::MAGIC;
     fn rooms(&self) -> BodyKind {
         BodyKind::NONE
@@ -193,20 +204,31 @@ impl<P: Precision> Kind<P> for PointKind {
     }
     /// No room: the counts are 0.
     fn set_counts(&mut self, _: u32, _: u32) {}
+    fn live(slot: &Self::Slot) -> Option<LiveRef<'_, P>> {
+        slot.as_ref().map(LiveRef::Point)
+    }
+    fn live_mut(slot: &mut Self::Slot) -> Option<LiveMut<'_, P>> {
+        slot.as_mut().map(LiveMut::Point)
+    }
     /// The shapes are empty: a point block has no room for them.
-    fn build(
+    fn build_into(
+        slot: &mut Self::Slot,
         s: &Settings<P::R>,
         zones: &'static [Sphere<P::R>],
         _: &Shapes<P::R>,
         ends: &Ends<P::R>,
         storage: Storage<P>,
-    ) -> Result<Self::Live, ConfigError> {
-        kind::point(s, zones, ends, storage)
+    ) -> Result<(), ConfigError> {
+        kind::point_into(slot, s, zones, ends, storage)
     }
 }
 
 impl<P: Precision> Kind<P> for BodyKind {
-    type Live = Either<P>;
+    type Slot = BodySlots<P>;
+    const EMPTY: Self::Slot = BodySlots {
+        point: None,
+        body: None,
+    };
     const MAGIC: u64 = P::MAGIC_BODY;
     fn rooms(&self) -> BodyKind {
         *self
@@ -218,14 +240,34 @@ impl<P: Precision> Kind<P> for BodyKind {
         self.body.count = body;
         self.ellipsoids.count = ellipsoids;
     }
-    fn build(
+    fn live(slot: &Self::Slot) -> Option<LiveRef<'_, P>> {
+        match (&slot.point, &slot.body) {
+            (Some(p), _) => Some(LiveRef::Point(p)),
+            (None, Some(p)) => Some(LiveRef::Body(p)),
+            (None, None) => None,
+        }
+    }
+    fn live_mut(slot: &mut Self::Slot) -> Option<LiveMut<'_, P>> {
+        match (&mut slot.point, &mut slot.body) {
+            (Some(p), _) => Some(LiveMut::Point(p)),
+            (None, Some(p)) => Some(LiveMut::Body(p)),
+            (None, None) => None,
+        }
+    }
+    /// No shape given: the point planner, bit for bit today's.
+    fn build_into(
+        slot: &mut Self::Slot,
         s: &Settings<P::R>,
         zones: &'static [Sphere<P::R>],
         shapes: &Shapes<P::R>,
         ends: &Ends<P::R>,
         storage: Storage<P>,
-    ) -> Result<Self::Live, ConfigError> {
-        kind::either(s, zones, shapes, ends, storage)
+    ) -> Result<(), ConfigError> {
+        if shapes.is_empty() {
+            kind::point_into(&mut slot.point, s, zones, ends, storage)
+        } else {
+            kind::body_into(&mut slot.body, s, zones, shapes, ends, storage)
+        }
     }
 }
 
@@ -380,7 +422,8 @@ pub(crate) struct Inner<P: Precision, K: Kind<P>> {
     pub ends: Option<Ends<P::R>>,
     /// The shape regions of a body block (nothing in a point block).
     pub kind: K,
-    pub planner: Option<K::Live>,
+    /// The planner (`Option<Planner>` in a point block, as before bodies).
+    pub planner: K::Slot,
 }
 
 /// The arena, the index storage and the zone order of a block, as slices.
@@ -417,21 +460,24 @@ pub(crate) unsafe fn create<P: Precision, K: Kind<P>>(
         let order = mem.add(lay.order) as *mut u16;
         ptr::write_bytes(order, 0, settings.max_keep_out as usize);
     }
-    let inner = Inner::<P, K> {
-        magic: K::MAGIC,
-        base: mem as usize,
-        state,
-        last_field: Field::None,
-        zone_count: 0,
-        layout: lay,
-        settings,
-        ends: None,
-        kind: K::from_rooms(rooms),
-        planner: None,
-    };
+    // Field by field, not as one value: a header holds planner slots of
+    // kilobytes, which a value would first build on the stack.
+    let inner = mem as *mut Inner<P, K>;
     // SAFETY: offset 0 is aligned for `Inner` and the block holds it
-    // (`lay.nodes >= size_of::<Inner>()`).
-    unsafe { ptr::write(mem as *mut Inner<P, K>, inner) };
+    // (`lay.nodes >= size_of::<Inner>()`); each field is written through a
+    // raw pointer to it (no reference to the uninitialised header).
+    unsafe {
+        ptr::addr_of_mut!((*inner).magic).write(K::MAGIC);
+        ptr::addr_of_mut!((*inner).base).write(mem as usize);
+        ptr::addr_of_mut!((*inner).state).write(state);
+        ptr::addr_of_mut!((*inner).last_field).write(Field::None);
+        ptr::addr_of_mut!((*inner).zone_count).write(0);
+        ptr::addr_of_mut!((*inner).layout).write(lay);
+        ptr::addr_of_mut!((*inner).settings).write(settings);
+        ptr::addr_of_mut!((*inner).ends).write(None);
+        ptr::addr_of_mut!((*inner).kind).write(K::from_rooms(rooms));
+        ptr::addr_of_mut!((*inner).planner).write(K::EMPTY);
+    }
 }
 
 impl<P: Precision, K: Kind<P>> Inner<P, K> {
@@ -550,7 +596,7 @@ impl<P: Precision, K: Kind<P>> Inner<P, K> {
     /// `base` is this header's block pointer, and no slice of the three
     /// regions is alive but the planner's.
     pub unsafe fn take_regions(&mut self, base: *mut u8) -> Regions<P::R> {
-        self.planner = None;
+        self.planner = K::EMPTY;
         let lay = self.layout;
         // SAFETY: the arena, the index storage and the zone order
         // (initialised by `create`) lie inside the block, apart (`layout`),

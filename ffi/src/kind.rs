@@ -1,13 +1,14 @@
 //! Which planner a block holds: today's planner of a point chaser among
 //! keep-out spheres, or, once a body sphere or a keep-out ellipsoid is
 //! given, a planner whose world is a [`BodyWorld`]; the calls the exports
-//! make on either ([`Live`]), and how each is validated and built.
+//! make on either ([`LiveRef`], [`LiveMut`]), and how each is validated and
+//! built.
 //!
 //! # No body, no ellipsoid: today's planner
 //! A block whose configuration has no room for body spheres and ellipsoids
 //! (both capacities 0, the default) holds a [`PointPlanner`], built by
 //! [`Planner::new`] exactly as before the body existed. A block with room
-//! for them holds an [`Either`]: still the [`PointPlanner`] while none has
+//! for them holds [`BodySlots`]: still the [`PointPlanner`] while none has
 //! been given, a [`BodyPlanner`] (through [`Planner::with_world`], the zones
 //! in the world and none in the problem) once one has. The body world with
 //! an empty body is also a point chaser, but its checks are not the sphere
@@ -17,8 +18,7 @@ use crate::precision::Precision;
 use crate::settings::{Ends, Settings};
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use dqrrt::{
-    BodyWorld, ConfigError, Ellipsoid, NearestIndex, Node, PathError, Planner, Pose, Progress,
-    Real, Sphere, World,
+    BodyWorld, ConfigError, Ellipsoid, Node, PathError, Planner, Pose, Progress, Real, Sphere,
 };
 
 /// Today's planner: a point chaser among keep-out spheres.
@@ -34,110 +34,73 @@ pub(crate) type BodyPlanner<P> = Planner<
     BodyWorld<'static, <P as Precision>::R>,
 >;
 
-/// What the exports ask of a block's planner, whatever its world: the
-/// inherent calls of [`Planner`], forwarded.
-pub(crate) trait Live<R> {
-    /// [`Planner::run`].
-    fn run(&mut self, iterations: u32);
-    /// [`Planner::progress`].
-    fn progress(&self) -> Progress<R>;
-    /// [`Planner::first_solution_iteration`].
-    fn first_solution_iteration(&self) -> Option<u32>;
-    /// [`Planner::path_len`].
-    fn path_len(&self) -> Option<usize>;
-    /// [`Planner::path`].
-    fn path(&self, out: &mut [Pose<R>]) -> Result<usize, PathError>;
-    /// [`Planner::dense_path_len`].
-    fn dense_path_len(&self, spacing: R) -> Result<usize, PathError>;
-    /// [`Planner::dense_path`].
-    fn dense_path(&self, spacing: R, out: &mut [Pose<R>]) -> Result<usize, PathError>;
-    /// [`Planner::reset`].
-    fn reset(&mut self);
+/// A block's live planner, shared: either world.
+pub(crate) enum LiveRef<'a, P: Precision> {
+    Point(&'a PointPlanner<P>),
+    Body(&'a BodyPlanner<P>),
 }
 
-// The inherent methods are named by path: `self.run(..)` would also find
-// them first, but a path cannot be mistaken for a call of the trait method
-// itself.
-impl<R: Real, I: NearestIndex<R>, const N: usize, W: World<R>> Live<R>
-    for Planner<'static, R, I, N, W>
-{
-    #[inline]
-    fn run(&mut self, iterations: u32) {
-        Planner::run(self, iterations);
-    }
-    #[inline]
-    fn progress(&self) -> Progress<R> {
-        Planner::progress(self)
-    }
-    #[inline]
-    fn first_solution_iteration(&self) -> Option<u32> {
-        Planner::first_solution_iteration(self)
-    }
-    #[inline]
-    fn path_len(&self) -> Option<usize> {
-        Planner::path_len(self)
-    }
-    #[inline]
-    fn path(&self, out: &mut [Pose<R>]) -> Result<usize, PathError> {
-        Planner::path(self, out)
-    }
-    #[inline]
-    fn dense_path_len(&self, spacing: R) -> Result<usize, PathError> {
-        Planner::dense_path_len(self, spacing)
-    }
-    #[inline]
-    fn dense_path(&self, spacing: R, out: &mut [Pose<R>]) -> Result<usize, PathError> {
-        Planner::dense_path(self, spacing, out)
-    }
-    #[inline]
-    fn reset(&mut self) {
-        Planner::reset(self);
-    }
+/// A block's live planner, exclusive: either world.
+pub(crate) enum LiveMut<'a, P: Precision> {
+    Point(&'a mut PointPlanner<P>),
+    Body(&'a mut BodyPlanner<P>),
 }
 
-/// The planner of a block with room for body spheres or ellipsoids.
-#[allow(clippy::large_enum_variant)] // it lives in the caller's block
-pub(crate) enum Either<P: Precision> {
-    /// None given: today's planner, bit for bit.
-    Point(PointPlanner<P>),
-    /// A body sphere or an ellipsoid given.
-    Body(BodyPlanner<P>),
-}
-
-macro_rules! either {
-    ($self:expr, $p:ident => $e:expr) => {
+macro_rules! on_live {
+    ($self:expr, $ty:ident, $p:ident => $e:expr) => {
         match $self {
-            Either::Point($p) => $e,
-            Either::Body($p) => $e,
+            $ty::Point($p) => $e,
+            $ty::Body($p) => $e,
         }
     };
 }
 
-impl<P: Precision> Live<P::R> for Either<P> {
-    fn run(&mut self, iterations: u32) {
-        either!(self, p => Live::run(p, iterations))
+/// What the exports ask of a planner: [`Planner`]'s own calls, on the
+/// planner of either world (static dispatch).
+impl<P: Precision> LiveRef<'_, P> {
+    pub fn progress(&self) -> Progress<P::R> {
+        on_live!(self, LiveRef, p => p.progress())
     }
-    fn progress(&self) -> Progress<P::R> {
-        either!(self, p => Live::progress(p))
+    pub fn first_solution_iteration(&self) -> Option<u32> {
+        on_live!(self, LiveRef, p => p.first_solution_iteration())
     }
-    fn first_solution_iteration(&self) -> Option<u32> {
-        either!(self, p => Live::first_solution_iteration(p))
+    pub fn path_len(&self) -> Option<usize> {
+        on_live!(self, LiveRef, p => p.path_len())
     }
-    fn path_len(&self) -> Option<usize> {
-        either!(self, p => Live::path_len(p))
+    pub fn path(&self, out: &mut [Pose<P::R>]) -> Result<usize, PathError> {
+        on_live!(self, LiveRef, p => p.path(out))
     }
-    fn path(&self, out: &mut [Pose<P::R>]) -> Result<usize, PathError> {
-        either!(self, p => Live::path(p, out))
+    pub fn dense_path_len(&self, spacing: P::R) -> Result<usize, PathError> {
+        on_live!(self, LiveRef, p => p.dense_path_len(spacing))
     }
-    fn dense_path_len(&self, spacing: P::R) -> Result<usize, PathError> {
-        either!(self, p => Live::dense_path_len(p, spacing))
+    pub fn dense_path(&self, spacing: P::R, out: &mut [Pose<P::R>]) -> Result<usize, PathError> {
+        on_live!(self, LiveRef, p => p.dense_path(spacing, out))
     }
-    fn dense_path(&self, spacing: P::R, out: &mut [Pose<P::R>]) -> Result<usize, PathError> {
-        either!(self, p => Live::dense_path(p, spacing, out))
+}
+
+impl<P: Precision> LiveMut<'_, P> {
+    pub fn run(&mut self, iterations: u32) {
+        on_live!(self, LiveMut, p => { p.run(iterations); })
     }
-    fn reset(&mut self) {
-        either!(self, p => Live::reset(p))
+    pub fn reset(&mut self) {
+        on_live!(self, LiveMut, p => p.reset())
     }
+    pub fn as_ref(&self) -> LiveRef<'_, P> {
+        match self {
+            LiveMut::Point(p) => LiveRef::Point(p),
+            LiveMut::Body(p) => LiveRef::Body(p),
+        }
+    }
+}
+
+/// The planner slots of a block with room for shapes: the point planner
+/// while no shape is given, the body world's once one is; at most one
+/// holds a planner. Two slots, not an enum of the two planners, so that
+/// the point planner is built by one function for both kinds of block,
+/// into a slot of today's type (see [`point_into`]).
+pub(crate) struct BodySlots<P: Precision> {
+    pub point: Option<PointPlanner<P>>,
+    pub body: Option<BodyPlanner<P>>,
 }
 
 /// The body spheres (body frame) and keep-out ellipsoids of a block, as
@@ -177,42 +140,61 @@ pub(crate) fn check<R: Real>(
     }
 }
 
-/// Today's planner, with the zone order kept in `storage.order` (the same
-/// plan; many zones then cost less per iteration).
-pub(crate) fn point<P: Precision>(
+// The builders write the planner into the block's slot. A planner is
+// kilobytes, and each `Result`, `map`, enum variant or `Some` it passes
+// through can be one more copy of it on the stack; each builder is one
+// function (never inlined into its callers) with one call of the library's
+// constructor, which the compiler then inlines, so that its frame is the
+// one `rebuild` had before bodies existed (measured: `.ci/no_recursion.sh`).
+
+/// Today's planner into `slot`, with the zone order kept in
+/// `storage.order` (the same plan; many zones then cost less per
+/// iteration). On error `slot` is left as it was.
+#[inline(never)]
+pub(crate) fn point_into<P: Precision>(
+    slot: &mut Option<PointPlanner<P>>,
     s: &Settings<P::R>,
     zones: &'static [Sphere<P::R>],
     ends: &Ends<P::R>,
     storage: Storage<P>,
-) -> Result<PointPlanner<P>, ConfigError> {
-    let mut p = Planner::new(
+) -> Result<(), ConfigError> {
+    match Planner::new(
         s.problem(zones, ends),
         s.config,
         storage.nodes,
         storage.index,
-    )?;
-    p.order_zones(storage.order);
-    Ok(p)
+    ) {
+        Ok(mut p) => {
+            p.order_zones(storage.order);
+            *slot = Some(p);
+            Ok(())
+        }
+        Err(e) => Err(e),
+    }
 }
 
-/// The planner of a block with room for body spheres and ellipsoids: the
-/// point planner while none is given, else the body world's.
-pub(crate) fn either<P: Precision>(
+/// The body world's planner into `slot` (the zones in the world, none in
+/// the problem). On error `slot` is left as it was.
+#[inline(never)]
+pub(crate) fn body_into<P: Precision>(
+    slot: &mut Option<BodyPlanner<P>>,
     s: &Settings<P::R>,
     zones: &'static [Sphere<P::R>],
     shapes: &Shapes<P::R>,
     ends: &Ends<P::R>,
     storage: Storage<P>,
-) -> Result<Either<P>, ConfigError> {
-    if shapes.is_empty() {
-        return point(s, zones, ends, storage).map(Either::Point);
-    }
-    Planner::with_world(
+) -> Result<(), ConfigError> {
+    match Planner::with_world(
         s.problem(&[], ends),
         s.config,
         storage.nodes,
         storage.index,
         BodyWorld::new(shapes.body, zones, shapes.ellipsoids),
-    )
-    .map(Either::Body)
+    ) {
+        Ok(p) => {
+            *slot = Some(p);
+            Ok(())
+        }
+        Err(e) => Err(e),
+    }
 }

@@ -14,9 +14,11 @@
 //!   the README's C API section).
 //! - **Errors change nothing**: a call that returns an error leaves the
 //!   planner as it was (only the last-error field is updated).
-//! - **Deterministic**: the same configuration, zones, start, goal and seed
-//!   give the same path bits as the Rust API (`dqrrt::Planner` with the
-//!   linear index and `K = 64`).
+//! - **Deterministic**: the same configuration, shapes, start, goal and
+//!   seed give the same path bits as the Rust API (`dqrrt::Planner` with
+//!   the linear index and `K = 64`: `Planner::new` for a point chaser among
+//!   spheres, `Planner::with_world` with a `BodyWorld` once a body sphere or
+//!   a keep-out ellipsoid is given).
 //!
 //! # Layout
 //! Each module uses only those before it in this list:

@@ -15,7 +15,7 @@
 use crate::block::{self, Caps, Counts, Inner, Item, Kind, Shape, block_align, layout_of};
 use crate::handle::{Block, BlockRef, check_ptr, header, header_ref, read_in};
 use crate::index::FfiIndex;
-use crate::kind::{self, Live, Storage};
+use crate::kind::{self, LiveRef, Storage};
 use crate::precision::Precision;
 use crate::settings::{Ends, RawConfig, Settings, settings};
 use crate::types::{dqrrt_config_field as Field, dqrrt_status as Status};
@@ -194,6 +194,7 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
     // zones and shapes are not among the regions).
     let regions = unsafe { inner.take_regions(base) };
     let s = &inner.settings;
+    let slot = &mut inner.planner;
     let built = <P::Index as FfiIndex<P::R>>::over(regions.index, &s.config, s.max_nodes).and_then(
         |index| {
             let storage = Storage {
@@ -201,12 +202,12 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
                 index,
                 order: regions.order,
             };
-            K::build(s, zones, &shapes, &ends, storage)
+            // into the block's slot (`None` since `take_regions`)
+            K::build_into(slot, s, zones, &shapes, &ends, storage)
         },
     );
     match built {
-        Ok(p) => {
-            inner.planner = Some(p);
+        Ok(()) => {
             inner.ends = Some(ends);
             inner.set_counts(counts);
             inner.state = READY;
@@ -416,14 +417,14 @@ pub(crate) unsafe fn set_start_goal<P: Precision>(
 }
 
 /// The planner, or `WrongState` before start/goal.
-fn ready<P: Precision, K: Kind<P>>(inner: &Inner<P, K>) -> Result<&K::Live, Status> {
-    match (&inner.planner, inner.state) {
+fn ready<P: Precision, K: Kind<P>>(inner: &Inner<P, K>) -> Result<LiveRef<'_, P>, Status> {
+    match (K::live(&inner.planner), inner.state) {
         (Some(p), READY) => Ok(p),
         _ => Err(Status::WrongState),
     }
 }
 
-fn progress_of<P: Precision>(p: &impl Live<P::R>) -> P::Progress {
+fn progress_of<P: Precision>(p: LiveRef<'_, P>) -> P::Progress {
     P::progress_out(&p.progress(), p.first_solution_iteration())
 }
 
@@ -458,14 +459,14 @@ unsafe fn run_on<P: Precision, K: Kind<P>>(
     if !progress_out.is_null() && !progress_out.is_aligned() {
         return Status::BadAlignment;
     }
-    let p = match (&mut inner.planner, inner.state) {
+    let mut p = match (K::live_mut(&mut inner.planner), inner.state) {
         (Some(p), READY) => p,
         _ => return Status::WrongState,
     };
     p.run(iterations);
     if !progress_out.is_null() {
         // SAFETY: non-NULL, aligned (checked), writable by the contract.
-        unsafe { progress_out.write(progress_of::<P>(p)) };
+        unsafe { progress_out.write(progress_of::<P>(p.as_ref())) };
     }
     Status::Ok
 }
@@ -628,8 +629,8 @@ pub(crate) unsafe fn reset<P: Precision>(h: *mut u8) -> Status {
 
 /// `reset` on a block of kind `K`.
 fn reset_on<P: Precision, K: Kind<P>>(inner: &mut Inner<P, K>) -> Status {
-    match (&mut inner.planner, inner.state) {
-        (Some(p), READY) => {
+    match (K::live_mut(&mut inner.planner), inner.state) {
+        (Some(mut p), READY) => {
             p.reset();
             Status::Ok
         }
@@ -671,7 +672,7 @@ pub(crate) unsafe fn deinit<P: Precision>(h: *mut u8) -> Status {
 
 /// `deinit` on a block of kind `K`.
 fn deinit_on<P: Precision, K: Kind<P>>(inner: &mut Inner<P, K>) -> Status {
-    inner.planner = None;
+    inner.planner = K::EMPTY;
     inner.ends = None;
     inner.state = 0;
     inner.magic = 0;

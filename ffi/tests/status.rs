@@ -829,9 +829,11 @@ fn size_for_counts_every_capacity<A: Api>() {
     let scalar = std::mem::size_of::<A::R>();
     let point = A::size(300, 4);
     let one = size_for(&shape_config(1, 0));
+    // (the body world's planner slot beside the point planner's, and where
+    // the shapes are: a few KB)
     let header = one - point - 4 * scalar;
     assert!(
-        header > 0 && header < 1024,
+        header > 0 && header < 4096,
         "{}: a body block's header costs {header} bytes more",
         A::NAME
     );
@@ -1019,6 +1021,9 @@ fn body_block<A: Api>() -> Block {
     Block::new(unsafe { A::size_for(&A::config(&shape_config(3, 2))) }, 0)
 }
 
+/// What a failing call is, what it must return and name, and the call.
+type Case<'a> = (&'static str, S, dqrrt_config_field, Box<dyn Fn() -> S + 'a>);
+
 fn shapes_that_collide_at_the_ends_change_nothing<A: Api>() {
     use dqrrt_config_field as F;
     let mut b = body_block::<A>();
@@ -1049,7 +1054,7 @@ fn shapes_that_collide_at_the_ends_change_nothing<A: Api>() {
     ));
     let bad = A::sphere(&sphere([0.0; 3], -1.0));
     let bad_e = A::ellipsoid(&ellipsoid([0.0; 3], [1.0; 3], [0.0; 4]));
-    let cases: Vec<(&str, S, F, Box<dyn Fn() -> S>)> = vec![
+    let cases: Vec<Case<'_>> = vec![
         (
             "body sphere over the start",
             S::StartInCollision,
