@@ -5,8 +5,10 @@
 //!
 //! # Guarantees
 //! - **No allocation**: the caller gives one memory block per planner
-//!   (`dqrrt_planner_size` / `dqrrt_planner_align`); nothing else is used
-//!   but the stack (under 8 KB per call, measured on x86_64).
+//!   (`dqrrt_planner_size_for` / `dqrrt_planner_align`); nothing else is used
+//!   but the stack (a static bound of at most 10.4 KB per call on x86_64,
+//!   for a planner with a body; the README's C API section has the
+//!   figures).
 //! - **No panics, no unwinding** across the boundary: this crate is free of
 //!   `unwrap`, `expect`, `panic!` and indexing (denied below), the profiles
 //!   use `panic = "abort"`, and the `no-panic-proof` feature turns the
