@@ -5,8 +5,10 @@
 //!
 //! # Guarantees
 //! - **No allocation**: the caller gives one memory block per planner
-//!   (`dqrrt_planner_size` / `dqrrt_planner_align`); nothing else is used
-//!   but the stack (under 8 KB per call, measured on x86_64).
+//!   (`dqrrt_planner_size_for` / `dqrrt_planner_align`); nothing else is used
+//!   but the stack (a static bound of at most 10.4 KB per call on x86_64,
+//!   for a planner with a body; the README's C API section has the
+//!   figures).
 //! - **No panics, no unwinding** across the boundary: this crate is free of
 //!   `unwrap`, `expect`, `panic!` and indexing (denied below), the profiles
 //!   use `panic = "abort"`, and the `no-panic-proof` feature turns the
@@ -14,17 +16,20 @@
 //!   the README's C API section).
 //! - **Errors change nothing**: a call that returns an error leaves the
 //!   planner as it was (only the last-error field is updated).
-//! - **Deterministic**: the same configuration, zones, start, goal and seed
-//!   give the same path bits as the Rust API (`dqrrt::Planner` with the
-//!   linear index and `K = 64`).
+//! - **Deterministic**: the same configuration, shapes, start, goal and
+//!   seed give the same path bits as the Rust API (`dqrrt::Planner` with
+//!   the linear index and `K = 64`: `Planner::new` for a point chaser among
+//!   spheres, `Planner::with_world` with a `BodyWorld` once a body sphere or
+//!   a keep-out ellipsoid is given).
 //!
 //! # Layout
 //! Each module uses only those before it in this list:
 //! `types` (the C value types), `settings` (C config and problem into the
 //! library's values, validated; library errors as C status and field),
 //! `index` (the nearest-neighbour index in the block), `precision` (double
-//! and float bindings), `block` (the memory block's layout, header and
-//! regions), `handle` (pointer and handle checks), `state` (each export's
+//! and float bindings), `kind` (the planner a block holds: today's point
+//! chaser among spheres, or a body world), `block` (the memory block's two
+//! kinds, layout, header and regions), `handle` (pointer and handle checks), `state` (each export's
 //! work as a state machine), `api` (double-precision and shared exports),
 //! `api_f32` (float exports); `panic` (the optional handler) stands apart.
 //! The unsafe code is in `block`, `handle` and `state`, plus the thin
@@ -51,6 +56,7 @@ pub mod api_f32;
 mod block;
 mod handle;
 mod index;
+mod kind;
 mod panic;
 mod precision;
 mod settings;
