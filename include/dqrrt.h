@@ -29,6 +29,11 @@
 /// planner's neighbour scratch list).
 #define DQRRT_MAX_NEIGHBOURS 64
 
+/// The most samples `dqrrt_trajectory_sample` writes in one call (`2^24`,
+/// so that every time-grid index is exact in `float`); a finer `dt` gives
+/// `DQRRT_STATUS_TOO_MANY_SAMPLES`.
+#define DQRRT_TRAJECTORY_MAX_SAMPLES 16777216
+
 /// What a call did. Every function that can fail returns one of these.
 ///
 /// The values are stable: new codes get new numbers, numbers are never
@@ -75,6 +80,43 @@ enum dqrrt_status
   /// A plain argument is out of its domain (e.g. a dense-path spacing that
   /// is not positive and finite).
   DQRRT_STATUS_INVALID_ARGUMENT = 12,
+  /// `v_max` of the rate limits is not positive and finite.
+  DQRRT_STATUS_SPEED_LIMIT_INVALID = 13,
+  /// `w_max` of the rate limits is not positive and finite.
+  DQRRT_STATUS_RATE_LIMIT_INVALID = 14,
+  /// `a_max` of the rate limits is not positive and finite.
+  DQRRT_STATUS_ACCELERATION_LIMIT_INVALID = 15,
+  /// `alpha_max` of the rate limits is not positive and finite.
+  DQRRT_STATUS_ANGULAR_ACCELERATION_LIMIT_INVALID = 16,
+  /// The orbit's mean motion is not positive and finite (or its square is
+  /// subnormal), or it is so large for the path's scale that the control
+  /// acceleration would overflow.
+  DQRRT_STATUS_MEAN_MOTION_INVALID = 17,
+  /// The altitude is negative or not finite, or so high that the orbit
+  /// has no valid mean motion in the format.
+  DQRRT_STATUS_ALTITUDE_INVALID = 18,
+  /// The path has fewer than two poses (no edge to time).
+  DQRRT_STATUS_PATH_TOO_SHORT = 19,
+  /// A path pose has a non-finite number or a rotation whose squared norm
+  /// is off 1 by more than `sqrt(epsilon)`; `*index_out` is its index.
+  DQRRT_STATUS_POSE_INVALID = 20,
+  /// The limits and an edge's length or angle are so far apart that a
+  /// duration, rate or the path's extent overflows; `*index_out` is the
+  /// edge.
+  DQRRT_STATUS_TIMING_OVERFLOW = 21,
+  /// The sampling step `dt` is not positive and finite.
+  DQRRT_STATUS_TIME_STEP_INVALID = 22,
+  /// `dt` is so small that there would be more than
+  /// `DQRRT_TRAJECTORY_MAX_SAMPLES` samples.
+  DQRRT_STATUS_TOO_MANY_SAMPLES = 23,
+  /// A state given to a Clohessy-Wiltshire call is not finite, or the
+  /// propagated state overflows.
+  DQRRT_STATUS_STATE_INVALID = 24,
+  /// The two-impulse Clohessy-Wiltshire transfer is singular for this
+  /// duration (its `Phi_rv` block is singular to the format's precision,
+  /// or the duration is not positive and finite, or the impulses
+  /// overflow); `*index_out` is the edge.
+  DQRRT_STATUS_TRANSFER_SINGULAR = 25,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -414,6 +456,201 @@ typedef struct dqrrt_progress_f32 {
   /// The tree is at `max_nodes`.
   bool full;
 } dqrrt_progress_f32;
+
+/// Limits on the motion of a timed path (double). Fill it with
+/// `dqrrt_rate_limits_default`, then set your vehicle's values; every limit
+/// must be positive and finite.
+typedef struct dqrrt_rate_limits {
+  /// Largest speed of the body origin (m/s).
+  double v_max;
+  /// Largest angular rate of the body (rad/s).
+  double w_max;
+  /// Largest linear acceleration of the body origin (m/s^2), the helix's
+  /// centripetal part included.
+  double a_max;
+  /// Largest angular acceleration of the body (rad/s^2).
+  double alpha_max;
+} dqrrt_rate_limits;
+
+/// The target's circular orbit (double): the path's frame is then its Hill
+/// frame. Make it with `dqrrt_orbit_init` or `dqrrt_orbit_at_altitude`; a
+/// hand-filled one is checked by every call that takes it.
+typedef struct dqrrt_orbit {
+  /// Mean motion `n` (rad/s), positive.
+  double mean_motion;
+} dqrrt_orbit;
+
+/// The timing of one edge of a path, flown rest to rest with a trapezoid
+/// (or triangle) profile in the edge parameter `s` (double).
+typedef struct dqrrt_edge_timing {
+  /// When the edge starts (s from the path's start).
+  double start;
+  /// How long it takes (s); 0 for an edge between equal poses.
+  double duration;
+  /// Duration of each ramp (s).
+  double ramp;
+  /// Duration of the cruise (s; 0 for a triangle profile).
+  double cruise;
+  /// Peak `ds/dt` (1/s).
+  double peak_rate;
+  /// `|d^2s/dt^2|` on the ramps (1/s^2).
+  double accel;
+  /// Arc length of the translation (m).
+  double length;
+  /// Rotation angle (rad).
+  double angle;
+  /// `|d^2p/ds^2|` (m): the helix's centripetal term, 0 on a line.
+  double curvature;
+  /// `1` or `-1`: the factor the samples give this edge's quaternions so
+  /// that consecutive samples never jump from `q` to `-q`; the first edge
+  /// has `1`.
+  double orientation_sign;
+  /// Peak speed of the body origin, `length * peak_rate` (m/s).
+  double peak_speed;
+} dqrrt_edge_timing;
+
+/// The state of a timed path at one time (double): the columns
+/// `t,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,ux,uy,uz` of the `plan`
+/// example's trajectory CSV.
+typedef struct dqrrt_sample {
+  /// Time (s from the path's start).
+  double t;
+  /// The body's pose (scenario frame).
+  struct dqrrt_pose pose;
+  /// Velocity of the body origin `x, y, z` (m/s, scenario frame).
+  double velocity[3];
+  /// Angular velocity of the body `x, y, z` (rad/s, scenario frame).
+  double angular_velocity[3];
+  /// Control acceleration `x, y, z` (m/s^2, Hill frame): what the
+  /// thrusters add to the Clohessy-Wiltshire natural acceleration; zero
+  /// without an orbit.
+  double control[3];
+} dqrrt_sample;
+
+/// The control effort of one edge (double).
+typedef struct dqrrt_edge_effort {
+  /// `integral |u| dt` over the edge (m/s).
+  double delta_v;
+  /// The largest `|u|` met (m/s^2).
+  double peak_control;
+} dqrrt_edge_effort;
+
+/// The control effort of a whole path (double).
+typedef struct dqrrt_effort {
+  /// The sum of the edges' delta-v (m/s).
+  double delta_v;
+  /// The largest edge peak `|u|` (m/s^2).
+  double peak_control;
+} dqrrt_effort;
+
+/// The two impulses of a Clohessy-Wiltshire transfer (double, m/s, Hill
+/// frame).
+typedef struct dqrrt_two_impulse {
+  /// The impulse at the start, `x, y, z`.
+  double dv1[3];
+  /// The impulse at the end, `x, y, z`.
+  double dv2[3];
+} dqrrt_two_impulse;
+
+/// A state of relative motion in the Hill frame (double): the input and
+/// output of `dqrrt_cw_propagate`, the ends of `dqrrt_cw_transfer`.
+typedef struct dqrrt_cw_state {
+  /// Position `x` (radial), `y` (along-track), `z` (cross-track) (m).
+  double position[3];
+  /// Velocity `x, y, z` (m/s).
+  double velocity[3];
+} dqrrt_cw_state;
+
+/// Limits on the motion of a timed path (float): as `dqrrt_rate_limits`.
+typedef struct dqrrt_rate_limits_f32 {
+  /// Largest speed of the body origin (m/s).
+  float v_max;
+  /// Largest angular rate of the body (rad/s).
+  float w_max;
+  /// Largest linear acceleration of the body origin (m/s^2).
+  float a_max;
+  /// Largest angular acceleration of the body (rad/s^2).
+  float alpha_max;
+} dqrrt_rate_limits_f32;
+
+/// The target's circular orbit (float): as `dqrrt_orbit`.
+typedef struct dqrrt_orbit_f32 {
+  /// Mean motion `n` (rad/s), positive.
+  float mean_motion;
+} dqrrt_orbit_f32;
+
+/// The timing of one edge (float): as `dqrrt_edge_timing`.
+typedef struct dqrrt_edge_timing_f32 {
+  /// When the edge starts (s).
+  float start;
+  /// How long it takes (s).
+  float duration;
+  /// Duration of each ramp (s).
+  float ramp;
+  /// Duration of the cruise (s).
+  float cruise;
+  /// Peak `ds/dt` (1/s).
+  float peak_rate;
+  /// `|d^2s/dt^2|` on the ramps (1/s^2).
+  float accel;
+  /// Arc length of the translation (m).
+  float length;
+  /// Rotation angle (rad).
+  float angle;
+  /// `|d^2p/ds^2|` (m).
+  float curvature;
+  /// `1` or `-1` (see `dqrrt_edge_timing`).
+  float orientation_sign;
+  /// Peak speed of the body origin (m/s).
+  float peak_speed;
+} dqrrt_edge_timing_f32;
+
+/// The state of a timed path at one time (float): as `dqrrt_sample`.
+typedef struct dqrrt_sample_f32 {
+  /// Time (s).
+  float t;
+  /// The body's pose (scenario frame).
+  struct dqrrt_pose_f32 pose;
+  /// Velocity of the body origin (m/s).
+  float velocity[3];
+  /// Angular velocity of the body (rad/s).
+  float angular_velocity[3];
+  /// Control acceleration (m/s^2); zero without an orbit.
+  float control[3];
+} dqrrt_sample_f32;
+
+/// The control effort of one edge (float): as `dqrrt_edge_effort`.
+typedef struct dqrrt_edge_effort_f32 {
+  /// `integral |u| dt` over the edge (m/s).
+  float delta_v;
+  /// The largest `|u|` met (m/s^2).
+  float peak_control;
+} dqrrt_edge_effort_f32;
+
+/// The control effort of a whole path (float): as `dqrrt_effort`.
+typedef struct dqrrt_effort_f32 {
+  /// The sum of the edges' delta-v (m/s).
+  float delta_v;
+  /// The largest edge peak `|u|` (m/s^2).
+  float peak_control;
+} dqrrt_effort_f32;
+
+/// The two impulses of a transfer (float): as `dqrrt_two_impulse`.
+typedef struct dqrrt_two_impulse_f32 {
+  /// The impulse at the start.
+  float dv1[3];
+  /// The impulse at the end.
+  float dv2[3];
+} dqrrt_two_impulse_f32;
+
+/// A state of relative motion in the Hill frame (float): as
+/// `dqrrt_cw_state`.
+typedef struct dqrrt_cw_state_f32 {
+  /// Position (m).
+  float position[3];
+  /// Velocity (m/s).
+  float velocity[3];
+} dqrrt_cw_state_f32;
 
 #ifdef __cplusplus
 extern "C" {
@@ -838,6 +1075,422 @@ dqrrt_status dqrrt_planner_last_error_field_f32(const struct dqrrt_planner_f32 *
 /// # Safety
 /// As `dqrrt_planner_deinit`.
 dqrrt_status dqrrt_planner_deinit_f32(struct dqrrt_planner_f32 *p);
+
+/// Writes the rate limits a scenario without a `limits` block gets:
+/// `v_max` 0.1 m/s, `w_max` 0.02 rad/s (1.15 deg/s), `a_max` 0.01 m/s^2,
+/// `alpha_max` 0.002 rad/s^2 — the order of a proximity approach flown on
+/// thrusters by a vehicle of a few tonnes. Set your vehicle's own.
+///
+/// Returns `OK`, or `NULL_POINTER` / `BAD_ALIGNMENT` for `out`.
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_rate_limits`.
+dqrrt_status dqrrt_rate_limits_default(struct dqrrt_rate_limits *out);
+
+/// Checks that every limit is positive and finite, in the order `v_max`,
+/// `w_max`, `a_max`, `alpha_max`: returns `OK`, or for the first bad one
+/// `SPEED_LIMIT_INVALID`, `RATE_LIMIT_INVALID`,
+/// `ACCELERATION_LIMIT_INVALID` or `ANGULAR_ACCELERATION_LIMIT_INVALID`
+/// (what the path calls return for it); `NULL_POINTER` / `BAD_ALIGNMENT`
+/// for `limits`. Writes nothing.
+///
+/// # Safety
+/// `limits` is NULL or points to a readable `dqrrt_rate_limits`.
+dqrrt_status dqrrt_rate_limits_validate(const struct dqrrt_rate_limits *limits);
+
+/// Writes the circular orbit of mean motion `mean_motion` (rad/s).
+///
+/// Errors (nothing written): `MEAN_MOTION_INVALID` unless `mean_motion` is
+/// positive and finite with a normal, finite square; `NULL_POINTER` /
+/// `BAD_ALIGNMENT` for `out`.
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_orbit`.
+dqrrt_status dqrrt_orbit_init(double mean_motion, struct dqrrt_orbit *out);
+
+/// Writes the circular orbit `altitude` metres above a spherical Earth
+/// (`mu` = 3.986004418e14 m^3/s^2, radius 6378.137 km):
+/// `n = sqrt(mu / (radius + altitude)^3)`, computed in double in both
+/// precisions (400 km gives about 1.1314e-3 rad/s, a 92.6 min period).
+///
+/// Errors (nothing written): `ALTITUDE_INVALID` for a negative or
+/// non-finite altitude, or one so high that `n` is no valid mean motion;
+/// `NULL_POINTER` / `BAD_ALIGNMENT` for `out`.
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_orbit`.
+dqrrt_status dqrrt_orbit_at_altitude(double altitude, struct dqrrt_orbit *out);
+
+/// Times a path under rate limits: flies each edge (two consecutive poses,
+/// joined by the planner's motion under `steering`) rest to rest, with the
+/// fastest trapezoid (or triangle) profile whose speed, angular rate,
+/// acceleration (the helix's centripetal part included) and angular
+/// acceleration stay within `*limits`. Writes the `path_len - 1` edge
+/// timings to `edges[0 .. path_len - 1)` and the total duration (s) to
+/// `*duration_out`.
+///
+/// The path arguments, the same for every `dqrrt_trajectory_*` call (each
+/// call times the path again: deterministic, a few edge set-ups per edge):
+/// `path` holds `path_len` poses, start first, as `dqrrt_planner_path`
+/// writes them (positions finite, quaternions unit to `sqrt(epsilon)`:
+/// they are not normalised); `steering` is a `dqrrt_steering` value (the
+/// planner's); `edges` has room for `edges_len >= path_len - 1` timings.
+/// This call writes `edges` only when it succeeds; the other path calls
+/// use it as their working memory: they write it (with these same timings)
+/// once the timing succeeds, even if they then fail.
+///
+/// Checks, in this order: the pointers in parameter order (`NULL_POINTER`,
+/// `BAD_ALIGNMENT`; `path` may be NULL when `path_len` is 0, `edges` when
+/// `edges_len` is 0, and `index_out` is optional); `steering`
+/// (`INVALID_ARGUMENT`, also for a `path_len` no memory can hold); the
+/// limits (`SPEED_LIMIT_INVALID`, `RATE_LIMIT_INVALID`,
+/// `ACCELERATION_LIMIT_INVALID`, `ANGULAR_ACCELERATION_LIMIT_INVALID`, the
+/// first bad one); fewer than two poses (`PATH_TOO_SHORT`); a pose with a
+/// non-finite number or a non-unit quaternion (`POSE_INVALID`);
+/// `edges_len < path_len - 1` (`BUFFER_TOO_SMALL`); limits and lengths so
+/// far apart that an edge's timing, the total or the path's extent
+/// overflows (`TIMING_OVERFLOW`). On any error nothing is written, except
+/// `*index_out` (when not NULL): the first bad pose's index with
+/// `POSE_INVALID`, the edge's with `TIMING_OVERFLOW` (and with
+/// `TRANSFER_SINGULAR` from `dqrrt_trajectory_cw_reference`).
+///
+/// Work: O(`path_len`): about four edge set-ups (a dual-quaternion log and
+/// a profile search each) per edge.
+///
+/// # Safety
+/// `path` is NULL or points to `path_len` readable poses; `limits` is NULL
+/// or points to a readable `dqrrt_rate_limits`; `edges` is NULL or
+/// writable for `edges_len` timings, not used by another call at the same
+/// time; `duration_out` and `index_out` are NULL or writable. None of them
+/// overlap.
+dqrrt_status dqrrt_trajectory_time(const struct dqrrt_pose *path,
+                                   size_t path_len,
+                                   uint32_t steering,
+                                   const struct dqrrt_rate_limits *limits,
+                                   struct dqrrt_edge_timing *edges,
+                                   size_t edges_len,
+                                   double *duration_out,
+                                   size_t *index_out);
+
+/// Writes to `*len_out` the number of samples `dqrrt_trajectory_sample`
+/// writes for step `dt` (s): one at `t = 0`, one at every multiple of `dt`
+/// inside an edge, and one at the end of every edge.
+///
+/// The path arguments and their errors as in `dqrrt_trajectory_time`
+/// (`len_out` is checked after `edges`), then `TIME_STEP_INVALID` for a
+/// `dt` that is not positive and finite and `TOO_MANY_SAMPLES` above
+/// `DQRRT_TRAJECTORY_MAX_SAMPLES`. Work: the timing, then O(`path_len`).
+///
+/// # Safety
+/// As `dqrrt_trajectory_time`; `len_out` and `index_out` are NULL or
+/// writable.
+dqrrt_status dqrrt_trajectory_sample_len(const struct dqrrt_pose *path,
+                                         size_t path_len,
+                                         uint32_t steering,
+                                         const struct dqrrt_rate_limits *limits,
+                                         struct dqrrt_edge_timing *edges,
+                                         size_t edges_len,
+                                         double dt,
+                                         size_t *len_out,
+                                         size_t *index_out);
+
+/// Samples the timed path on the grid of step `dt` (s) into `buf[0 ..
+/// len)`, in time order (see `dqrrt_trajectory_sample_len`), and writes
+/// the count to `*len_out`. A sample at an edge's end is that edge's end
+/// state (at rest) at the node's pose exactly, up to the sign of the
+/// quaternion (`dqrrt_edge_timing.orientation_sign`). With `orbit` (NULL
+/// for none) the control acceleration is what the Clohessy-Wiltshire
+/// equations leave to the thrusters; without, it is zero.
+///
+/// The path arguments and their errors as in `dqrrt_trajectory_time`
+/// (then `orbit`, `buf`, which may be NULL when `len` is 0, and `len_out`
+/// are checked), then `TIME_STEP_INVALID`, `TOO_MANY_SAMPLES`,
+/// `MEAN_MOTION_INVALID` (an orbit `dqrrt_orbit_init` would refuse, or one
+/// so fast for the path's scale that the control could overflow), and
+/// `BUFFER_TOO_SMALL` when `len` is below the count: `*len_out` is then the
+/// count. Pass `buf = NULL, len = 0` to ask for it. Nothing else is written
+/// on an error (the edges: see `dqrrt_trajectory_time`).
+///
+/// Work: the timing, then one edge evaluation per sample.
+///
+/// # Safety
+/// As `dqrrt_trajectory_time`; `orbit` is NULL or readable; `buf` is NULL
+/// or writable for `len` samples; `len_out` and `index_out` are NULL or
+/// writable.
+dqrrt_status dqrrt_trajectory_sample(const struct dqrrt_pose *path,
+                                     size_t path_len,
+                                     uint32_t steering,
+                                     const struct dqrrt_rate_limits *limits,
+                                     struct dqrrt_edge_timing *edges,
+                                     size_t edges_len,
+                                     double dt,
+                                     const struct dqrrt_orbit *orbit,
+                                     struct dqrrt_sample *buf,
+                                     size_t len,
+                                     size_t *len_out,
+                                     size_t *index_out);
+
+/// Writes the state of the timed path at time `t` (s; clamped into `[0,
+/// duration]`, NaN taken as 0) to `*out`. At a phase boundary, an edge's
+/// end included, the state is that phase's end (the acceleration's left
+/// limit), except at `t = 0`. `orbit` as in `dqrrt_trajectory_sample`.
+///
+/// The path arguments and their errors as in `dqrrt_trajectory_time`
+/// (then `orbit` and `out` are checked), then `MEAN_MOTION_INVALID`.
+/// Work: the timing, then a binary search over the edges and one edge
+/// evaluation.
+///
+/// # Safety
+/// As `dqrrt_trajectory_time`; `orbit` is NULL or readable; `out` and
+/// `index_out` are NULL or writable.
+dqrrt_status dqrrt_trajectory_state_at(const struct dqrrt_pose *path,
+                                       size_t path_len,
+                                       uint32_t steering,
+                                       const struct dqrrt_rate_limits *limits,
+                                       struct dqrrt_edge_timing *edges,
+                                       size_t edges_len,
+                                       double t,
+                                       const struct dqrrt_orbit *orbit,
+                                       struct dqrrt_sample *out,
+                                       size_t *index_out);
+
+/// Costs the timed path in relative orbital motion: writes each edge's
+/// effort under `*orbit` to `per_edge[0 .. path_len - 1)` and the totals
+/// to `*total_out`. The delta-v is `integral |u| dt`, `u` the control
+/// acceleration of the Clohessy-Wiltshire equations along the timed motion
+/// (the accelerations that start and stop each edge included), by 16
+/// panels of three-point Gauss-Legendre per phase of each edge; the peak is
+/// the largest `|u|` over those nodes and the phases' ends.
+///
+/// The path arguments and their errors as in `dqrrt_trajectory_time`
+/// (then `orbit`, required, `per_edge`, which may be NULL when `len` is 0,
+/// and `total_out` are checked), then `MEAN_MOTION_INVALID` and
+/// `BUFFER_TOO_SMALL` (`len < path_len - 1`). Work: the timing, then at
+/// most 150 edge evaluations per edge.
+///
+/// # Safety
+/// As `dqrrt_trajectory_time`; `orbit` is NULL or readable; `per_edge` is
+/// NULL or writable for `len` efforts; `total_out` and `index_out` are
+/// NULL or writable.
+dqrrt_status dqrrt_trajectory_effort(const struct dqrrt_pose *path,
+                                     size_t path_len,
+                                     uint32_t steering,
+                                     const struct dqrrt_rate_limits *limits,
+                                     struct dqrrt_edge_timing *edges,
+                                     size_t edges_len,
+                                     const struct dqrrt_orbit *orbit,
+                                     struct dqrrt_edge_effort *per_edge,
+                                     size_t len,
+                                     struct dqrrt_effort *total_out,
+                                     size_t *index_out);
+
+/// The propellant reference: the two-impulse Clohessy-Wiltshire transfers
+/// between consecutive nodes, at rest at both ends, each taking its edge's
+/// duration, written to `impulses[0 .. path_len - 1)`, and the sum of their
+/// delta-v (m/s) to `*delta_v_out`. An edge of zero duration needs no
+/// impulse. The transfers coast on natural motion, not on the planned
+/// path, and may cross keep-out zones: a reference for what the timing
+/// costs on free arcs, not a trajectory to fly.
+///
+/// The path arguments and their errors as in `dqrrt_trajectory_time`
+/// (then `orbit`, required, `impulses`, which may be NULL when `len` is 0,
+/// and `delta_v_out` are checked), then `MEAN_MOTION_INVALID`,
+/// `BUFFER_TOO_SMALL` (`len < path_len - 1`) and `TRANSFER_SINGULAR`
+/// (`*index_out` = the first edge whose duration `dqrrt_cw_transfer`
+/// refuses, or the last edge when the sum overflows). Work: the timing,
+/// then about two edge set-ups and two transfers per edge.
+///
+/// # Safety
+/// As `dqrrt_trajectory_time`; `orbit` is NULL or readable; `impulses` is
+/// NULL or writable for `len` transfers; `delta_v_out` and `index_out` are
+/// NULL or writable.
+dqrrt_status dqrrt_trajectory_cw_reference(const struct dqrrt_pose *path,
+                                           size_t path_len,
+                                           uint32_t steering,
+                                           const struct dqrrt_rate_limits *limits,
+                                           struct dqrrt_edge_timing *edges,
+                                           size_t edges_len,
+                                           const struct dqrrt_orbit *orbit,
+                                           struct dqrrt_two_impulse *impulses,
+                                           size_t len,
+                                           double *delta_v_out,
+                                           size_t *index_out);
+
+/// The natural motion: writes to `*out` the state `t` seconds after
+/// `*state` (Hill frame) under the Clohessy-Wiltshire equations
+/// `x'' = 3 n^2 x + 2 n y'`, `y'' = -2 n x'`, `z'' = -n^2 z`, in closed
+/// form (the state-transition matrix; `t` may be negative).
+///
+/// Errors (nothing written): `NULL_POINTER` / `BAD_ALIGNMENT` for `orbit`,
+/// `state`, `out`, in that order; `MEAN_MOTION_INVALID` for an orbit
+/// `dqrrt_orbit_init` would refuse; `STATE_INVALID` for a non-finite state
+/// or `t`, or a result that overflows.
+///
+/// # Safety
+/// `orbit` and `state` are NULL or readable, `out` is NULL or writable
+/// (it may be `state`).
+dqrrt_status dqrrt_cw_propagate(const struct dqrrt_orbit *orbit,
+                                const struct dqrrt_cw_state *state,
+                                double t,
+                                struct dqrrt_cw_state *out);
+
+/// The two-impulse Clohessy-Wiltshire transfer from `*from` to `*to`
+/// (Hill frame) in `duration` seconds: `dv1 = Phi_rv^-1 (r_to - Phi_rr
+/// r_from) - v_from`, then the natural motion, then `dv2 = v_to - v(duration)`;
+/// written to `*out`.
+///
+/// Errors (nothing written): `NULL_POINTER` / `BAD_ALIGNMENT` for `orbit`,
+/// `from`, `to`, `out`, in that order; `MEAN_MOTION_INVALID`;
+/// `STATE_INVALID` for a non-finite state; `TRANSFER_SINGULAR` for a
+/// duration that is not positive and finite, or at which `Phi_rv` is
+/// singular to the format's precision (reciprocal condition below
+/// `sqrt(epsilon)`: near `sin(n T) = 0` across track, near `n T = 2 pi k`,
+/// about 8.839 and 15.364 rad, ... in plane), or impulses that overflow.
+///
+/// # Safety
+/// `orbit`, `from` and `to` are NULL or readable, `out` is NULL or
+/// writable.
+dqrrt_status dqrrt_cw_transfer(const struct dqrrt_orbit *orbit,
+                               const struct dqrrt_cw_state *from,
+                               const struct dqrrt_cw_state *to,
+                               double duration,
+                               struct dqrrt_two_impulse *out);
+
+/// Float twin of `dqrrt_rate_limits_default` (the same values, rounded to
+/// float).
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_rate_limits_f32`.
+dqrrt_status dqrrt_rate_limits_default_f32(struct dqrrt_rate_limits_f32 *out);
+
+/// Float twin of `dqrrt_rate_limits_validate`.
+///
+/// # Safety
+/// `limits` is NULL or points to a readable `dqrrt_rate_limits_f32`.
+dqrrt_status dqrrt_rate_limits_validate_f32(const struct dqrrt_rate_limits_f32 *limits);
+
+/// Float twin of `dqrrt_orbit_init`.
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_orbit_f32`.
+dqrrt_status dqrrt_orbit_init_f32(float mean_motion, struct dqrrt_orbit_f32 *out);
+
+/// Float twin of `dqrrt_orbit_at_altitude` (the mean motion is computed in
+/// double, then rounded to float).
+///
+/// # Safety
+/// `out` is NULL or points to a writable `dqrrt_orbit_f32`.
+dqrrt_status dqrrt_orbit_at_altitude_f32(float altitude, struct dqrrt_orbit_f32 *out);
+
+/// Float twin of `dqrrt_trajectory_time`.
+///
+/// # Safety
+/// As `dqrrt_trajectory_time`, with float values.
+dqrrt_status dqrrt_trajectory_time_f32(const struct dqrrt_pose_f32 *path,
+                                       size_t path_len,
+                                       uint32_t steering,
+                                       const struct dqrrt_rate_limits_f32 *limits,
+                                       struct dqrrt_edge_timing_f32 *edges,
+                                       size_t edges_len,
+                                       float *duration_out,
+                                       size_t *index_out);
+
+/// Float twin of `dqrrt_trajectory_sample_len`.
+///
+/// # Safety
+/// As `dqrrt_trajectory_sample_len`, with float values.
+dqrrt_status dqrrt_trajectory_sample_len_f32(const struct dqrrt_pose_f32 *path,
+                                             size_t path_len,
+                                             uint32_t steering,
+                                             const struct dqrrt_rate_limits_f32 *limits,
+                                             struct dqrrt_edge_timing_f32 *edges,
+                                             size_t edges_len,
+                                             float dt,
+                                             size_t *len_out,
+                                             size_t *index_out);
+
+/// Float twin of `dqrrt_trajectory_sample`.
+///
+/// # Safety
+/// As `dqrrt_trajectory_sample`, with float values.
+dqrrt_status dqrrt_trajectory_sample_f32(const struct dqrrt_pose_f32 *path,
+                                         size_t path_len,
+                                         uint32_t steering,
+                                         const struct dqrrt_rate_limits_f32 *limits,
+                                         struct dqrrt_edge_timing_f32 *edges,
+                                         size_t edges_len,
+                                         float dt,
+                                         const struct dqrrt_orbit_f32 *orbit,
+                                         struct dqrrt_sample_f32 *buf,
+                                         size_t len,
+                                         size_t *len_out,
+                                         size_t *index_out);
+
+/// Float twin of `dqrrt_trajectory_state_at`.
+///
+/// # Safety
+/// As `dqrrt_trajectory_state_at`, with float values.
+dqrrt_status dqrrt_trajectory_state_at_f32(const struct dqrrt_pose_f32 *path,
+                                           size_t path_len,
+                                           uint32_t steering,
+                                           const struct dqrrt_rate_limits_f32 *limits,
+                                           struct dqrrt_edge_timing_f32 *edges,
+                                           size_t edges_len,
+                                           float t,
+                                           const struct dqrrt_orbit_f32 *orbit,
+                                           struct dqrrt_sample_f32 *out,
+                                           size_t *index_out);
+
+/// Float twin of `dqrrt_trajectory_effort`.
+///
+/// # Safety
+/// As `dqrrt_trajectory_effort`, with float values.
+dqrrt_status dqrrt_trajectory_effort_f32(const struct dqrrt_pose_f32 *path,
+                                         size_t path_len,
+                                         uint32_t steering,
+                                         const struct dqrrt_rate_limits_f32 *limits,
+                                         struct dqrrt_edge_timing_f32 *edges,
+                                         size_t edges_len,
+                                         const struct dqrrt_orbit_f32 *orbit,
+                                         struct dqrrt_edge_effort_f32 *per_edge,
+                                         size_t len,
+                                         struct dqrrt_effort_f32 *total_out,
+                                         size_t *index_out);
+
+/// Float twin of `dqrrt_trajectory_cw_reference`.
+///
+/// # Safety
+/// As `dqrrt_trajectory_cw_reference`, with float values.
+dqrrt_status dqrrt_trajectory_cw_reference_f32(const struct dqrrt_pose_f32 *path,
+                                               size_t path_len,
+                                               uint32_t steering,
+                                               const struct dqrrt_rate_limits_f32 *limits,
+                                               struct dqrrt_edge_timing_f32 *edges,
+                                               size_t edges_len,
+                                               const struct dqrrt_orbit_f32 *orbit,
+                                               struct dqrrt_two_impulse_f32 *impulses,
+                                               size_t len,
+                                               float *delta_v_out,
+                                               size_t *index_out);
+
+/// Float twin of `dqrrt_cw_propagate`.
+///
+/// # Safety
+/// As `dqrrt_cw_propagate`, with float values.
+dqrrt_status dqrrt_cw_propagate_f32(const struct dqrrt_orbit_f32 *orbit,
+                                    const struct dqrrt_cw_state_f32 *state,
+                                    float t,
+                                    struct dqrrt_cw_state_f32 *out);
+
+/// Float twin of `dqrrt_cw_transfer`.
+///
+/// # Safety
+/// As `dqrrt_cw_transfer`, with float values.
+dqrrt_status dqrrt_cw_transfer_f32(const struct dqrrt_orbit_f32 *orbit,
+                                   const struct dqrrt_cw_state_f32 *from,
+                                   const struct dqrrt_cw_state_f32 *to,
+                                   float duration,
+                                   struct dqrrt_two_impulse_f32 *out);
 
 #ifdef __cplusplus
 }  // extern "C"

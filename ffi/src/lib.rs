@@ -53,6 +53,7 @@ extern crate std;
 
 pub mod api;
 pub mod api_f32;
+pub mod api_trajectory;
 mod block;
 mod handle;
 mod index;
@@ -61,8 +62,12 @@ mod panic;
 mod precision;
 mod settings;
 mod state;
+mod trajectory;
 pub mod types;
+pub mod types_trajectory;
 
 pub use api::*;
 pub use api_f32::*;
+pub use api_trajectory::*;
 pub use types::*;
+pub use types_trajectory::*;

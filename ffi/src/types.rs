@@ -63,6 +63,46 @@ pub enum dqrrt_status {
     /// A plain argument is out of its domain (e.g. a dense-path spacing that
     /// is not positive and finite).
     InvalidArgument = 12,
+    // The trajectory calls (`types_trajectory.rs`): one status per
+    // `dqrrt::TrajectoryError` variant, named after it (`BufferTooSmall` is
+    // `BUFFER_TOO_SMALL` above).
+    /// `v_max` of the rate limits is not positive and finite.
+    SpeedLimitInvalid = 13,
+    /// `w_max` of the rate limits is not positive and finite.
+    RateLimitInvalid = 14,
+    /// `a_max` of the rate limits is not positive and finite.
+    AccelerationLimitInvalid = 15,
+    /// `alpha_max` of the rate limits is not positive and finite.
+    AngularAccelerationLimitInvalid = 16,
+    /// The orbit's mean motion is not positive and finite (or its square is
+    /// subnormal), or it is so large for the path's scale that the control
+    /// acceleration would overflow.
+    MeanMotionInvalid = 17,
+    /// The altitude is negative or not finite, or so high that the orbit
+    /// has no valid mean motion in the format.
+    AltitudeInvalid = 18,
+    /// The path has fewer than two poses (no edge to time).
+    PathTooShort = 19,
+    /// A path pose has a non-finite number or a rotation whose squared norm
+    /// is off 1 by more than `sqrt(epsilon)`; `*index_out` is its index.
+    PoseInvalid = 20,
+    /// The limits and an edge's length or angle are so far apart that a
+    /// duration, rate or the path's extent overflows; `*index_out` is the
+    /// edge.
+    TimingOverflow = 21,
+    /// The sampling step `dt` is not positive and finite.
+    TimeStepInvalid = 22,
+    /// `dt` is so small that there would be more than
+    /// `DQRRT_TRAJECTORY_MAX_SAMPLES` samples.
+    TooManySamples = 23,
+    /// A state given to a Clohessy-Wiltshire call is not finite, or the
+    /// propagated state overflows.
+    StateInvalid = 24,
+    /// The two-impulse Clohessy-Wiltshire transfer is singular for this
+    /// duration (its `Phi_rv` block is singular to the format's precision,
+    /// or the duration is not positive and finite, or the impulses
+    /// overflow); `*index_out` is the edge.
+    TransferSingular = 25,
 }
 
 /// Which configuration or problem value an `InvalidConfig` (or collision)

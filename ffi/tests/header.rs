@@ -37,14 +37,14 @@ fn name(p: *const core::ffi::c_char) -> String {
 #[test]
 fn status_constants_match_the_library() {
     let c = constants(&header(), "DQRRT_STATUS_");
-    assert_eq!(c.len(), 13, "{c:?}");
+    assert_eq!(c.len(), 26, "{c:?}");
     let mut seen = std::collections::HashSet::new();
     for (n, v) in &c {
         assert!(seen.insert(*v), "status number {v} used twice");
         assert_eq!(&name(dqrrt_status_name(*v as i32)), n);
     }
     assert_eq!(name(dqrrt_status_name(-1)), "UNKNOWN");
-    assert_eq!(name(dqrrt_status_name(13)), "UNKNOWN");
+    assert_eq!(name(dqrrt_status_name(26)), "UNKNOWN");
     assert_eq!(
         c.iter().find(|(n, _)| n == "OK").map(|x| x.1),
         Some(0),
@@ -96,7 +96,8 @@ fn every_export_is_declared_and_documented() {
     let h = header();
     let mut exports = exports_of("api.rs");
     exports.extend(exports_of("api_f32.rs"));
-    assert!(exports.len() >= 30, "{exports:?}");
+    exports.extend(exports_of("api_trajectory.rs"));
+    assert!(exports.len() >= 62, "{exports:?}");
     let lines: Vec<&str> = h.lines().collect();
     for e in exports {
         let at = lines
@@ -211,6 +212,14 @@ fn float_structs_have_the_double_structs_fields() {
         "dqrrt_pose",
         "dqrrt_goal_tolerance",
         "dqrrt_progress",
+        "dqrrt_rate_limits",
+        "dqrrt_orbit",
+        "dqrrt_edge_timing",
+        "dqrrt_sample",
+        "dqrrt_edge_effort",
+        "dqrrt_effort",
+        "dqrrt_two_impulse",
+        "dqrrt_cw_state",
     ];
     for name in twins {
         let double = struct_fields(&h, name);
