@@ -7,7 +7,9 @@
  * can reach the panic handler. Exit status 0 when every check holds.
  *
  * The float planner and its path buffer come from malloc (uninitialised),
- * so that valgrind reports any read of memory the library did not write.
+ * so that valgrind reports any read of memory the library did not write;
+ * so do the float trajectory calls' edge, sample, effort and impulse
+ * buffers.
  */
 #include <math.h>
 #include <stdio.h>
@@ -59,6 +61,185 @@ static void to_f32_pose(const dqrrt_pose *in, dqrrt_pose_f32 *out) {
     for (i = 0; i < 4; i++) {
         out->orientation[i] = (float)in->orientation[i];
     }
+}
+
+/* The trajectory calls in double precision on a planned path: time it,
+ * count and take its samples (with and without an orbit), a state, its
+ * effort and CW reference, the stand-alone CW calls, and a few misuses. */
+static void trajectory_double(const dqrrt_pose *path, size_t n) {
+    static dqrrt_edge_timing edges[256];
+    static dqrrt_sample rows[4096];
+    static dqrrt_edge_effort efforts[256];
+    static dqrrt_two_impulse impulses[256];
+    dqrrt_rate_limits limits;
+    dqrrt_orbit orbit;
+    dqrrt_orbit other;
+    dqrrt_sample at;
+    dqrrt_effort effort;
+    dqrrt_cw_state from = {{10.0, -20.0, 5.0}, {0.0, 0.0, 0.0}};
+    dqrrt_cw_state to = {{-30.0, 40.0, 2.0}, {0.0, 0.0, 0.0}};
+    dqrrt_cw_state later;
+    dqrrt_two_impulse transfer;
+    double duration = -1.0;
+    double reference = -1.0;
+    size_t count = 0;
+    size_t written = 0;
+    size_t index = SIZE_MAX;
+    const uint32_t screw = DQRRT_STEERING_SCREW;
+
+    expect("rate_limits_default", dqrrt_rate_limits_default(&limits), DQRRT_STATUS_OK);
+    expect("rate_limits_validate", dqrrt_rate_limits_validate(&limits), DQRRT_STATUS_OK);
+    expect("orbit_at_altitude", dqrrt_orbit_at_altitude(400e3, &orbit), DQRRT_STATUS_OK);
+    check("400 km: n = 1.1314e-3 rad/s", fabs(orbit.mean_motion - 1.1314e-3) < 1e-7);
+    expect("orbit_init", dqrrt_orbit_init(orbit.mean_motion, &other), DQRRT_STATUS_OK);
+    check("the same orbit", other.mean_motion == orbit.mean_motion);
+    expect("trajectory_time", dqrrt_trajectory_time(path, n, screw, &limits, edges, 256, &duration, &index),
+           DQRRT_STATUS_OK);
+    check("duration is the last edge's end",
+          duration > 0.0 && duration == edges[n - 2].start + edges[n - 2].duration && index == SIZE_MAX);
+    expect("trajectory_sample_len",
+           dqrrt_trajectory_sample_len(path, n, screw, &limits, edges, 256, 1.0, &count, NULL), DQRRT_STATUS_OK);
+    check("a sample a second", count > (size_t)duration && count <= 4096);
+    expect("trajectory_sample length",
+           dqrrt_trajectory_sample(path, n, screw, &limits, edges, 256, 1.0, &orbit, NULL, 0, &written, NULL),
+           DQRRT_STATUS_BUFFER_TOO_SMALL);
+    check("the length query gives the count", written == count);
+    expect("trajectory_sample without an orbit",
+           dqrrt_trajectory_sample(path, n, screw, &limits, edges, 256, 1.0, NULL, rows, 4096, &written, NULL),
+           DQRRT_STATUS_OK);
+    check("no control without an orbit", written == count && rows[1].control[0] == 0.0);
+    expect("trajectory_sample",
+           dqrrt_trajectory_sample(path, n, screw, &limits, edges, 256, 1.0, &orbit, rows, 4096, &written, NULL),
+           DQRRT_STATUS_OK);
+    check("samples end at the goal node, at rest",
+          rows[written - 1].t == duration &&
+              memcmp(rows[written - 1].pose.position, path[n - 1].position, sizeof path[n - 1].position) == 0 &&
+              rows[written - 1].velocity[0] == 0.0);
+    expect("trajectory_state_at",
+           dqrrt_trajectory_state_at(path, n, screw, &limits, edges, 256, rows[1].t, &orbit, &at, NULL),
+           DQRRT_STATUS_OK);
+    check("state_at is the sample", memcmp(&at, &rows[1], sizeof at) == 0);
+    expect("trajectory_effort",
+           dqrrt_trajectory_effort(path, n, screw, &limits, edges, 256, &orbit, efforts, 256, &effort, NULL),
+           DQRRT_STATUS_OK);
+    check("starting and stopping costs delta-v", effort.delta_v > 0.0 && effort.peak_control > 0.0);
+    expect("trajectory_cw_reference",
+           dqrrt_trajectory_cw_reference(path, n, screw, &limits, edges, 256, &orbit, impulses, 256, &reference,
+                                         NULL),
+           DQRRT_STATUS_OK);
+    check("the CW reference is positive", reference > 0.0);
+    expect("cw_transfer", dqrrt_cw_transfer(&orbit, &from, &to, 600.0, &transfer), DQRRT_STATUS_OK);
+    from.velocity[0] = transfer.dv1[0];
+    from.velocity[1] = transfer.dv1[1];
+    from.velocity[2] = transfer.dv1[2];
+    expect("cw_propagate", dqrrt_cw_propagate(&orbit, &from, 600.0, &later), DQRRT_STATUS_OK);
+    check("the first impulse coasts to the target",
+          fabs(later.position[0] - to.position[0]) < 1e-6 && fabs(later.position[1] - to.position[1]) < 1e-6 &&
+              fabs(later.position[2] - to.position[2]) < 1e-6);
+    /* misuses: each its status, nothing written */
+    limits.a_max = -1.0;
+    expect("bad a_max", dqrrt_rate_limits_validate(&limits), DQRRT_STATUS_ACCELERATION_LIMIT_INVALID);
+    duration = -1.0;
+    expect("time with a bad a_max", dqrrt_trajectory_time(path, n, screw, &limits, edges, 256, &duration, &index),
+           DQRRT_STATUS_ACCELERATION_LIMIT_INVALID);
+    check("nothing written", duration == -1.0 && index == SIZE_MAX);
+    expect("default limits again", dqrrt_rate_limits_default(&limits), DQRRT_STATUS_OK);
+    expect("one pose", dqrrt_trajectory_time(path, 1, screw, &limits, edges, 256, &duration, &index),
+           DQRRT_STATUS_PATH_TOO_SHORT);
+    expect("edges too short", dqrrt_trajectory_time(path, n, screw, &limits, edges, n - 2, &duration, &index),
+           DQRRT_STATUS_BUFFER_TOO_SMALL);
+    expect("bad steering", dqrrt_trajectory_time(path, n, 7u, &limits, edges, 256, &duration, &index),
+           DQRRT_STATUS_INVALID_ARGUMENT);
+    expect("dt 0", dqrrt_trajectory_sample_len(path, n, screw, &limits, edges, 256, 0.0, &count, NULL),
+           DQRRT_STATUS_TIME_STEP_INVALID);
+    expect("mean motion 0", dqrrt_orbit_init(0.0, &other), DQRRT_STATUS_MEAN_MOTION_INVALID);
+    expect("altitude -1 m", dqrrt_orbit_at_altitude(-1.0, &other), DQRRT_STATUS_ALTITUDE_INVALID);
+    expect("transfer over a whole orbit",
+           dqrrt_cw_transfer(&orbit, &from, &to, 6.283185307179586 / orbit.mean_motion, &transfer),
+           DQRRT_STATUS_TRANSFER_SINGULAR);
+    from.position[0] = NAN;
+    expect("non-finite state", dqrrt_cw_propagate(&orbit, &from, 1.0, &later), DQRRT_STATUS_STATE_INVALID);
+    check("trajectory status names", strcmp(dqrrt_status_name(DQRRT_STATUS_TIMING_OVERFLOW), "TIMING_OVERFLOW") == 0 &&
+                                         strcmp(dqrrt_status_name(25), "TRANSFER_SINGULAR") == 0);
+}
+
+/* The trajectory calls in single precision on a hand-made path (8 m along
+ * y, then a quarter turn), into malloc'd (uninitialised) buffers. */
+static void trajectory_float(void) {
+    dqrrt_pose_f32 path[3] = {
+        {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}},
+        {{0.0f, 8.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}},
+        {{0.0f, 8.0f, 0.0f}, {0.70710677f, 0.0f, 0.0f, 0.70710677f}},
+    };
+    dqrrt_edge_timing_f32 *edges = malloc(2 * sizeof *edges);
+    dqrrt_sample_f32 *rows = malloc(512 * sizeof *rows);
+    dqrrt_edge_effort_f32 *efforts = malloc(2 * sizeof *efforts);
+    dqrrt_two_impulse_f32 *impulses = malloc(2 * sizeof *impulses);
+    dqrrt_rate_limits_f32 limits;
+    dqrrt_orbit_f32 orbit;
+    dqrrt_sample_f32 at;
+    dqrrt_effort_f32 effort;
+    dqrrt_cw_state_f32 from = {{10.0f, -20.0f, 5.0f}, {0.0f, 0.0f, 0.0f}};
+    dqrrt_cw_state_f32 to = {{-30.0f, 40.0f, 2.0f}, {0.0f, 0.0f, 0.0f}};
+    dqrrt_cw_state_f32 later;
+    dqrrt_two_impulse_f32 transfer;
+    float duration = -1.0f;
+    float reference = -1.0f;
+    size_t count = 0;
+    size_t written = 0;
+    size_t index = SIZE_MAX;
+    const uint32_t decoupled = DQRRT_STEERING_DECOUPLED;
+
+    if (edges == NULL || rows == NULL || efforts == NULL || impulses == NULL) {
+        check("malloc", 0);
+        free(edges);
+        free(rows);
+        free(efforts);
+        free(impulses);
+        return;
+    }
+    expect("rate_limits_default_f32", dqrrt_rate_limits_default_f32(&limits), DQRRT_STATUS_OK);
+    expect("rate_limits_validate_f32", dqrrt_rate_limits_validate_f32(&limits), DQRRT_STATUS_OK);
+    expect("orbit_init_f32", dqrrt_orbit_init_f32(1.1314e-3f, &orbit), DQRRT_STATUS_OK);
+    expect("orbit_at_altitude_f32", dqrrt_orbit_at_altitude_f32(400e3f, &orbit), DQRRT_STATUS_OK);
+    expect("trajectory_time_f32", dqrrt_trajectory_time_f32(path, 3, decoupled, &limits, edges, 2, &duration, &index),
+           DQRRT_STATUS_OK);
+    /* 8 m at 0.1 m/s with 10 s ramps, then pi/2 at 0.02 rad/s with 10 s ramps */
+    check("float duration", fabsf(duration - (90.0f + 1.5707964f / 0.02f + 10.0f)) < 0.05f);
+    expect("trajectory_sample_len_f32",
+           dqrrt_trajectory_sample_len_f32(path, 3, decoupled, &limits, edges, 2, 0.5f, &count, &index),
+           DQRRT_STATUS_OK);
+    check("float sample count", count > 2 * (size_t)duration && count <= 512);
+    expect("trajectory_sample_f32",
+           dqrrt_trajectory_sample_f32(path, 3, decoupled, &limits, edges, 2, 0.5f, &orbit, rows, 512, &written,
+                                       &index),
+           DQRRT_STATUS_OK);
+    check("float samples", written == count && rows[written - 1].t == duration);
+    expect("trajectory_state_at_f32",
+           dqrrt_trajectory_state_at_f32(path, 3, decoupled, &limits, edges, 2, 150.0f, NULL, &at, &index),
+           DQRRT_STATUS_OK);
+    check("turning at 150 s, no control without an orbit", at.angular_velocity[2] > 0.0f && at.control[2] == 0.0f);
+    expect("trajectory_effort_f32",
+           dqrrt_trajectory_effort_f32(path, 3, decoupled, &limits, edges, 2, &orbit, efforts, 2, &effort, &index),
+           DQRRT_STATUS_OK);
+    check("float effort", effort.delta_v >= efforts[0].delta_v && efforts[0].delta_v > 0.2f);
+    expect("trajectory_cw_reference_f32",
+           dqrrt_trajectory_cw_reference_f32(path, 3, decoupled, &limits, edges, 2, &orbit, impulses, 2, &reference,
+                                             &index),
+           DQRRT_STATUS_OK);
+    check("float CW reference", reference > 0.0f && reference < effort.delta_v);
+    expect("cw_transfer_f32", dqrrt_cw_transfer_f32(&orbit, &from, &to, 600.0f, &transfer), DQRRT_STATUS_OK);
+    expect("cw_propagate_f32", dqrrt_cw_propagate_f32(&orbit, &from, 600.0f, &later), DQRRT_STATUS_OK);
+    check("float natural motion is finite", isfinite(later.position[0]) && isfinite(transfer.dv2[1]));
+    /* a bad pose is named by its index */
+    path[1].orientation[0] = 2.0f;
+    expect("non-unit pose", dqrrt_trajectory_time_f32(path, 3, decoupled, &limits, edges, 2, &duration, &index),
+           DQRRT_STATUS_POSE_INVALID);
+    check("the bad pose's index", index == 1);
+    free(edges);
+    free(rows);
+    free(efforts);
+    free(impulses);
 }
 
 static void double_api(void) {
@@ -117,6 +298,9 @@ static void double_api(void) {
     check("dense path is longer", dense > n);
     expect("dense_path bad spacing", dqrrt_planner_dense_path(p, -1.0, NULL, 0, &dense),
            DQRRT_STATUS_INVALID_ARGUMENT);
+    if (n >= 2) {
+        trajectory_double(path64, n);
+    }
     expect("reset", dqrrt_planner_reset(p), DQRRT_STATUS_OK);
     expect("path after reset", dqrrt_planner_path(p, path64, 256, &n), DQRRT_STATUS_NO_SOLUTION);
     /* a point block has no room for body spheres or ellipsoids */
@@ -322,6 +506,7 @@ int main(void) {
     double_api();
     double_body_api();
     float_api();
+    trajectory_float();
     if (failures != 0) {
         fprintf(stderr, "every_export: %d checks failed\n", failures);
         return 1;
