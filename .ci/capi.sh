@@ -4,10 +4,11 @@
 #
 #  1. the committed header equals a fresh cbindgen 0.29.4 run;
 #  2. the header compiles as C99/C11 and as C++ (g++);
-#  3. the static library (release, panic-handler) links two C programs
-#     compiled with -std=c99 -Wall -Wextra -Wpedantic -Werror; both run;
-#  4. the C example's path is bit-identical to the Rust API's (same seeds);
-#  5. both C programs run clean under valgrind;
+#  3. the static library (release, panic-handler) links three C programs
+#     compiled with -std=c99 -Wall -Wextra -Wpedantic -Werror; all run;
+#  4. the C example's path is bit-identical to the Rust API's (same seeds),
+#     and so is its timed, sampled and costed trajectory;
+#  5. the three C programs run clean under valgrind;
 #  6. the link-time no-panic proof: with the `no-panic-proof` feature the
 #     panic handler calls an undefined symbol, and the C programs (which call
 #     every export) still link; a negative control forces the handler in and
@@ -58,6 +59,7 @@ build_c() { # $1 = static library, $2.. = extra flags
     local lib=$1; shift
     gcc -std=c99 "${STRICT[@]}" -O2 -g -Iinclude examples/c/plan.c "$lib" -lm "$@" -o "$OUT/plan"
     gcc -std=c99 "${STRICT[@]}" -O2 -g -Iinclude examples/c/every_export.c "$lib" -lm "$@" -o "$OUT/every_export"
+    gcc -std=c99 "${STRICT[@]}" -O2 -g -Iinclude examples/c/trajectory.c "$lib" -lm "$@" -o "$OUT/trajectory"
 }
 
 part "3. static library (release, panic-handler) and the C programs"
@@ -67,6 +69,7 @@ echo "$LIB: $(wc -c < "$LIB") bytes"
 build_c "$LIB" -Wl,--gc-sections
 "$OUT/plan" | tee "$OUT/plan.txt"
 "$OUT/every_export"
+"$OUT/trajectory"
 
 part "4. the C API's path equals the Rust API's"
 cargo build -q -p dqrrt-ffi --release --example rust_path
@@ -82,12 +85,26 @@ for args in "--seed 1 --steering screw" "--seed 7 --steering decoupled"; do
     fi
     echo "$args: $(wc -l < "$OUT/path_c.txt") poses, bit-identical"
 done
+cargo build -q -p dqrrt-ffi --release --example rust_trajectory
+for args in "--seed 1 --steering screw" "--seed 7 --steering decoupled --dt 0.25 --altitude-km 500"; do
+    # shellcheck disable=SC2086
+    "$OUT/trajectory" --bits $args > "$OUT/trajectory_c.txt"
+    # shellcheck disable=SC2086
+    target/release/examples/rust_trajectory $args > "$OUT/trajectory_rust.txt"
+    if ! cmp -s "$OUT/trajectory_c.txt" "$OUT/trajectory_rust.txt"; then
+        diff "$OUT/trajectory_c.txt" "$OUT/trajectory_rust.txt" | head -20 || true
+        echo "C and Rust trajectories differ ($args)"
+        exit 1
+    fi
+    echo "trajectory $args: $(wc -l < "$OUT/trajectory_c.txt") lines of timings, samples and costs, bit-identical"
+done
 
 part "5. valgrind"
 if [ "$VALGRIND" = 1 ]; then
     valgrind --error-exitcode=99 --leak-check=full -q "$OUT/plan" > /dev/null
     valgrind --error-exitcode=99 --leak-check=full -q "$OUT/every_export" > /dev/null
-    echo "plan and every_export: no valgrind errors"
+    valgrind --error-exitcode=99 --leak-check=full -q "$OUT/trajectory" > /dev/null
+    echo "plan, every_export and trajectory: no valgrind errors"
 else
     skip "valgrind cannot be installed: the C programs did not run under valgrind"
 fi
@@ -104,7 +121,8 @@ echo "every_export.c calls all $N exported functions"
 cargo build -q -p dqrrt-ffi --release --features no-panic-proof
 build_c "$LIB" -Wl,--gc-sections
 "$OUT/every_export" > /dev/null
-echo "PROOF x86_64: release static library with an undefined panic handler links plan.c and every_export.c"
+"$OUT/trajectory" > /dev/null
+echo "PROOF x86_64: release static library with an undefined panic handler links plan.c, every_export.c and trajectory.c"
 # The negative control forces the panic handler in by name. The release
 # profile's LTO internalises the handler (it is no longer a global symbol),
 # so the control links the same code built without LTO; the proof above is
