@@ -56,10 +56,21 @@ if [ -f ffi/Cargo.toml ] && [ -f examples/c/every_export.c ]; then
         "$out/every_export" >/dev/null
         objdump -d -C --no-show-raw-insn "$out/every_export" > "$out/ffi.dis"
         part "call graph, C API exports (examples/c/every_export.c, release static library)"
+        # the trajectory exports, both precisions: every one a stack root
+        traj=()
+        for f in rate_limits_default rate_limits_validate orbit_init orbit_at_altitude \
+            trajectory_time trajectory_sample_len trajectory_sample trajectory_state_at \
+            trajectory_effort trajectory_cw_reference cw_propagate cw_transfer; do
+            traj+=("dqrrt_$f" "dqrrt_${f}_f32")
+        done
         python3 .ci/callgraph.py "$out/ffi.dis" --roots '^dqrrt_[a-z0-9_]+$' --stack \
             dqrrt_planner_init dqrrt_planner_init_f32 dqrrt_planner_set_start_goal dqrrt_planner_set_start_goal_f32 \
-            dqrrt_planner_run dqrrt_planner_run_f32 dqrrt_planner_path dqrrt_planner_dense_path | tee "$out/ffi-stack.txt" |
-            grep -E '^(callgraph|stack|RECURSION|INDIRECT)'
+            dqrrt_planner_run dqrrt_planner_run_f32 dqrrt_planner_path dqrrt_planner_dense_path "${traj[@]}" |
+            tee "$out/ffi-stack.txt" | grep -E '^(callgraph|stack|RECURSION|INDIRECT)'
+        # a stack root missing from the binary would be skipped silently
+        for f in "${traj[@]}"; do
+            grep -q "^stack $f: worst" "$out/ffi-stack.txt" || die "no-recursion: $f is not in the C program's call graph"
+        done
         echo "($(grep -c '^panic path' "$out/ffi-stack.txt" || true) panic-path call sites)"
     else
         skip "no gcc: the C API's call graph NOT checked"
