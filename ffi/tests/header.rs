@@ -180,6 +180,31 @@ fn every_per_precision_export_is_bound_by_the_harness_and_the_fuzz_target() {
     }
 }
 
+/// The trajectory tests bind every trajectory export, in both precisions,
+/// through one list kept by hand (`tests/traj/mod.rs`).
+#[test]
+fn every_trajectory_export_is_bound_by_its_harness() {
+    let exports = exports_of("api_trajectory.rs");
+    assert_eq!(exports.len(), 24, "{exports:?}");
+    for e in exports.iter().filter(|e| !e.ends_with("_f32")) {
+        assert!(
+            exports.contains(&format!("{e}_f32")),
+            "{e} has no float twin"
+        );
+    }
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(dir.join("tests/traj/mod.rs")).expect("binding list");
+    let words: std::collections::HashSet<&str> = text
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .collect();
+    for e in &exports {
+        assert!(
+            words.contains(e.as_str()),
+            "tests/traj/mod.rs does not bind {e}"
+        );
+    }
+}
+
 /// The field declarations (`type name[...];`, comments dropped) of
 /// `typedef struct NAME { ... } NAME;` in the header.
 fn struct_fields(h: &str, name: &str) -> Vec<String> {
