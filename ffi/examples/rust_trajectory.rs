@@ -106,9 +106,7 @@ fn run(
         .state_at(tr.duration() / 2.0, Some(&orbit))
         .map_err(|e| e.to_string())?;
     let mut efforts = vec![EdgeEffort::default(); n - 1];
-    let effort = tr
-        .effort(&orbit, &mut efforts)
-        .map_err(|e| e.to_string())?;
+    let effort = tr.effort(&orbit, &mut efforts).map_err(|e| e.to_string())?;
     let mut impulses = vec![TwoImpulse::default(); n - 1];
     let reference = tr
         .cw_reference(&orbit, &mut impulses)
@@ -137,6 +135,11 @@ fn run(
         v.extend(i.dv2.to_array());
         line(&v);
     }
-    line(&[tr.duration(), effort.delta_v, effort.peak_control, reference]);
+    line(&[
+        tr.duration(),
+        effort.delta_v,
+        effort.peak_control,
+        reference,
+    ]);
     Ok(true)
 }
