@@ -15,9 +15,10 @@
 #     must fail to link; the same proof on thumbv7em-none-eabihf with
 #     arm-none-eabi-ld when available;
 #  7. a debug static library links without --gc-sections;
-#  8. opt-in (DQRRT_CI_MIRI=1): the status tests that run few iterations
-#     under Miri (Stacked Borrows) on s390x, a big-endian target where libm
-#     needs no inline assembly; about 25 min, so off by default.
+#  8. opt-in (DQRRT_CI_MIRI=1): the status tests that run few iterations,
+#     and the trajectory calls' status tests, under Miri (Stacked Borrows)
+#     on s390x, a big-endian target where libm needs no inline assembly;
+#     about 25 min, so off by default.
 # Run time on this 2-core machine: about 1.5 min with the tools present
 # (plus about 2 min once to install cbindgen).
 set -euo pipefail
@@ -164,6 +165,9 @@ if [ "${DQRRT_CI_MIRI:-0}" = 1 ]; then
         cargo +nightly miri test -p dqrrt-ffi --target s390x-unknown-linux-gnu --test status -- \
             init_checks calls_before_init calls_before_start deinit_and_moved handles_of \
             run_with_misaligned every_bad_config failed_init keep_out_errors size_grows default_config
+        # the trajectory calls' status tests, both precisions (the one that
+        # reads source files cannot run under Miri's isolation)
+        cargo +nightly miri test -p dqrrt-ffi --target s390x-unknown-linux-gnu --test trajectory_status -- _api::
     else
         skip "miri cannot be installed: the FFI's unsafe code did not run under Miri"
     fi
