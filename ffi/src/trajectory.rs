@@ -433,15 +433,10 @@ impl<'a, R: Real> PathIn<'a, R> {
     /// edge timings, used by nobody else during `'a`.
     unsafe fn time(&self) -> Result<Trajectory<'a, R>, TrajectoryError> {
         let n = preflight(self.path, self.steering, self.limits, self.edges_len)?;
-        // SAFETY: `n >= 1` (a path of two poses or more) and `n <=
-        // edges_len` (checked by `preflight`), so `edges` is non-NULL,
-        // aligned and writable for `n` timings of the timing layout
-        // (asserted); they are set to plain numbers before the slice is
-        // made.
-        let edges = unsafe {
-            ptr::write_bytes(self.edges, 0, n);
-            slice::from_raw_parts_mut(self.edges, n)
-        };
+        // SAFETY: `n <= edges_len` (checked by `preflight`); `edges` is
+        // checked, writable for `edges_len` timings of the timing layout
+        // (asserted) by the contract.
+        let edges = unsafe { zeroed::<_, EdgeTiming<R>>(self.edges, n) };
         // cannot fail: `preflight` found none of its errors
         Trajectory::new(self.path, self.steering, self.limits, edges)
     }
