@@ -256,9 +256,13 @@ impl core::error::Error for PathError {}
 /// ([`trajectory`](crate::trajectory)).
 ///
 /// Each variant names one input; a failed call writes nothing.
+///
+/// Not `#[non_exhaustive]`, like [`ConfigInput`]: the C API maps every
+/// variant to its own status with an exhaustive match, so a variant added
+/// here does not compile there until it has one. Adding a variant is
+/// therefore a breaking change of this crate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
-#[non_exhaustive]
 pub enum TrajectoryError {
     /// `v_max` (m/s) is not a positive finite number.
     SpeedLimitInvalid,

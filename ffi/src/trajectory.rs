@@ -200,11 +200,9 @@ impl From<Status> for Fault {
 }
 
 /// The C status of a library error, and the index it carries. Every
-/// variant has its status of the same name; the match names each one, and
-/// `ffi/tests/trajectory_status.rs` fails when `dqrrt::TrajectoryError`
-/// gains a variant this match does not name (the enum is
-/// `#[non_exhaustive]`, so the compiler demands the last arm and cannot
-/// tell).
+/// variant has its status of the same name; the match is exhaustive
+/// (`dqrrt::TrajectoryError` is not `#[non_exhaustive]`), so a variant the
+/// library adds does not compile here until it has a status.
 pub(crate) fn fault(e: TrajectoryError) -> Fault {
     use TrajectoryError as E;
     let (status, index) = match e {
@@ -223,8 +221,6 @@ pub(crate) fn fault(e: TrajectoryError) -> Fault {
         E::BufferTooSmall { needed: _ } => (Status::BufferTooSmall, None),
         E::StateInvalid => (Status::StateInvalid, None),
         E::TransferSingular { edge } => (Status::TransferSingular, Some(edge)),
-        // not reached: the arms above are every variant of this version
-        _ => (Status::InvalidArgument, None),
     };
     Fault { status, index }
 }
