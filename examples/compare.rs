@@ -192,8 +192,8 @@ impl BodyGap<'_> {
 }
 
 impl World<f64> for BodyGap<'_> {
-    fn validate(&self) -> Result<(), ConfigError> {
-        self.world.validate()
+    fn validate(&self, limits: &Limits<f64>) -> Result<(), ConfigError> {
+        self.world.validate(limits)
     }
     fn is_valid(&self, pose: &Pose<f64>) -> bool {
         self.world.is_valid(pose)

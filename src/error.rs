@@ -68,7 +68,9 @@ pub enum ConfigError {
     /// this capacity (e.g. its storage is too small).
     IndexSetup,
     /// A body sphere ([`BodyWorld`](crate::BodyWorld)) has a non-finite
-    /// offset, or a radius that is not a positive finite number.
+    /// offset, or a radius that is not a positive finite number; or the body
+    /// is so large that an edge's sweep would need more checked poses than
+    /// a `u32` counts at the edge resolution.
     BodyInvalid,
     /// A keep-out ellipsoid has a non-finite centre, a semi-axis that is not
     /// a positive finite number, or an orientation that cannot be

@@ -951,7 +951,7 @@ impl<R: Real> Problem<'_, R> {
         {
             return Err(E::GoalToleranceInvalid);
         }
-        world.validate()?;
+        world.validate(&Limits::new(self.bounds, config.edge_resolution))?;
         let start =
             Pose::try_new(self.start.translation, self.start.rotation).ok_or(E::StartInvalid)?;
         let goal =

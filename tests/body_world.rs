@@ -302,3 +302,52 @@ fn bad_bodies_and_ellipsoids_are_refused_untouched() {
         (Some(ConfigError::GoalInCollision), true)
     );
 }
+
+/// Fuzz finding 12: a body centre far from the origin sweeps `pi rho` along
+/// a turning edge, more checked poses than a `u32` counts at the
+/// resolution; validation refuses such a body instead of letting the check
+/// count saturate (and the poses drift farther apart than the resolution).
+#[test]
+fn a_body_whose_sweep_needs_more_than_u32_checks_is_refused() {
+    let s = Scenario::default_scenario();
+    let zones = s.spheres::<f64>();
+    let mut config = s.config::<f64>(Steering::Screw, 1);
+    config.edge_resolution = 20.0;
+    let far = [
+        Sphere {
+            center: Vec3::new(0.0, 0.0, 0.0),
+            radius: 1.0,
+        },
+        Sphere {
+            center: Vec3::new(4.3e14, 0.0, 0.0),
+            radius: 1.0,
+        },
+    ];
+    let mut nodes = vec![Node::EMPTY; 8];
+    let r = BodyPlanner::with_world(
+        problem(&s, &[]),
+        config,
+        &mut nodes,
+        Linear,
+        BodyWorld::new(&far, &zones, &[]),
+    );
+    assert_eq!(r.err(), Some(ConfigError::BodyInvalid));
+    // the same shape with its far sphere at 4.3 m is accepted at that resolution
+    let near = [
+        far[0],
+        Sphere {
+            center: Vec3::new(4.3, 0.0, 0.0),
+            radius: 1.0,
+        },
+    ];
+    let mut pr = problem(&s, &[]);
+    pr.start.translation = Vec3::new(50.0, 2.0, 2.0);
+    let r = BodyPlanner::with_world(
+        pr,
+        config,
+        &mut nodes,
+        Linear,
+        BodyWorld::new(&near, &[], &[]),
+    );
+    assert!(r.is_ok(), "{:?}", r.err());
+}

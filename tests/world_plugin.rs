@@ -39,8 +39,8 @@ impl Walled<'_> {
 }
 
 impl World<f64> for Walled<'_> {
-    fn validate(&self) -> Result<(), ConfigError> {
-        self.spheres.validate()?;
+    fn validate(&self, limits: &Limits<f64>) -> Result<(), ConfigError> {
+        self.spheres.validate(limits)?;
         if (self.normal.norm() - 1.0).abs() < 1e-12 && self.offset.is_finite() {
             Ok(())
         } else {

@@ -252,7 +252,13 @@ unsafe fn new_shapes_valid<P: Precision, K: Kind<P>>(
         Shape::Zone => zones
             .get(from..)
             .is_some_and(|z| z.iter().all(Sphere::is_valid)),
-        Shape::Body => BodyWorld::new(shapes.body, &[], &[]).validate().is_ok(),
+        Shape::Body => {
+            let limits =
+                dqrrt::Limits::new(inner.settings.bounds, inner.settings.config.edge_resolution);
+            BodyWorld::new(shapes.body, &[], &[])
+                .validate(&limits)
+                .is_ok()
+        }
         Shape::Ellipsoid => shapes
             .ellipsoids
             .get(from..)

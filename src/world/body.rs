@@ -42,6 +42,7 @@ use super::{Clearance, EdgeQuery, Limits, Scope, World};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::real::Real;
+use crate::math::slack;
 use crate::math::vec3::Vec3;
 use crate::space::{Edge, Steering};
 
@@ -256,7 +257,12 @@ impl<'a, R: Real> BodyWorld<'a, R> {
 }
 
 impl<R: Real> World<R> for BodyWorld<'_, R> {
-    fn validate(&self) -> Result<(), ConfigError> {
+    /// Besides the shapes' numbers: a body centre at `rho_max` sweeps up to
+    /// `pi rho_max` beyond the translation along an edge, so the body is
+    /// refused when the longest edge's sweep (a helix of `pi/2` times the
+    /// box's diagonal, plus that) would need more checked poses than
+    /// [`slack::MAX_EDGE_CHECKS`] (fuzz finding 12).
+    fn validate(&self, limits: &Limits<R>) -> Result<(), ConfigError> {
         if !self.body.iter().all(Sphere::is_valid) {
             return Err(ConfigError::BodyInvalid);
         }
@@ -266,7 +272,11 @@ impl<R: Real> World<R> for BodyWorld<'_, R> {
         if !self.ellipsoids.iter().all(Ellipsoid::is_valid) {
             return Err(ConfigError::EllipsoidInvalid);
         }
-        if !(self.extent.is_finite()) {
+        let diag = limits.bounds.diagonal() + limits.planar_tol * R::from_f64(6.0);
+        let sweep = diag * R::FRAC_PI_2 + R::PI * self.rho_max;
+        if !(self.extent.is_finite()
+            && sweep / limits.resolution < R::from_f64(slack::MAX_EDGE_CHECKS))
+        {
             return Err(ConfigError::BodyInvalid);
         }
         Ok(())
@@ -376,7 +386,9 @@ impl<R: Real> World<R> for BodyWorld<'_, R> {
         }
         let motion = Edge::new(q.steering, q.from, q.to);
         let sweep = motion.translation_length() + motion.angle() * self.rho_max;
-        if !sweep.is_finite() {
+        // validation bounds the sweep; a longer one (rounding noise of huge
+        // coordinates) is refused rather than checked more coarsely
+        if !(sweep / limits.resolution < R::from_f64(slack::MAX_EDGE_CHECKS)) {
             return false;
         }
         let n = limits.samples(sweep);

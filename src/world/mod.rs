@@ -166,9 +166,12 @@ pub struct EdgeQuery<'p, R> {
 /// panic-free, like the planner.
 pub trait World<R: Real> {
     /// Checks the world's own inputs (for spheres: finite centres, positive
-    /// radii). Called by [`Problem::validate_in`](crate::Problem::validate_in)
-    /// before anything is built.
-    fn validate(&self) -> Result<(), ConfigError>;
+    /// radii) against the limits it will be checked in (a world whose edges
+    /// could need more checked poses than a `u32` counts at this resolution
+    /// must refuse). Called by
+    /// [`Problem::validate_in`](crate::Problem::validate_in) before anything
+    /// is built.
+    fn validate(&self, limits: &Limits<R>) -> Result<(), ConfigError>;
 
     /// `true` when the pose is valid (no margin, bounds not included): the
     /// test the start and goal must pass.

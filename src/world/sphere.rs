@@ -91,7 +91,10 @@ impl<'a, R: Real> SphereWorld<'a, R> {
 }
 
 impl<R: Real> World<R> for SphereWorld<'_, R> {
-    fn validate(&self) -> Result<(), ConfigError> {
+    /// The edges' check counts are bounded by the configuration's own check
+    /// ([`Config::validate`](crate::Config::validate)): a point chaser's
+    /// sweep is its translation.
+    fn validate(&self, _: &Limits<R>) -> Result<(), ConfigError> {
         if self.spheres.iter().all(Sphere::is_valid) {
             Ok(())
         } else {
