@@ -1,10 +1,12 @@
-//! Prints the `dqrrt-hash` lines of the default scenario on the host, for
+//! Prints the `dqrrt-hash` lines of the default scenario and the
+//! `dqrrt-hash-body` lines of the body scenario on the host, for
 //! `.ci/embedded.sh` to compare with each firmware's.
 //!
 //! ```text
 //! dqrrt-host [--iterations N] [--seed S] [--precision f32|f64|both]
 //! ```
-//! Defaults: the scenario's own budget and seed, both precisions.
+//! Defaults: each scenario's own budget and seed, both precisions (a
+//! `--iterations` or `--seed` given applies to both scenarios).
 //!
 //! The targets plan with the grid index; the host also plans with the
 //! linear scan and fails unless both give the same line (the same path and
@@ -12,11 +14,13 @@
 
 use dqrrt::{Linear, Node};
 use dqrrt_kernel::{
-    GridWords, NoProbe, Precision, build_with, keep_out, outcome, plan, scenario::planner,
+    GridWords, NoProbe, Precision, Scenario, body_spheres, build_body_with, build_with, keep_out,
+    outcome, outcome_of, plan, plan_body, scenario,
 };
 use std::process::ExitCode;
 
 fn line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
+    use scenario::planner;
     let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
     let mut grid = Box::new(GridWords::new());
     let o = plan::<R, _>(&mut nodes, &mut grid, seed, iterations, &mut NoProbe)
@@ -35,18 +39,39 @@ fn line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
     Ok(o.to_string())
 }
 
+/// The body scenario's line, with the grid, checked against the linear scan.
+fn body_line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
+    use scenario::body::planner;
+    let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
+    let mut grid = Box::new(GridWords::new());
+    let o = plan_body::<R, _>(&mut nodes, &mut grid, seed, iterations, &mut NoProbe)
+        .map_err(|e| format!("invalid body problem: {e}"))?;
+    let (zones, body) = (keep_out::<R>(), body_spheres::<R>());
+    let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
+    let mut linear = build_body_with(&mut nodes, Linear, &body, &zones, seed)
+        .map_err(|e| format!("invalid body problem (linear): {e}"))?;
+    let _ = linear.run(iterations);
+    let l = outcome_of(&linear, seed, Scenario::Body);
+    if l != o {
+        return Err(format!(
+            "the grid and the linear index disagree on the body scenario:\n  grid   {o}\n  linear {l}"
+        ));
+    }
+    Ok(o.to_string())
+}
+
 fn main() -> ExitCode {
-    let mut iterations = planner::MAX_ITERATIONS;
-    let mut seed = planner::SEED;
+    let (mut iterations, mut seed): (Option<u32>, Option<u64>) = (None, None);
     let mut precision = String::from("both");
     let mut args = std::env::args().skip(1);
     while let Some(flag) = args.next() {
         let value = args.next();
         let parsed = match (flag.as_str(), value) {
-            ("--iterations", Some(v)) => {
-                v.parse().map(|n| iterations = n).map_err(|e| e.to_string())
-            }
-            ("--seed", Some(v)) => v.parse().map(|n| seed = n).map_err(|e| e.to_string()),
+            ("--iterations", Some(v)) => v
+                .parse()
+                .map(|n| iterations = Some(n))
+                .map_err(|e| e.to_string()),
+            ("--seed", Some(v)) => v.parse().map(|n| seed = Some(n)).map_err(|e| e.to_string()),
             ("--precision", Some(v)) if ["f32", "f64", "both"].contains(&v.as_str()) => {
                 precision = v;
                 Ok(())
@@ -60,12 +85,32 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     }
+    let (dp, bp) = (
+        scenario::planner::MAX_ITERATIONS,
+        scenario::body::planner::MAX_ITERATIONS,
+    );
+    let (d, b) = (
+        (
+            seed.unwrap_or(scenario::planner::SEED),
+            iterations.unwrap_or(dp),
+        ),
+        (
+            seed.unwrap_or(scenario::body::planner::SEED),
+            iterations.unwrap_or(bp),
+        ),
+    );
     let mut lines = Vec::new();
     if precision != "f64" {
-        lines.push(line::<f32>(seed, iterations));
+        lines.push(line::<f32>(d.0, d.1));
     }
     if precision != "f32" {
-        lines.push(line::<f64>(seed, iterations));
+        lines.push(line::<f64>(d.0, d.1));
+    }
+    if precision != "f64" {
+        lines.push(body_line::<f32>(b.0, b.1));
+    }
+    if precision != "f32" {
+        lines.push(body_line::<f64>(b.0, b.1));
     }
     for l in lines {
         match l {

@@ -1,12 +1,13 @@
 //! What every firmware (`embedded/m4`, `embedded/leon3`, `embedded/r5`)
-//! shares: the instruction-count window markers, the planning run between
-//! them, the stack painting around it, and the lines printed afterwards.
+//! shares: the instruction-count window markers, the planning runs between
+//! them (the default scenario, then the body scenario in the same storage),
+//! the stack painting around each, and the lines printed afterwards.
 //!
 //! A firmware keeps only what is its target's own: the console, the exit,
 //! how to read the stack pointer and where free RAM starts (the two
 //! arguments of [`stack_use_fn!`](crate::stack_use_fn)).
 
-use crate::{GridWords, Outcome, Precision, Probe, plan, scenario::planner};
+use crate::{GridWords, Outcome, Precision, Probe, Scenario, plan, plan_body, scenario};
 use core::fmt::Write;
 pub use dqrrt::Arena;
 use dqrrt::Node;
@@ -59,23 +60,42 @@ pub fn plan_default<R: Precision>(
     plan::<R, _>(
         nodes,
         grid,
-        planner::SEED,
-        planner::MAX_ITERATIONS,
+        scenario::planner::SEED,
+        scenario::planner::MAX_ITERATIONS,
+        &mut Markers,
+    )
+    .ok()
+}
+
+/// Plans the body scenario (its seed and iteration budget) over `nodes` and
+/// `grid` inside the window; `None` when the problem is rejected.
+pub fn plan_body_default<R: Precision>(
+    nodes: &mut [Node<R>],
+    grid: &mut GridWords,
+) -> Option<Outcome<R>> {
+    plan_body::<R, _>(
+        nodes,
+        grid,
+        scenario::body::planner::SEED,
+        scenario::body::planner::MAX_ITERATIONS,
         &mut Markers,
     )
     .ok()
 }
 
 /// Defines a `static mut` node arena `$arena` and grid storage `$grid` for
-/// the default scenario in precision `$r` and `fn $name() ->
-/// Option<Outcome<$r>>`, which plans over them ([`plan_default`]). Never
-/// inlined: the stack analysis reports the function's bound next to the
-/// painted figure. Call `$name` once (it is the statics' only user).
+/// the default scenario in precision `$r`, `fn $name() ->
+/// Option<Outcome<$r>>`, which plans the default scenario over them
+/// ([`plan_default`]), and `fn $body() -> Option<Outcome<$r>>`, which plans
+/// the body scenario over the same two ([`plan_body_default`]): the arena
+/// and the grid are reused, not doubled. Both never inlined: the stack
+/// analysis reports each function's bound next to its painted figure. Call
+/// each once, one after the other (they are the statics' only users).
 #[macro_export]
 macro_rules! plan_fn {
-    ($name:ident, $arena:ident, $grid:ident, $r:ty) => {
-        /// Node storage: only the planning function next to it touches it,
-        /// once, with no interrupt enabled.
+    ($name:ident, $body:ident, $arena:ident, $grid:ident, $r:ty) => {
+        /// Node storage: only the planning functions next to it touch it,
+        /// one after the other, with no interrupt enabled.
         static mut $arena: $crate::firmware::Arena<$r, { $crate::scenario::planner::MAX_NODES }> =
             $crate::firmware::Arena::new();
         /// The grid index's storage: the same rule as the arena.
@@ -86,9 +106,22 @@ macro_rules! plan_fn {
         fn $name() -> Option<$crate::Outcome<$r>> {
             let arena = &raw mut $arena;
             let grid = &raw mut $grid;
-            // SAFETY: the only references ever made to the two statics (this
-            // function is called once; no interrupt handler touches them).
+            // SAFETY: the only references made to the two statics while this
+            // function runs (it and the body function are called once each,
+            // one after the other; no interrupt handler touches them).
             $crate::firmware::plan_default(unsafe { (*arena).as_mut_slice() }, unsafe {
+                &mut *grid
+            })
+        }
+
+        /// The body scenario over the same static arena and grid.
+        #[inline(never)]
+        fn $body() -> Option<$crate::Outcome<$r>> {
+            let arena = &raw mut $arena;
+            let grid = &raw mut $grid;
+            // SAFETY: as above: the default run's references ended when it
+            // returned.
+            $crate::firmware::plan_body_default(unsafe { (*arena).as_mut_slice() }, unsafe {
                 &mut *grid
             })
         }
@@ -183,28 +216,36 @@ pub fn report_sqrt(out: &mut impl Write, checks: u32, f64_too: bool) {
 }
 
 /// Prints one run's lines: the kernel's `dqrrt-hash` line and `dqrrt-stack
-/// <precision> painted=N`. On a rejected problem or a stack figure that is
-/// only a lower bound it prints `dqrrt-error <precision> ...` instead and
-/// returns `false` (the firmware then exits failing).
+/// <precision> painted=N` (`dqrrt-hash-body` and `dqrrt-stack-body` for the
+/// body scenario). On a rejected problem or a stack figure that is only a
+/// lower bound it prints `dqrrt-error <precision> <scenario line> ...`
+/// instead and returns `false` (the firmware then exits failing).
 pub fn report<R: Precision>(
     out: &mut impl Write,
+    scenario: Scenario,
     (outcome, depth): (Option<Outcome<R>>, Option<usize>),
 ) -> bool {
     let Some(o) = outcome else {
-        let _ = writeln!(out, "dqrrt-error {} problem rejected", R::NAME);
+        let _ = writeln!(
+            out,
+            "dqrrt-error {} {} problem rejected",
+            R::NAME,
+            scenario.hash_tag()
+        );
         return false;
     };
     let _ = writeln!(out, "{}", o);
     match depth {
         Some(d) => {
-            let _ = writeln!(out, "dqrrt-stack {} painted={}", R::NAME, d);
+            let _ = writeln!(out, "{} {} painted={}", scenario.stack_tag(), R::NAME, d);
             true
         }
         None => {
             let _ = writeln!(
                 out,
-                "dqrrt-error {} stack use reached the end of the painted area",
-                R::NAME
+                "dqrrt-error {} {} stack use reached the end of the painted area",
+                R::NAME,
+                scenario.hash_tag()
             );
             false
         }

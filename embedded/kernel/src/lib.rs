@@ -1,12 +1,15 @@
-//! The default scenario, planned the same way everywhere, with a portable
-//! hash of the result.
+//! The default scenario and the body scenario, planned the same way
+//! everywhere, with a portable hash of the result.
 //!
 //! The host program (`embedded/host`) and every firmware (`embedded/m4`,
-//! `embedded/leon3`, `embedded/r5`) call [`plan`] with the same seed,
-//! iteration budget and precision and print [`Outcome`]'s one-line
-//! `Display`. Equal lines mean bit-identical planning: the hashes cover every
-//! bit of the path's poses and of the whole tree (poses, costs and parent
-//! links).
+//! `embedded/leon3`, `embedded/r5`) call [`plan`] (the default scenario,
+//! `scenarios/multi-obstacle-3d.json`: a point chaser among keep-out
+//! spheres) and [`plan_body`] (`scenarios/body-multi-obstacle-3d.json`: the
+//! same scene with a 7-sphere chaser, in a [`BodyWorld`]) with the same
+//! seed, iteration budget and precision and print [`Outcome`]'s one-line
+//! `Display` (`dqrrt-hash ...` and `dqrrt-hash-body ...`). Equal lines mean
+//! bit-identical planning: the hashes cover every bit of the path's poses
+//! and of the whole tree (poses, costs and parent links).
 //!
 //! # The hash
 //! 64-bit FNV-1a over each scalar's IEEE bits in **little-endian** byte order
@@ -23,7 +26,10 @@
 //! # Storage
 //! Nothing here allocates: the caller passes the node slots (a `static`
 //! [`Arena`](dqrrt::Arena) on the targets) and the keep-out zones live on
-//! the stack of [`plan`]. The path is hashed by walking parent links, with no
+//! the stack of [`plan`] (and the body spheres on that of [`plan_body`]).
+//! The two scenarios can share one arena and one grid storage, one after
+//! the other: a planner starts its tree and its index afresh over whatever
+//! the storage held. The path is hashed by walking parent links, with no
 //! buffer.
 
 #![cfg_attr(not(test), no_std)]
@@ -35,8 +41,8 @@ pub mod scenario;
 
 use core::fmt;
 use dqrrt::{
-    Bounds, Config, ConfigError, GoalTolerance, Grid, GridStorage, NearestIndex, Node, NodeId,
-    Planner, Pose, Problem, Progress, Quat, Real, Rewire, Sphere, Steering, Vec3,
+    BodyWorld, Bounds, Config, ConfigError, GoalTolerance, Grid, GridStorage, NearestIndex, Node,
+    NodeId, Planner, Pose, Problem, Progress, Quat, Real, Rewire, Sphere, Steering, Vec3, World,
 };
 
 /// The grid index's storage for the default scenario: one cell head per two
@@ -48,6 +54,37 @@ pub type GridWords =
 /// The planner every target runs: the exact grid index (the same plan, bit
 /// for bit, as the linear scan; the host program checks it).
 pub type GridPlanner<'a, R> = Planner<'a, R, Grid<'a, R>>;
+
+/// The body scenario's planner: the grid index, the neighbour scratch of
+/// the default planner, and the chaser's body among the keep-out spheres.
+pub type BodyGridPlanner<'a, R> = Planner<'a, R, Grid<'a, R>, 64, BodyWorld<'a, R>>;
+
+/// Which scenario a run planned: it names the lines printed for it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scenario {
+    /// `multi-obstacle-3d`: a point chaser among 30 keep-out spheres.
+    Default,
+    /// `body-multi-obstacle-3d`: the same scene with a 7-sphere chaser.
+    Body,
+}
+
+impl Scenario {
+    /// The hash line's first word: `dqrrt-hash` or `dqrrt-hash-body`.
+    pub const fn hash_tag(self) -> &'static str {
+        match self {
+            Scenario::Default => "dqrrt-hash",
+            Scenario::Body => "dqrrt-hash-body",
+        }
+    }
+
+    /// The stack line's first word: `dqrrt-stack` or `dqrrt-stack-body`.
+    pub const fn stack_tag(self) -> &'static str {
+        match self {
+            Scenario::Default => "dqrrt-stack",
+            Scenario::Body => "dqrrt-stack-body",
+        }
+    }
+}
 
 // ---------------------------------------------------------------------------
 // FNV-1a
@@ -179,6 +216,31 @@ pub fn problem<R: Real>(keep_out: &[Sphere<R>]) -> Problem<'_, R> {
     }
 }
 
+/// The body spheres of the body scenario (body frame) in precision `R`.
+pub fn body_spheres<R: Real>() -> [Sphere<R>; 7] {
+    scenario::body::SPHERES.map(|(c, r)| Sphere {
+        center: v3(c),
+        radius: R::from_f64(r),
+    })
+}
+
+/// The body scenario's planner settings (its file's `planner` block), with
+/// screw steering and `seed`.
+pub fn body_config<R: Real>(seed: u64) -> Config<R> {
+    use scenario::body::planner::*;
+    Config {
+        max_step: R::from_f64(MAX_STEP),
+        goal_bias: R::from_f64(GOAL_BIAS),
+        w_t: R::from_f64(W_T),
+        w_r: R::from_f64(W_R),
+        edge_resolution: R::from_f64(EDGE_RESOLUTION),
+        rewire: Rewire::Fixed(R::from_f64(REWIRE_RADIUS)),
+        max_neighbours: MAX_NEIGHBOURS,
+        seed,
+        steering: Steering::Screw,
+    }
+}
+
 /// The planner settings of the file, with screw steering and `seed`.
 pub fn config<R: Real>(seed: u64) -> Config<R> {
     use scenario::planner::*;
@@ -222,6 +284,9 @@ pub trait Precision: Real {
     const NAME: &'static str;
     /// `planner.run(n)`, through [`run_f32`] or [`run_f64`].
     fn run(p: &mut GridPlanner<'_, Self>, n: u32) -> Progress<Self>;
+    /// The body planner's `run(n)`, through [`run_body_f32`] or
+    /// [`run_body_f64`].
+    fn run_body(p: &mut BodyGridPlanner<'_, Self>, n: u32) -> Progress<Self>;
 }
 
 impl Precision for f32 {
@@ -229,12 +294,18 @@ impl Precision for f32 {
     fn run(p: &mut GridPlanner<'_, Self>, n: u32) -> Progress<Self> {
         run_f32(p, n)
     }
+    fn run_body(p: &mut BodyGridPlanner<'_, Self>, n: u32) -> Progress<Self> {
+        run_body_f32(p, n)
+    }
 }
 
 impl Precision for f64 {
     const NAME: &'static str = "f64";
     fn run(p: &mut GridPlanner<'_, Self>, n: u32) -> Progress<Self> {
         run_f64(p, n)
+    }
+    fn run_body(p: &mut BodyGridPlanner<'_, Self>, n: u32) -> Progress<Self> {
+        run_body_f64(p, n)
     }
 }
 
@@ -251,9 +322,24 @@ pub fn run_f64(p: &mut GridPlanner<'_, f64>, n: u32) -> Progress<f64> {
     p.run(n)
 }
 
+/// The body planner's `p.run(n)` in `f32`: one planning step of the body
+/// scenario for the stack analysis (see [`run_f32`]).
+#[inline(never)]
+pub fn run_body_f32(p: &mut BodyGridPlanner<'_, f32>, n: u32) -> Progress<f32> {
+    p.run(n)
+}
+
+/// The body planner's `p.run(n)` in `f64` (see [`run_body_f32`]).
+#[inline(never)]
+pub fn run_body_f64(p: &mut BodyGridPlanner<'_, f64>, n: u32) -> Progress<f64> {
+    p.run(n)
+}
+
 /// What one planning run produced: the line every target prints.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome<R> {
+    /// The scenario planned (it names the line).
+    pub scenario: Scenario,
     /// `"f32"` or `"f64"`.
     pub precision: &'static str,
     /// PRNG seed.
@@ -277,13 +363,15 @@ pub struct Outcome<R> {
 
 impl<R: Real> fmt::Display for Outcome<R> {
     /// `dqrrt-hash f32 seed=1 iterations=4000 solved=true nodes=.. poses=..
-    /// cost=.. cost_bits=.. path=.. tree=..`: one line, identical on every
-    /// target when planning was bit-identical.
+    /// cost=.. cost_bits=.. path=.. tree=..` (`dqrrt-hash-body ...` for the
+    /// body scenario): one line, identical on every target when planning
+    /// was bit-identical.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let width = 2 * R::BYTES;
         write!(
             f,
-            "dqrrt-hash {} seed={} iterations={} solved={} nodes={} poses={} cost={} cost_bits={:0w$x} path={:016x} tree={:016x}",
+            "{} {} seed={} iterations={} solved={} nodes={} poses={} cost={} cost_bits={:0w$x} path={:016x} tree={:016x}",
+            self.scenario.hash_tag(),
             self.precision,
             self.seed,
             self.iterations,
@@ -321,8 +409,54 @@ pub fn build_with<'a, R: Real, I: NearestIndex<R>>(
     Planner::new(problem(keep_out), config(seed), nodes, index)
 }
 
-/// The outcome of a planner after its run (any index).
+/// The body scenario's planner over `nodes` (at most its file's
+/// `max_nodes` of them are used), `grid`, the body spheres `body` (from
+/// [`body_spheres`]) and the keep-out zones `keep_out` (from [`keep_out`]),
+/// with the grid index.
+pub fn build_body<'a, R: Real>(
+    nodes: &'a mut [Node<R>],
+    grid: &'a mut GridWords,
+    body: &'a [Sphere<R>],
+    keep_out: &'a [Sphere<R>],
+    seed: u64,
+) -> Result<BodyGridPlanner<'a, R>, ConfigError> {
+    let index = grid.grid(body_config::<R>(seed).neighbour_reach());
+    build_body_with(nodes, index, body, keep_out, seed)
+}
+
+/// [`build_body`] with any index (the host checks the grid against
+/// `Linear`). The problem's own keep-out list is empty: the world holds the
+/// zones.
+pub fn build_body_with<'a, R: Real, I: NearestIndex<R>>(
+    nodes: &'a mut [Node<R>],
+    index: I,
+    body: &'a [Sphere<R>],
+    keep_out: &'a [Sphere<R>],
+    seed: u64,
+) -> Result<Planner<'a, R, I, 64, BodyWorld<'a, R>>, ConfigError> {
+    let n = nodes.len().min(scenario::body::planner::MAX_NODES);
+    // never `None` (`n <= len`); an empty arena would be refused
+    let nodes = nodes.get_mut(..n).unwrap_or_default();
+    Planner::with_world(
+        problem(&[]),
+        body_config(seed),
+        nodes,
+        index,
+        BodyWorld::new(body, keep_out, &[]),
+    )
+}
+
+/// The outcome of a default-scenario planner after its run (any index).
 pub fn outcome<R: Precision, I: NearestIndex<R>>(p: &Planner<'_, R, I>, seed: u64) -> Outcome<R> {
+    outcome_of(p, seed, Scenario::Default)
+}
+
+/// The outcome of any planner after its run, reported as `scenario`'s.
+pub fn outcome_of<R: Precision, I: NearestIndex<R>, const K: usize, W: World<R>>(
+    p: &Planner<'_, R, I, K, W>,
+    seed: u64,
+    scenario: Scenario,
+) -> Outcome<R> {
     let prog = p.progress();
     let nodes = p.nodes();
     let mut path = Fnv1a::new();
@@ -349,6 +483,7 @@ pub fn outcome<R: Precision, I: NearestIndex<R>>(p: &Planner<'_, R, I>, seed: u6
         tree.u32(n.parent().unwrap_or(u32::MAX));
     }
     Outcome {
+        scenario,
         precision: R::NAME,
         seed,
         iterations: prog.iterations,
@@ -377,6 +512,26 @@ pub fn plan<R: Precision, P: Probe>(
     let _ = R::run(&mut planner, iterations);
     probe.after_run();
     Ok(outcome(&planner, seed))
+}
+
+/// Plans the body scenario with `iterations` iterations over `nodes` and
+/// `grid` (which may be the ones [`plan`] used before), calling the probe
+/// around the planner's `run(iterations)` (and nothing else in between),
+/// and reports.
+pub fn plan_body<R: Precision, P: Probe>(
+    nodes: &mut [Node<R>],
+    grid: &mut GridWords,
+    seed: u64,
+    iterations: u32,
+    probe: &mut P,
+) -> Result<Outcome<R>, ConfigError> {
+    let zones = keep_out::<R>();
+    let body = body_spheres::<R>();
+    let mut planner = build_body(nodes, grid, &body, &zones, seed)?;
+    probe.before_run();
+    let _ = R::run_body(&mut planner, iterations);
+    probe.after_run();
+    Ok(outcome_of(&planner, seed, Scenario::Body))
 }
 
 // ---------------------------------------------------------------------------

@@ -79,3 +79,53 @@ pub mod planner {
     /// Neighbour cap (the scenario reader's fixed choice, = the planner's `K`).
     pub const MAX_NEIGHBOURS: u32 = 64;
 }
+
+/// The body scenario (`scenarios/body-multi-obstacle-3d.json`): the default
+/// scene (the bounds, start, goal, goal region and keep-out spheres above;
+/// the test checks that the file's are the same) with a chaser that has a
+/// body, and the file's own `planner` block.
+pub mod body {
+    /// The file's `name`.
+    pub const NAME: &str = "body-multi-obstacle-3d";
+
+    /// The body spheres: `(center in the body frame, radius)` in metres. A
+    /// 1.2 m bus at the origin and two solar-array wings of three 0.8 m
+    /// spheres along body y, tip to tip 10 m.
+    pub const SPHERES: [([f64; 3], f64); 7] = [
+        ([0.0, 0.0, 0.0], 1.2),
+        ([0.0, 2.0, 0.0], 0.8),
+        ([0.0, 3.0, 0.0], 0.8),
+        ([0.0, 4.2, 0.0], 0.8),
+        ([0.0, -2.0, 0.0], 0.8),
+        ([0.0, -3.0, 0.0], 0.8),
+        ([0.0, -4.2, 0.0], 0.8),
+    ];
+
+    /// The file's `planner` block.
+    pub mod planner {
+        /// Node capacity (at most the default scenario's: the firmware
+        /// plans both in the same arena).
+        pub const MAX_NODES: usize = 4096;
+        /// Iteration budget.
+        pub const MAX_ITERATIONS: u32 = 4000;
+        /// PRNG seed.
+        pub const SEED: u64 = 1;
+        /// Longest extension (metric units).
+        pub const MAX_STEP: f64 = 8.0;
+        /// Probability of sampling the goal.
+        pub const GOAL_BIAS: f64 = 0.05;
+        /// Translation weight of the metric.
+        pub const W_T: f64 = 1.0;
+        /// Rotation weight of the metric.
+        pub const W_R: f64 = 10.0;
+        /// Longest arc length between collision checks (m).
+        pub const EDGE_RESOLUTION: f64 = 0.5;
+        /// Fixed rewire radius (metric units).
+        pub const REWIRE_RADIUS: f64 = 20.0;
+        /// Neighbour cap (the scenario reader's fixed choice, = the planner's `K`).
+        pub const MAX_NEIGHBOURS: u32 = 64;
+    }
+
+    // the firmware plans both scenarios in one arena and one grid storage
+    const _: () = assert!(planner::MAX_NODES <= super::planner::MAX_NODES);
+}

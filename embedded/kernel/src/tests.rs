@@ -2,6 +2,7 @@ use super::*;
 use serde_json::Value;
 
 const FILE: &str = include_str!("../../../scenarios/multi-obstacle-3d.json");
+const BODY_FILE: &str = include_str!("../../../scenarios/body-multi-obstacle-3d.json");
 
 fn fnv(b: &[u8]) -> u64 {
     let mut h = Fnv1a::new();
@@ -107,6 +108,142 @@ fn constants_equal_the_scenario_file() {
     ] {
         assert_eq!(p[k].as_f64(), Some(want), "planner.{k}");
     }
+}
+
+/// The body scenario's file: the default scene (every number the default
+/// scenario's constants hold), the body spheres, no ellipsoids, and its own
+/// planner block.
+#[test]
+fn body_constants_equal_the_body_scenario_file() {
+    let v: Value = serde_json::from_str(BODY_FILE).unwrap_or(Value::Null);
+    assert_eq!(v["name"], scenario::body::NAME);
+    assert_eq!(nums::<3>(&v["bounds"]["min"]), scenario::BOUNDS_MIN);
+    assert_eq!(nums::<3>(&v["bounds"]["max"]), scenario::BOUNDS_MAX);
+    assert_eq!(nums::<3>(&v["start"]["position"]), scenario::START_POSITION);
+    assert_eq!(
+        nums::<4>(&v["start"]["orientation"]),
+        scenario::START_ORIENTATION
+    );
+    assert_eq!(nums::<3>(&v["goal"]["position"]), scenario::GOAL_POSITION);
+    assert_eq!(
+        nums::<4>(&v["goal"]["orientation"]),
+        scenario::GOAL_ORIENTATION
+    );
+    assert_eq!(
+        v["goal_tolerance"]["translation"].as_f64(),
+        Some(scenario::GOAL_TOL_TRANSLATION)
+    );
+    assert_eq!(
+        v["goal_tolerance"]["rotation"].as_f64(),
+        Some(scenario::GOAL_TOL_ROTATION)
+    );
+    let zones = v["keep_out"].as_array().map(Vec::as_slice).unwrap_or(&[]);
+    assert_eq!(zones.len(), scenario::KEEP_OUT.len());
+    for (z, (c, r)) in zones.iter().zip(scenario::KEEP_OUT) {
+        assert_eq!(nums::<3>(&z["center"]), c);
+        assert_eq!(z["radius"].as_f64(), Some(r));
+    }
+    let ells = v["keep_out_ellipsoids"].as_array().map_or(0, Vec::len);
+    assert_eq!(
+        ells, 0,
+        "the kernel plans the body scenario without ellipsoids"
+    );
+    let body = v["body"]["spheres"]
+        .as_array()
+        .map(Vec::as_slice)
+        .unwrap_or(&[]);
+    assert_eq!(body.len(), scenario::body::SPHERES.len());
+    for (s, (c, r)) in body.iter().zip(scenario::body::SPHERES) {
+        assert_eq!(nums::<3>(&s["center"]), c);
+        assert_eq!(s["radius"].as_f64(), Some(r));
+    }
+    // nothing else in the file that the constants would miss
+    let keys: Vec<&str> = v
+        .as_object()
+        .map(|o| o.keys().map(String::as_str).collect())
+        .unwrap_or_default();
+    for k in &keys {
+        assert!(
+            [
+                "name",
+                "description",
+                "bounds",
+                "start",
+                "goal",
+                "goal_tolerance",
+                "keep_out",
+                "keep_out_ellipsoids",
+                "planner",
+                "body"
+            ]
+            .contains(k),
+            "a key the kernel does not know: {k}"
+        );
+    }
+    let p = &v["planner"];
+    use scenario::body::planner::*;
+    assert_eq!(p["max_nodes"].as_u64(), Some(MAX_NODES as u64));
+    assert_eq!(
+        p["max_iterations"].as_u64(),
+        Some(u64::from(MAX_ITERATIONS))
+    );
+    assert_eq!(p["seed"].as_u64(), Some(SEED));
+    for (k, want) in [
+        ("max_step", MAX_STEP),
+        ("goal_bias", GOAL_BIAS),
+        ("w_t", W_T),
+        ("w_r", W_R),
+        ("edge_resolution", EDGE_RESOLUTION),
+        ("rewire_radius", REWIRE_RADIUS),
+    ] {
+        assert_eq!(p[k].as_f64(), Some(want), "planner.{k}");
+    }
+    let known = [
+        "max_nodes",
+        "max_iterations",
+        "seed",
+        "max_step",
+        "goal_bias",
+        "w_t",
+        "w_r",
+        "edge_resolution",
+        "rewire_radius",
+    ];
+    for k in p.as_object().map(|o| o.keys()).into_iter().flatten() {
+        assert!(
+            known.contains(&k.as_str()),
+            "a planner key the kernel does not know: {k}"
+        );
+    }
+}
+
+/// The firmware plans the body scenario in the arena and grid storage the
+/// default run used: the same line as in fresh storage.
+#[test]
+fn the_body_run_in_reused_storage_gives_the_line_of_fresh_storage() {
+    let iterations = 400;
+    let fresh = {
+        let mut nodes = vec![Node::<f32>::EMPTY; scenario::planner::MAX_NODES];
+        let mut grid = Box::new(GridWords::new());
+        plan_body::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let mut nodes = vec![Node::<f32>::EMPTY; scenario::planner::MAX_NODES];
+    let mut grid = Box::new(GridWords::new());
+    let d = plan::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(d.nodes > 100, "the default run left little behind: {d}");
+    let reused = plan_body::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(reused, fresh);
+    assert_eq!(reused.to_string(), fresh.to_string());
+    let s = fresh.to_string();
+    assert!(
+        s.starts_with("dqrrt-hash-body f32 seed=1 iterations=400 "),
+        "{s}"
+    );
+    // the body is not the point: another tree
+    assert_ne!(fresh.tree_hash, d.tree_hash);
 }
 
 /// The buffer-free walk in `outcome` hashes what `Planner::path` writes.
