@@ -2,7 +2,7 @@
  * insnwin: a QEMU TCG plugin that counts executed guest instructions exactly
  * inside windows delimited by two code addresses.
  *
- *   qemu-system-arm ... -plugin ./libinsnwin.so,start=0xADDR,stop=0xADDR[,prof=1] -d plugin
+ *   qemu-system-arm ... -plugin ./libinsnwin.so,start=0xADDR,stop=0xADDR[,prof=1[,win=K]][,count=0xADDR]... -d plugin
  *
  * A window opens when the instruction at `start` is about to execute and
  * closes when the one at `stop` is (so it covers [start, stop) in execution
@@ -16,7 +16,12 @@
  * With prof=1 it also prints, at exit, `insnprof: 0xADDR N` for every
  * translation block executed inside windows (N = executions x block length,
  * an estimate at window edges and where a block is left early); a script
- * maps the addresses to functions.
+ * maps the addresses to functions. With win=K as well, only window K (0 is
+ * the first) is profiled. Each count=0xADDR (up to 8) counts how many times
+ * the instruction at ADDR (e.g. a function's entry) executes inside each
+ * window, printed when the window closes:
+ *
+ *   insncount: window K 0xADDR N
  *
  * Every instruction gets an inline add to one 64-bit counter (no helper
  * call), so the count is exact and deterministic, with no -icount. These are
@@ -81,6 +86,11 @@ static bool in_window;
 static unsigned windows;
 static uint64_t start_addr = ~0ull, stop_addr = ~0ull;
 static bool prof;
+static long prof_window = -1;   /* win=K: profile only window K; -1: all */
+#define MAX_COUNTS 8
+static uint64_t count_addr[MAX_COUNTS];  /* count=0xADDR: executions per window */
+static uint64_t count_hits[MAX_COUNTS];
+static size_t n_counts;
 
 /* prof=1: per-block execution counts inside windows (open addressing). */
 struct block {
@@ -132,14 +142,28 @@ static void on_stop(unsigned int vcpu, void *u)
     }
     in_window = false;
     char buf[96];
+    for (size_t i = 0; i < n_counts; i++) {
+        snprintf(buf, sizeof buf, "insncount: window %u 0x%" PRIx64 " %" PRIu64 "\n", windows, count_addr[i],
+                 count_hits[i]);
+        qemu_plugin_outs(buf);
+        count_hits[i] = 0;
+    }
     snprintf(buf, sizeof buf, "insnwin: window %u insns %" PRIu64 "\n", windows++, count - at_start);
     qemu_plugin_outs(buf);
+}
+
+static void on_counted(unsigned int vcpu, void *u)
+{
+    (void)vcpu;
+    if (in_window) {
+        count_hits[(size_t)u]++;
+    }
 }
 
 static void on_block(unsigned int vcpu, void *u)
 {
     (void)vcpu;
-    if (in_window) {
+    if (in_window && (prof_window < 0 || (long)windows == prof_window)) {
         ((struct block *)u)->execs++;
     }
 }
@@ -156,6 +180,11 @@ static void on_tb(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
         }
         if (pc == stop_addr) {
             qemu_plugin_register_vcpu_insn_exec_cb(insn, on_stop, QEMU_PLUGIN_CB_NO_REGS, NULL);
+        }
+        for (size_t k = 0; k < n_counts; k++) {
+            if (pc == count_addr[k]) {
+                qemu_plugin_register_vcpu_insn_exec_cb(insn, on_counted, QEMU_PLUGIN_CB_NO_REGS, (void *)k);
+            }
         }
         qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &count, 1);
     }
@@ -199,6 +228,10 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
             stop_addr = strtoull(argv[i] + 5, NULL, 0);
         } else if (!strcmp(argv[i], "prof=1")) {
             prof = true;
+        } else if (!strncmp(argv[i], "win=", 4)) {
+            prof_window = strtol(argv[i] + 4, NULL, 0);
+        } else if (!strncmp(argv[i], "count=", 6) && n_counts < MAX_COUNTS) {
+            count_addr[n_counts++] = strtoull(argv[i] + 6, NULL, 0);
         } else {
             fprintf(stderr, "insnwin: unknown argument '%s'\n", argv[i]);
             return -1;
