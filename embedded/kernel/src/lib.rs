@@ -36,6 +36,7 @@
 #![cfg_attr(target_arch = "sparc", feature(asm_experimental_arch))] // the markers' `nop`
 #![deny(missing_docs)]
 
+pub mod budget;
 pub mod firmware;
 pub mod scenario;
 

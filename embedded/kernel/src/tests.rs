@@ -311,3 +311,42 @@ fn sqrt_check_counts_every_input_and_notices_a_difference() {
     assert!(!agree(1.0f32, f32::from_bits(0x3f80_0001)));
     assert!(agree(f32::NAN, -f32::NAN));
 }
+
+/// The budget cases: every pose is valid for every part of the body (no
+/// check stops early, so the test counts are exact), in both precisions.
+#[test]
+fn budget_poses_are_valid_for_every_case_so_the_counts_are_exact() {
+    fn all<R: Precision>() {
+        let mut far = [Pose::<R>::IDENTITY; budget::POSES];
+        let mut near = [Pose::<R>::IDENTITY; budget::POSES];
+        assert_eq!(budget::poses(&mut far, false), budget::POSES);
+        assert_eq!(budget::poses(&mut near, true), budget::POSES);
+        for case in budget::Case::ALL {
+            assert_eq!(budget::Case::by_name(case.name()), Some(case));
+            let p = if case == (budget::Case::Ellipsoids { near: true }) {
+                &near
+            } else {
+                &far
+            };
+            let r = budget::run(case, p, &mut NoProbe);
+            assert_eq!(r.valid, r.checks, "{} {}", R::NAME, case.name());
+            let per = match case {
+                budget::Case::Point { zones } => zones,
+                budget::Case::Body { spheres, zones } => spheres.max(1) * zones,
+                budget::Case::Ellipsoids { near } => 7 * if near { 1 } else { 4 },
+                budget::Case::Interpolate => 1,
+            };
+            assert_eq!(r.tests, r.checks * per as u32, "{}", case.name());
+            let want = budget::POSES as u32
+                * budget::PASSES
+                * if case == budget::Case::Interpolate {
+                    budget::SAMPLES_PER_EDGE
+                } else {
+                    1
+                };
+            assert_eq!(r.checks, want, "{}", case.name());
+        }
+    }
+    all::<f32>();
+    all::<f64>();
+}
