@@ -1,6 +1,9 @@
 //! An independent re-check of a planned path: fine re-sampling of every edge
 //! with the pose math (`ScrewPath` / `DecoupledPath`), never the planner's
-//! own edge check, with every test done again in `f64`.
+//! own edge check, with every test done again in `f64`. For a chaser with a
+//! body ([`check_body_path`]) the body spheres' centres, their distances to
+//! keep-out spheres and to keep-out ellipsoids come from this file's own
+//! `f64` geometry, not the library's.
 //!
 //! Included by the fuzz crate and (with `#[path]`) by the library's tests,
 //! so it depends on nothing but `dqrrt`.
@@ -8,7 +11,8 @@
 #![allow(dead_code)]
 
 use dqrrt::{
-    Bounds, DecoupledPath, GoalTolerance, Metric, Node, Pose, Real, ScrewPath, Sphere, Steering,
+    Bounds, DecoupledPath, Ellipsoid, GoalTolerance, Metric, Node, Pose, Real, ScrewPath, Sphere,
+    Steering,
 };
 
 /// What a path must satisfy.
@@ -55,6 +59,40 @@ pub enum Violation {
     /// Two consecutive samples of edge `edge` are `gap` m apart (the sampling
     /// was not fine enough to be a check).
     Coarse { edge: usize, gap: f64 },
+    /// Body sphere `body` (0 for the point of an empty body) is `depth` m
+    /// inside keep-out sphere `zone` at parameter `s` of edge `edge`.
+    BodyInZone {
+        edge: usize,
+        s: f64,
+        body: usize,
+        zone: usize,
+        depth: f64,
+    },
+    /// Body sphere `body` comes within `distance` m (not more than its
+    /// radius) of keep-out ellipsoid `ellipsoid` at parameter `s` of edge
+    /// `edge`.
+    BodyInEllipsoid {
+        edge: usize,
+        s: f64,
+        body: usize,
+        ellipsoid: usize,
+        distance: f64,
+    },
+}
+
+/// A chaser with a body among keep-out spheres and ellipsoids, for
+/// [`check_body_path`].
+#[derive(Clone, Copy, Debug)]
+pub struct BodySpec<'a, R> {
+    /// Body spheres: centre in the body frame, radius. None: a point at the
+    /// origin.
+    pub body: &'a [Sphere<R>],
+    /// Keep-out spheres: every body sphere strictly outside each, grown by
+    /// its radius.
+    pub spheres: &'a [Sphere<R>],
+    /// Keep-out ellipsoids: every body sphere's centre strictly farther than
+    /// its radius from each.
+    pub ellipsoids: &'a [Ellipsoid<R>],
 }
 
 fn eps<R: Real>() -> f64 {
@@ -98,6 +136,88 @@ fn outside_by<R: Real>(b: &Bounds<R>, t: [f64; 3]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+fn v64<R: Real>(v: dqrrt::Vec3<R>) -> [f64; 3] {
+    [v.x.to_f64(), v.y.to_f64(), v.z.to_f64()]
+}
+
+/// `q` (normalised here) applied to `v`: `v + w t + u x t` with `t = 2 u x v`,
+/// `u` the vector part, in f64.
+pub fn rotate64(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    let (w, u) = (q[0] / n, [q[1] / n, q[2] / n, q[3] / n]);
+    let c = cross(u, v);
+    let t = [2.0 * c[0], 2.0 * c[1], 2.0 * c[2]];
+    let ut = cross(u, t);
+    [
+        v[0] + w * t[0] + ut[0],
+        v[1] + w * t[1] + ut[1],
+        v[2] + w * t[2] + ut[2],
+    ]
+}
+
+/// The distance (m) from `p` to the ellipsoid `e` (0 inside or on it), in
+/// f64: in the ellipsoid's frame, first octant, the closest point is
+/// `x_i = a_i^2 y_i / (t + a_i^2)` for the root `t >= 0` of
+/// `sum (a_i y_i / (t + a_i^2))^2 = 1`, found by 120 bisection steps; the
+/// distance is measured to that point. Points decided by the bounds
+/// `(s - 1) a_min <= dist <= |y| (1 - 1/s)` (`s^2 = sum (y_i / a_i)^2`)
+/// against `threshold` skip the search: the result is then only known to
+/// be on the same side of `threshold` as the distance.
+pub fn ellipsoid_distance64<R: Real>(e: &Ellipsoid<R>, p: [f64; 3], threshold: f64) -> f64 {
+    let q = e.orientation.to_array().map(Real::to_f64);
+    let conj = [q[0], -q[1], -q[2], -q[3]];
+    let l = rotate64(conj, sub(p, v64(e.center)));
+    let y = [l[0].abs(), l[1].abs(), l[2].abs()];
+    let a = v64(e.semi_axes);
+    let s2: f64 = (0..3).map(|i| (y[i] / a[i]).powi(2)).sum();
+    if !(s2 > 1.0) {
+        return 0.0;
+    }
+    let s = s2.sqrt();
+    let lower = (s - 1.0) * a[0].min(a[1]).min(a[2]);
+    if lower > threshold {
+        return lower;
+    }
+    let upper = norm(y) * (1.0 - 1.0 / s);
+    if upper <= threshold {
+        return upper;
+    }
+    let g = |t: f64| -> f64 {
+        (0..3)
+            .map(|i| (a[i] * y[i] / (t + a[i] * a[i])).powi(2))
+            .sum::<f64>()
+            - 1.0
+    };
+    let (mut lo, mut hi) = (0.0, a[0].max(a[1]).max(a[2]) * norm(y) + 1.0);
+    for _ in 0..120 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let t = 0.5 * (lo + hi);
+    let x = [0, 1, 2].map(|i| a[i] * a[i] * y[i] / (t + a[i] * a[i]));
+    dist(x, y)
+}
+
 /// Checks a path pose by pose and edge by edge:
 /// - every pose finite with a unit rotation (`16 eps` slack);
 /// - the first pose is the start bit for bit; the last is in the goal region
@@ -139,19 +259,7 @@ pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(
     let res = spec.resolution.to_f64();
     for (edge, w) in path.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
-        let (len, at): (f64, Box<dyn Fn(R) -> Pose<R>>) = match spec.steering {
-            Steering::Screw => {
-                let p = ScrewPath::new(a.to_dual_quat(), b.to_dual_quat());
-                (
-                    p.translation_length().to_f64(),
-                    Box::new(move |s| p.at(s).to_pose()),
-                )
-            }
-            Steering::Decoupled => {
-                let p = DecoupledPath::new(a, b);
-                (p.translation_length().to_f64(), Box::new(move |s| p.at(s)))
-            }
-        };
+        let (len, at) = motion(spec.steering, a, b);
         let n = ((4.0 * len / res).ceil().max(8.0)) as u32;
         let mut prev = t64(&a);
         for i in 0..=n {
@@ -184,6 +292,128 @@ pub fn check_path<R: Real>(spec: &PathSpec<'_, R>, path: &[Pose<R>]) -> Result<(
                         zone,
                         depth,
                     });
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The edge's translation arc length and its pose at a parameter, from the
+/// pose math.
+#[allow(clippy::type_complexity)]
+fn motion<R: Real>(steering: Steering, a: Pose<R>, b: Pose<R>) -> (f64, Box<dyn Fn(R) -> Pose<R>>) {
+    match steering {
+        Steering::Screw => {
+            let p = ScrewPath::new(a.to_dual_quat(), b.to_dual_quat());
+            (
+                p.translation_length().to_f64(),
+                Box::new(move |s| p.at(s).to_pose()),
+            )
+        }
+        Steering::Decoupled => {
+            let p = DecoupledPath::new(a, b);
+            (p.translation_length().to_f64(), Box::new(move |s| p.at(s)))
+        }
+    }
+}
+
+/// [`check_path`] for a chaser with a body: everything it checks but the
+/// point's sphere test (the body need not cover its origin), then every
+/// edge re-sampled again at `ceil(4 (L + theta rho_max) / resolution)` (at
+/// least 8) evenly spaced parameters, `theta` the edge's rotation angle and
+/// `rho_max` the farthest body centre, so that consecutive samples move
+/// every body centre at most a quarter of a resolution. At every sample,
+/// every body sphere's world centre `R(q) c_j + t` (this file's rotation,
+/// in f64) must be strictly farther than `r_k + rho_j` from every keep-out
+/// sphere's centre and strictly farther than `rho_j` from every keep-out
+/// ellipsoid ([`ellipsoid_distance64`]), and move at most half a resolution
+/// from the previous sample (`Coarse` otherwise). An empty body is the
+/// point at the origin, radius 0.
+pub fn check_body_path<R: Real>(
+    spec: &PathSpec<'_, R>,
+    body: &BodySpec<'_, R>,
+    path: &[Pose<R>],
+) -> Result<(), Violation> {
+    check_path(
+        &PathSpec {
+            spheres: &[],
+            ..*spec
+        },
+        path,
+    )?;
+    let point = [Sphere {
+        center: dqrrt::Vec3::new(R::ZERO, R::ZERO, R::ZERO),
+        radius: R::ZERO,
+    }];
+    let parts: Vec<([f64; 3], f64)> = if body.body.is_empty() {
+        &point[..]
+    } else {
+        body.body
+    }
+    .iter()
+    .map(|s| (v64(s.center), s.radius.to_f64()))
+    .collect();
+    let zones: Vec<([f64; 3], f64)> = body
+        .spheres
+        .iter()
+        .map(|s| (v64(s.center), s.radius.to_f64()))
+        .collect();
+    let rho_max = parts.iter().map(|(c, _)| norm(*c)).fold(0.0, f64::max);
+    let res = spec.resolution.to_f64();
+    // a one-pose path is checked as the edge from that pose to itself
+    let mut edges: Vec<(Pose<R>, Pose<R>)> = path.windows(2).map(|w| (w[0], w[1])).collect();
+    if let [only] = path {
+        edges.push((*only, *only));
+    }
+    for (edge, &(a, b)) in edges.iter().enumerate() {
+        let (len, at) = motion(spec.steering, a, b);
+        let theta = rot_angle(q64(&a), q64(&b));
+        let sweep = len + theta * rho_max;
+        let n = ((4.0 * sweep / res).ceil().max(8.0)) as u32;
+        let slack = 64.0 * eps::<R>() * (1.0 + sweep + norm(t64(&a)) + rho_max);
+        let mut prev: Vec<[f64; 3]> = Vec::new();
+        for i in 0..=n {
+            let s = f64::from(i) / f64::from(n);
+            let p = if i == 0 { a } else { at(R::from_f64(s)) };
+            let (t, q) = (t64(&p), q64(&p));
+            for (j, &(c, rho)) in parts.iter().enumerate() {
+                let r = rotate64(q, c);
+                let wc = [t[0] + r[0], t[1] + r[1], t[2] + r[2]];
+                if let Some(&before) = prev.get(j) {
+                    let gap = dist(before, wc);
+                    if gap > 0.5 * res + slack {
+                        return Err(Violation::Coarse { edge, gap });
+                    }
+                }
+                if let Some(slot) = prev.get_mut(j) {
+                    *slot = wc;
+                } else {
+                    prev.push(wc);
+                }
+                for (zone, &(zc, zr)) in zones.iter().enumerate() {
+                    let depth = zr + rho - dist(wc, zc);
+                    if depth >= 0.0 {
+                        return Err(Violation::BodyInZone {
+                            edge,
+                            s,
+                            body: j,
+                            zone,
+                            depth,
+                        });
+                    }
+                }
+                for (k, e) in body.ellipsoids.iter().enumerate() {
+                    let distance = ellipsoid_distance64(e, wc, rho);
+                    if !(distance > rho) {
+                        return Err(Violation::BodyInEllipsoid {
+                            edge,
+                            s,
+                            body: j,
+                            ellipsoid: k,
+                            distance,
+                        });
+                    }
                 }
             }
         }

@@ -6,16 +6,22 @@
 //! iterations byte, `max_neighbours` byte, seed `u64`, then 29 floats
 //! (bounds min, max; start t, q; goal t, q; tolerances; `max_step`,
 //! `goal_bias`, `w_t`, `w_r`, `edge_resolution`, rewire value), then a zone
-//! count byte (`% 65`) and 4 floats per zone. Truncated input reads zeros.
+//! count byte (`% 65`) and 4 floats per zone. Then, optionally, the body
+//! section: a mode byte (odd: plan in a `BodyWorld`), a body-sphere count
+//! byte (`% 9`) and 4 floats per sphere (body-frame centre, radius), an
+//! ellipsoid count byte (`% 5`) and 10 floats per ellipsoid (centre,
+//! semi-axes, orientation `w, x, y, z`). Truncated input reads zeros, so an
+//! input that ends after its zones (every input of the point chaser's
+//! format) plans with the point chaser as before.
 
 #![allow(dead_code)] // also included by the library's tests, which use a part
 
 use crate::bytes::{Bytes, Writer};
-use crate::check::{PathSpec, check_path, check_tree};
+use crate::check::{BodySpec, PathSpec, Violation, check_body_path, check_path, check_tree};
 use dqrrt::nn::Grid;
 use dqrrt::{
-    Bounds, Config, GoalTolerance, Linear, NearestIndex, Node, Planner, Pose, Problem, Quat, Real,
-    Rewire, Sphere, Steering, Vec3,
+    BodyWorld, Bounds, Config, Ellipsoid, GoalTolerance, Linear, NearestIndex, Node, Planner, Pose,
+    Problem, Quat, Real, Rewire, Sphere, Steering, Vec3, World,
 };
 
 /// The planner's neighbour scratch capacity in the target (small, fast).
@@ -27,6 +33,13 @@ pub const MAX_ZONES: usize = 64;
 /// Most checked poses per edge for which the planner is run (beyond it only
 /// construction is exercised, so that every input stays fast).
 pub const MAX_EDGE_SAMPLES: f64 = 2000.0;
+/// Most body spheres.
+pub const MAX_BODY: usize = 8;
+/// Most keep-out ellipsoids.
+pub const MAX_ELLIPSOIDS: usize = 4;
+/// [`MAX_EDGE_SAMPLES`] with a body: every checked pose tests every body
+/// sphere, and the re-check samples by the body's sweep too.
+pub const MAX_BODY_EDGE_SAMPLES: f64 = 800.0;
 
 /// A decoded problem, in f64 (converted to the run's precision).
 #[derive(Clone, Debug, PartialEq)]
@@ -49,6 +62,13 @@ pub struct FuzzProblem {
     pub edge_resolution: f64,
     pub rewire: f64,
     pub zones: Vec<[f64; 4]>,
+    /// Plan in a `BodyWorld` (with the body and ellipsoids below, either
+    /// possibly empty) instead of the point chaser's `SphereWorld`.
+    pub body_world: bool,
+    /// Body spheres: body-frame centre, radius.
+    pub body: Vec<[f64; 4]>,
+    /// Keep-out ellipsoids: centre, semi-axes, orientation `w, x, y, z`.
+    pub ellipsoids: Vec<[f64; 10]>,
 }
 
 impl FuzzProblem {
@@ -73,6 +93,24 @@ impl FuzzProblem {
             }
             zones.push(b.floats());
         }
+        let body_world = b.u8() % 2 == 1;
+        let (mut body, mut ellipsoids) = (Vec::new(), Vec::new());
+        if body_world {
+            let n = usize::from(b.u8()) % (MAX_BODY + 1);
+            for _ in 0..n {
+                if !b.has_more() {
+                    break;
+                }
+                body.push(b.floats());
+            }
+            let n = usize::from(b.u8()) % (MAX_ELLIPSOIDS + 1);
+            for _ in 0..n {
+                if !b.has_more() {
+                    break;
+                }
+                ellipsoids.push(b.floats());
+            }
+        }
         Self {
             f32: flags & 1 != 0,
             shrinking: flags & 2 != 0,
@@ -92,6 +130,9 @@ impl FuzzProblem {
             edge_resolution,
             rewire,
             zones,
+            body_world,
+            body,
+            ellipsoids,
         }
     }
 
@@ -120,6 +161,19 @@ impl FuzzProblem {
         w.u8(zones.len() as u8);
         for z in zones {
             w.floats(z);
+        }
+        if self.body_world {
+            w.u8(1);
+            let body = &self.body[..self.body.len().min(MAX_BODY)];
+            w.u8(body.len() as u8);
+            for s in body {
+                w.floats(s);
+            }
+            let ells = &self.ellipsoids[..self.ellipsoids.len().min(MAX_ELLIPSOIDS)];
+            w.u8(ells.len() as u8);
+            for e in ells {
+                w.floats(e);
+            }
         }
         w.out
     }
@@ -219,6 +273,10 @@ fn exercise<R: Real>(p: &FuzzProblem) {
             Steering::Screw
         },
     };
+    if p.body_world {
+        exercise_body(p, problem, config, &zones);
+        return;
+    }
     let mut nodes = vec![Node::<R>::EMPTY; p.capacity];
     let before = nodes.clone();
     let mut planner = match Planner::<R, Linear, K>::new(problem, config, &mut nodes, Linear) {
@@ -255,7 +313,6 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     if !(edge_samples_bound(&config, &problem.bounds) <= MAX_EDGE_SAMPLES) {
         return;
     }
-    let metric = config.metric();
     let norm = *planner.problem();
     let spec = PathSpec {
         bounds: norm.bounds,
@@ -266,6 +323,227 @@ fn exercise<R: Real>(p: &FuzzProblem) {
         goal: norm.goal,
         tolerance: norm.goal_tolerance,
     };
+    let (costs, snapshot) = run_checked(&mut planner, p, &config, |path| check_path(&spec, path));
+    // the grid index gives the same tree, bit for bit
+    let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let mut words =
+        vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), p.capacity)];
+    let grid = match Grid::from_block(config.neighbour_reach(), p.capacity, &mut words) {
+        Ok(g) => g,
+        Err(e) => panic!("grid storage of required_words refused: {e:?}"),
+    };
+    let mut gp = match Planner::<R, Grid<'_, R>, K>::new(problem, config, &mut grid_nodes, grid) {
+        Ok(g) => g,
+        Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
+    };
+    replay(&mut gp, &costs, &snapshot, "with the grid");
+    // the zones repeated until there are enough to put in order (the free
+    // space is the same), in order: the same tree, bit for bit
+    if zones.is_empty() {
+        return;
+    }
+    let min = dqrrt::world::ZoneOrder::<R>::MIN_ZONES;
+    let many: Vec<Sphere<R>> = zones
+        .iter()
+        .cycle()
+        .take(min.max(zones.len()))
+        .copied()
+        .collect();
+    let mut order = vec![0u16; many.len()];
+    let mut o_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let again = Problem {
+        keep_out: &many,
+        ..problem
+    };
+    let mut op = match Planner::<R, Linear, K>::new(again, config, &mut o_nodes, Linear) {
+        Ok(o) => o,
+        Err(e) => panic!("accepted, rejected with the zones repeated: {e:?}"),
+    };
+    assert!(
+        op.order_zones(&mut order),
+        "{} zones not put in order",
+        many.len()
+    );
+    replay(
+        &mut op,
+        &costs,
+        &snapshot,
+        "with the zones repeated and ordered",
+    );
+}
+
+/// The body world's run: `Planner::with_world` with a `BodyWorld` of the
+/// decoded body (possibly empty: the point), keep-out spheres and
+/// ellipsoids either rejects (storage untouched) or the run is checked as
+/// the point chaser's is, with the path re-checked for the body
+/// ([`check_body_path`]), and the grid index gives the same tree.
+fn exercise_body<R: Real>(
+    p: &FuzzProblem,
+    problem: Problem<'_, R>,
+    config: Config<R>,
+    zones: &[Sphere<R>],
+) {
+    let f = R::from_f64;
+    let body: Vec<Sphere<R>> = p
+        .body
+        .iter()
+        .map(|b| Sphere {
+            center: v3(&b[..3]),
+            radius: f(b[3]),
+        })
+        .collect();
+    let ellipsoids: Vec<Ellipsoid<R>> = p
+        .ellipsoids
+        .iter()
+        .map(|e| Ellipsoid {
+            center: v3(&e[..3]),
+            semi_axes: v3(&e[3..6]),
+            orientation: Quat::new(f(e[6]), f(e[7]), f(e[8]), f(e[9])),
+        })
+        .collect();
+    // the world holds every constraint
+    let problem = Problem {
+        keep_out: &[],
+        ..problem
+    };
+    let world = || BodyWorld::new(&body, zones, &ellipsoids);
+    let mut nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let before = nodes.clone();
+    type BodyPlanner<'a, R, I> = Planner<'a, R, I, K, BodyWorld<'a, R>>;
+    let mut planner =
+        match BodyPlanner::<R, Linear>::with_world(problem, config, &mut nodes, Linear, world()) {
+            Ok(pl) => pl,
+            Err(_) => {
+                assert!(
+                    nodes == before,
+                    "Planner::with_world failed but wrote to the storage"
+                );
+                return;
+            }
+        };
+    assert!(p.capacity >= 1, "accepted a zero capacity");
+    assert!(
+        problem.bounds.min.is_finite() && problem.bounds.max.is_finite(),
+        "accepted non-finite bounds"
+    );
+    assert!(
+        zones
+            .iter()
+            .all(|z| z.radius > R::ZERO && z.center.is_finite()),
+        "accepted a bad keep-out sphere"
+    );
+    assert!(
+        body.iter()
+            .all(|b| b.radius > R::ZERO && b.radius.is_finite() && b.center.is_finite()),
+        "accepted a bad body sphere"
+    );
+    assert!(
+        ellipsoids.iter().all(|e| {
+            let a = e.semi_axes;
+            let q = e.orientation.to_array().map(Real::to_f64);
+            let n2: f64 = q.iter().map(|x| x * x).sum();
+            e.center.is_finite()
+                && a.is_finite()
+                && a.x > R::ZERO
+                && a.y > R::ZERO
+                && a.z > R::ZERO
+                && n2 > 0.0
+                && n2.is_finite()
+        }),
+        "accepted a bad ellipsoid"
+    );
+    // the validation's promise with a body too: every edge's checks fit in
+    // u32. A body centre at rho from the origin moves up to `pi rho` more
+    // than the origin along an edge (a half turn), and the edge check
+    // spaces its poses by that sweep.
+    let rho_max = body
+        .iter()
+        .map(|b| {
+            let c = [b.center.x, b.center.y, b.center.z].map(Real::to_f64);
+            (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()
+        })
+        .fold(0.0, f64::max);
+    let res = config.edge_resolution.to_f64();
+    let worst = (core::f64::consts::FRAC_PI_2 * longest_edge(&problem.bounds)
+        + core::f64::consts::PI * rho_max)
+        / res;
+    assert!(
+        worst < f64::from(u32::MAX),
+        "accepted edge_resolution {res:e} for a body centre {rho_max:e} m from the body origin in bounds whose edges can be {:e} m long: up to {worst:e} checks per edge",
+        longest_edge(&problem.bounds)
+    );
+    let samples =
+        edge_samples_bound(&config, &problem.bounds) + core::f64::consts::PI * rho_max / res;
+    if !(samples <= MAX_BODY_EDGE_SAMPLES) {
+        return;
+    }
+    let norm = *planner.problem();
+    let spec = PathSpec {
+        bounds: norm.bounds,
+        spheres: zones,
+        steering: config.steering,
+        resolution: config.edge_resolution,
+        start: norm.start,
+        goal: norm.goal,
+        tolerance: norm.goal_tolerance,
+    };
+    let shapes = BodySpec {
+        body: &body,
+        spheres: zones,
+        ellipsoids: &ellipsoids,
+    };
+    let (costs, snapshot) = run_checked(&mut planner, p, &config, |path| {
+        check_body_path(&spec, &shapes, path)
+    });
+    // the grid index gives the same tree, bit for bit
+    let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let mut words =
+        vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), p.capacity)];
+    let grid = match Grid::from_block(config.neighbour_reach(), p.capacity, &mut words) {
+        Ok(g) => g,
+        Err(e) => panic!("grid storage of required_words refused: {e:?}"),
+    };
+    let mut gp = match BodyPlanner::<R, Grid<'_, R>>::with_world(
+        problem,
+        config,
+        &mut grid_nodes,
+        grid,
+        world(),
+    ) {
+        Ok(g) => g,
+        Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
+    };
+    replay(&mut gp, &costs, &snapshot, "with the grid");
+}
+
+/// Steps `planner` once per entry of `costs` and requires the same best
+/// cost at every step and then the same tree, bit for bit, as the first run.
+fn replay<R: Real, I: NearestIndex<R>, W: World<R>>(
+    planner: &mut Planner<'_, R, I, K, W>,
+    costs: &[u64],
+    snapshot: &[Node<R>],
+    how: &str,
+) {
+    for (i, &c) in costs.iter().enumerate() {
+        let pr = planner.step();
+        assert!(pr.best_cost.to_bits_u64() == c, "{how}: step {i} differs");
+    }
+    assert!(planner.nodes() == snapshot, "{how}: the tree differs");
+}
+
+/// The run of an accepted planner and its checks, whatever its world: step
+/// by step (counters sane, best cost never NaN and never rising), then the
+/// tree's consistency, the path (copied out, refused for a buffer one
+/// short, `check` passes, costs exactly the best cost; the dense path), and
+/// a reset that repeats the run. Returns the best cost's bits after each
+/// step and the tree, for the replays.
+fn run_checked<R: Real, W: World<R>>(
+    planner: &mut Planner<'_, R, Linear, K, W>,
+    p: &FuzzProblem,
+    config: &Config<R>,
+    check: impl Fn(&[Pose<R>]) -> Result<(), Violation>,
+) -> (Vec<u64>, Vec<Node<R>>) {
+    let metric = config.metric();
     // step by step: the best cost never rises, the counters are sane
     let mut best = planner.progress().best_cost;
     let mut costs = Vec::with_capacity(p.iterations as usize);
@@ -321,7 +599,7 @@ fn exercise<R: Real>(p: &FuzzProblem) {
                 .path(&mut out)
                 .unwrap_or_else(|e| panic!("path: {e:?}"));
             assert!(w == n, "path wrote {w} of {n}");
-            if let Err(v) = check_path(&spec, &out) {
+            if let Err(v) = check(&out) {
                 panic!("returned path fails the independent re-check: {v:?}");
             }
             // its cost is the best cost (summed along the path, as the tree does)
@@ -357,66 +635,6 @@ fn exercise<R: Real>(p: &FuzzProblem) {
     // determinism: a reset repeats the run bit for bit
     let snapshot: Vec<Node<R>> = planner.nodes().to_vec();
     planner.reset();
-    replay(&mut planner, &costs, &snapshot, "after a reset");
-    // the grid index gives the same tree, bit for bit
-    let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
-    let mut words =
-        vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), p.capacity)];
-    let grid = match Grid::from_block(config.neighbour_reach(), p.capacity, &mut words) {
-        Ok(g) => g,
-        Err(e) => panic!("grid storage of required_words refused: {e:?}"),
-    };
-    let mut gp = match Planner::<R, Grid<'_, R>, K>::new(problem, config, &mut grid_nodes, grid) {
-        Ok(g) => g,
-        Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
-    };
-    replay(&mut gp, &costs, &snapshot, "with the grid");
-    // the zones repeated until there are enough to put in order (the free
-    // space is the same), in order: the same tree, bit for bit
-    if zones.is_empty() {
-        return;
-    }
-    let min = dqrrt::world::ZoneOrder::<R>::MIN_ZONES;
-    let many: Vec<Sphere<R>> = zones
-        .iter()
-        .cycle()
-        .take(min.max(zones.len()))
-        .copied()
-        .collect();
-    let mut order = vec![0u16; many.len()];
-    let mut o_nodes = vec![Node::<R>::EMPTY; p.capacity];
-    let again = Problem {
-        keep_out: &many,
-        ..problem
-    };
-    let mut op = match Planner::<R, Linear, K>::new(again, config, &mut o_nodes, Linear) {
-        Ok(o) => o,
-        Err(e) => panic!("accepted, rejected with the zones repeated: {e:?}"),
-    };
-    assert!(
-        op.order_zones(&mut order),
-        "{} zones not put in order",
-        many.len()
-    );
-    replay(
-        &mut op,
-        &costs,
-        &snapshot,
-        "with the zones repeated and ordered",
-    );
-}
-
-/// Steps `planner` once per entry of `costs` and requires the same best
-/// cost at every step and then the same tree, bit for bit, as the first run.
-fn replay<R: Real, I: NearestIndex<R>>(
-    planner: &mut Planner<'_, R, I, K>,
-    costs: &[u64],
-    snapshot: &[Node<R>],
-    how: &str,
-) {
-    for (i, &c) in costs.iter().enumerate() {
-        let pr = planner.step();
-        assert!(pr.best_cost.to_bits_u64() == c, "{how}: step {i} differs");
-    }
-    assert!(planner.nodes() == snapshot, "{how}: the tree differs");
+    replay(planner, &costs, &snapshot, "after a reset");
+    (costs, snapshot)
 }

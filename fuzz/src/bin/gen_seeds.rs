@@ -1,6 +1,8 @@
 //! Writes the seed corpora from the crate's scenario files:
 //! `corpus/scenario_json/` (the files), `corpus/planner/` (each scenario in
-//! both precisions and steerings, clipped to the planner target's limits) and
+//! both precisions and steerings, clipped to the planner target's limits;
+//! a scenario with a `body` or `keep_out_ellipsoids` plans in the body world,
+//! the shapes read here from the file's JSON) and
 //! `corpus/pose_math/` (start/goal pairs). Run it before fuzzing:
 //! `cargo run --manifest-path fuzz/Cargo.toml --bin gen_seeds [OUT_DIR]`
 //! (default `fuzz/corpus`). Deterministic; the corpora are not committed.
@@ -24,9 +26,57 @@ const EASY: &str = r#"{"name": "easy",
   "planner": {"max_nodes": 48, "max_iterations": 200, "seed": 3, "max_step": 4,
     "goal_bias": 0.2, "w_t": 1, "w_r": 1, "edge_resolution": 0.25, "rewire_radius": 6}}"#;
 
+/// The scenarios with a body or keep-out ellipsoids, for the planner seeds
+/// when the examples' list does not have them (yet).
+const SHAPED: [(&str, &str); 2] = [
+    (
+        "body-multi-obstacle-3d",
+        include_str!("../../../scenarios/body-multi-obstacle-3d.json"),
+    ),
+    (
+        "ellipsoid-keep-out",
+        include_str!("../../../scenarios/ellipsoid-keep-out.json"),
+    ),
+];
+
 fn write(dir: &Path, name: &str, bytes: &[u8]) -> std::io::Result<()> {
     fs::create_dir_all(dir)?;
     fs::write(dir.join(name), bytes)
+}
+
+/// The body spheres (`body.spheres`: centre, radius) and keep-out
+/// ellipsoids (`keep_out_ellipsoids`: centre, semi-axes, orientation) of a
+/// scenario file, read from its JSON here (none when absent).
+#[allow(clippy::type_complexity)]
+fn shapes(text: &str) -> (Vec<[f64; 4]>, Vec<[f64; 10]>) {
+    let v: serde_json::Value = serde_json::from_str(text).unwrap_or_default();
+    let nums = |x: &serde_json::Value| -> Vec<f64> {
+        x.as_array()
+            .map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect())
+            .unwrap_or_default()
+    };
+    let list = |x: &serde_json::Value| x.as_array().cloned().unwrap_or_default();
+    let body = list(&v["body"]["spheres"])
+        .iter()
+        .filter_map(|s| {
+            let c = nums(&s["center"]);
+            let r = s["radius"].as_f64()?;
+            Some([*c.first()?, *c.get(1)?, *c.get(2)?, r])
+        })
+        .collect();
+    let ellipsoids = list(&v["keep_out_ellipsoids"])
+        .iter()
+        .filter_map(|e| {
+            let all = [
+                nums(&e["center"]),
+                nums(&e["semi_axes"]),
+                nums(&e["orientation"]),
+            ]
+            .concat();
+            all.try_into().ok()
+        })
+        .collect();
+    (body, ellipsoids)
 }
 
 fn main() -> std::io::Result<()> {
@@ -35,7 +85,10 @@ fn main() -> std::io::Result<()> {
         .map(PathBuf::from)
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus"));
     let mut count = 0;
-    for (name, text) in scenario::ALL {
+    let shaped = SHAPED
+        .into_iter()
+        .filter(|(n, _)| scenario::ALL.iter().all(|(m, _)| m != n));
+    for (name, text) in scenario::ALL.into_iter().chain(shaped) {
         write(
             &out.join("scenario_json"),
             &format!("{name}.json"),
@@ -43,7 +96,18 @@ fn main() -> std::io::Result<()> {
         )?;
         count += 1;
         let s = scenario::Scenario::parse(text).map_err(std::io::Error::other)?;
-        for (f32, decoupled) in [(false, false), (true, false), (false, true), (true, true)] {
+        let (body, ellipsoids) = shapes(text);
+        let shaped = !body.is_empty() || !ellipsoids.is_empty();
+        // a shaped scenario in the body world; a point scenario as it is,
+        // and once (f64, screw) in the body world with no body
+        let runs = [
+            (false, false, shaped),
+            (true, false, shaped),
+            (false, true, shaped),
+            (true, true, shaped),
+            (false, false, true),
+        ];
+        for (f32, decoupled, body_world) in runs.into_iter().take(if shaped { 4 } else { 5 }) {
             let p = FuzzProblem {
                 f32,
                 shrinking: false,
@@ -76,11 +140,19 @@ fn main() -> std::io::Result<()> {
                     .iter()
                     .map(|(c, r)| [c[0], c[1], c[2], *r])
                     .collect(),
+                body_world,
+                body: body.clone(),
+                ellipsoids: ellipsoids.clone(),
             };
             let tag = format!(
-                "{name}-{}-{}",
+                "{name}-{}-{}{}",
                 if f32 { "f32" } else { "f64" },
-                if decoupled { "decoupled" } else { "screw" }
+                if decoupled { "decoupled" } else { "screw" },
+                if body_world && !shaped {
+                    "-bodyworld"
+                } else {
+                    ""
+                }
             );
             write(&out.join("planner"), &tag, &p.encode())?;
             count += 1;
