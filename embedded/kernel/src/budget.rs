@@ -58,6 +58,13 @@ pub enum Case {
         /// Poses around the first ellipsoid, tested against it alone.
         near: bool,
     },
+    /// `Ellipsoid::is_clear_of` where its cheap bounds cannot decide and
+    /// the bisection runs: a body of one 1 m sphere at the origin, each pose
+    /// 1.002 to 1.2 m beyond the end of an ellipsoid's longest semi-axis (the
+    /// exact distance, since the nearest point of an outside point on an axis
+    /// is that axis's end), against that ellipsoid alone. The case makes its
+    /// own poses.
+    EllipsoidTight,
     /// Poses along screw edges (`Edge::at`, what an edge check computes
     /// for each pose it checks): [`SAMPLES_PER_EDGE`] per edge, edges of up
     /// to 8 m and 0.6 rad between the case's poses. Counted per pose.
@@ -66,7 +73,7 @@ pub enum Case {
 
 impl Case {
     /// Every case, in window order.
-    pub const ALL: [Case; 10] = [
+    pub const ALL: [Case; 11] = [
         Case::Point { zones: 30 },
         Case::Point { zones: 15 },
         Case::Body {
@@ -92,6 +99,7 @@ impl Case {
             spheres: 7,
             zones: 0,
         },
+        Case::EllipsoidTight,
     ];
 
     /// A short name: `point-z30`, `body7-z15`, `ell4-far`, `interp`, ...
@@ -123,6 +131,7 @@ impl Case {
             Case::Body { .. } => "body",
             Case::Ellipsoids { near: false } => "ell4-far",
             Case::Ellipsoids { near: true } => "ell1-near",
+            Case::EllipsoidTight => "ell1-tight",
             Case::Interpolate => "interp",
         }
     }
@@ -280,6 +289,40 @@ pub fn run<R: Real, P: Probe>(case: Case, poses: &[Pose<R>], probe: &mut P) -> R
             let v = check_all(&world, poses);
             probe.after_run();
             (np, v, np * body.len() as u32 * e.len() as u32)
+        }
+        Case::EllipsoidTight => {
+            let unit = [Sphere {
+                center: Vec3::new(R::ZERO, R::ZERO, R::ZERO),
+                radius: R::ONE,
+            }];
+            let per = POSES / ells.len();
+            let mut tight = [[Pose::<R>::IDENTITY; POSES]; 4];
+            for (k, (e, list)) in ells.iter().zip(tight.iter_mut()).enumerate() {
+                let a = e.semi_axes;
+                let axis = if a.x >= a.y && a.x >= a.z {
+                    Vec3::new(R::ONE, R::ZERO, R::ZERO)
+                } else if a.y >= a.z {
+                    Vec3::new(R::ZERO, R::ONE, R::ZERO)
+                } else {
+                    Vec3::new(R::ZERO, R::ZERO, R::ONE)
+                };
+                for (i, p) in list.iter_mut().take(per).enumerate() {
+                    let d = 1.002 + 0.198 * (i as f64) / (per as f64);
+                    let side = if (i + k) % 2 == 0 { R::ONE } else { -R::ONE };
+                    let local = axis.scale(side * (e.reach() + R::from_f64(d)));
+                    p.translation = e.center + e.orientation.rotate(local);
+                }
+            }
+            let mut v = 0;
+            probe.before_run();
+            for (k, list) in tight.iter().enumerate() {
+                let e: &[Ellipsoid<R>] = ells.get(k..=k).unwrap_or(&[]);
+                let world = BodyWorld::new(&unit, &[], e);
+                v += check_all(&world, list.get(..per).unwrap_or(&[]));
+            }
+            probe.after_run();
+            let m = (per * ells.len()) as u32 * PASSES;
+            (m, v, m)
         }
         Case::Interpolate => {
             // an edge from each pose towards the next, shortened to at most

@@ -334,7 +334,7 @@ fn budget_poses_are_valid_for_every_case_so_the_counts_are_exact() {
                 budget::Case::Point { zones } => zones,
                 budget::Case::Body { spheres, zones } => spheres.max(1) * zones,
                 budget::Case::Ellipsoids { near } => 7 * if near { 1 } else { 4 },
-                budget::Case::Interpolate => 1,
+                budget::Case::Interpolate | budget::Case::EllipsoidTight => 1,
             };
             assert_eq!(r.tests, r.checks * per as u32, "{}", case.name());
             let want = budget::POSES as u32
