@@ -373,25 +373,3 @@ fn the_random_body_cases_exercise_the_property() {
     );
     assert!(solved >= 25 && long_path >= 10 && spheres >= 50 && ells >= 50 && binds >= 30);
 }
-
-/// `fuzz/regressions/planner-open/body-sweep-needs-more-than-u32-checks` (the
-/// planner fuzz target with bodies, minimised by `cargo fuzz tmin`): f64, a
-/// planar 100 m box, no zones, a body of two spheres, one of them centred
-/// 4.3e14 m from the origin, `edge_resolution` 20. `Planner::with_world`
-/// accepts it, but an edge that turns by pi moves that centre 1.3e15 m: the
-/// body edge check would need 6.7e13 poses, its count saturates at
-/// `u32::MAX` and the poses are then farther apart than the resolution (the
-/// sampled check's argument fails) and one step is 4.3e9 pose checks.
-/// Broke "an accepted problem's edges need fewer checks than `u32` counts",
-/// extended to the body's sweep. Ignored until validation bounds the body's
-/// sweep by the resolution (`cargo test --test body_props -- --ignored`);
-/// the file is in `planner-open/`, not `planner/`, until then (every file
-/// of `planner/` is a row of `tests/fuzz_regressions.rs`, which must pass):
-/// after the fix it moves there, with its row.
-#[test]
-#[ignore = "fails until validation bounds the body's sweep (pi rho_max / edge_resolution)"]
-fn planner_fuzz_input_body_sweep_needs_more_than_u32_checks() {
-    let bytes =
-        include_bytes!("../fuzz/regressions/planner-open/body-sweep-needs-more-than-u32-checks");
-    problem::FuzzProblem::decode(bytes).exercise();
-}

@@ -188,6 +188,17 @@ const PLANNER: &[Regression] = &[
         "grid-edge-times-weight-overflows",
         "the grid index gives the linear scan's tree"
     ),
+    // `fuzz/regressions/planner/body-sweep-needs-more-than-u32-checks`
+    // (finding 12, the planner target with bodies, minimised): f64, a planar
+    // 100 m box, no zones, a body of two spheres, one centred 4.3e14 m from
+    // the origin, `edge_resolution` 20. Broke "an accepted problem's edges
+    // need fewer checks than `u32` counts", extended to the body's sweep: a
+    // half turn moves that centre 1.3e15 m, 6.7e13 checked poses, and the
+    // count saturated. `BodyWorld::validate` now refuses such a body.
+    regression!(
+        "body-sweep-needs-more-than-u32-checks",
+        "an accepted problem's edges need fewer checks than u32 counts"
+    ),
 ];
 
 /// The panic message of a caught panic.
