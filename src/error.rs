@@ -76,11 +76,71 @@ pub enum ConfigError {
     /// a positive finite number, or an orientation that cannot be
     /// normalised (zero, too small or too large, or not finite).
     EllipsoidInvalid,
+    /// The approach corridor ([`Approach`](crate::Approach)) has a
+    /// non-finite port or docking point, an axis that cannot be normalised,
+    /// a half-angle outside `(0, pi)`, or a radius that is not a positive
+    /// finite number.
+    ApproachInvalid,
+    /// The approach's alignment cone has a body axis that cannot be
+    /// normalised or a half-angle outside `(0, pi)`.
+    AlignmentInvalid,
+    /// A keep-in cone has a body axis that cannot be normalised, a
+    /// non-finite target or a half-angle outside `(0, pi)`; or there are
+    /// more than [`MAX_CONES`](crate::world::MAX_CONES).
+    KeepInInvalid,
+    /// A keep-out cone has a body axis or direction that cannot be
+    /// normalised or a half-angle outside `(0, pi)`; or there are more than
+    /// [`MAX_CONES`](crate::world::MAX_CONES).
+    KeepOutConeInvalid,
+    /// The start pose breaks the named constraint.
+    StartViolatesConstraint(Constraint),
+    /// The goal pose breaks the named constraint.
+    GoalViolatesConstraint(Constraint),
+}
+
+/// One constraint of a [`ConstrainedWorld`](crate::ConstrainedWorld), named
+/// by a start or goal error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Constraint {
+    /// The approach corridor.
+    Corridor,
+    /// The approach's alignment cone.
+    Alignment,
+    /// The keep-in cone of this index.
+    KeepIn(u16),
+    /// The keep-out cone of this index.
+    KeepOut(u16),
+}
+
+impl fmt::Display for Constraint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Corridor => f.write_str("the approach corridor"),
+            Self::Alignment => f.write_str("the alignment cone"),
+            Self::KeepIn(i) => write!(f, "keep-in cone {i}"),
+            Self::KeepOut(i) => write!(f, "keep-out cone {i}"),
+        }
+    }
 }
 
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let s = match self {
+            Self::StartViolatesConstraint(c) => return write!(f, "start violates {c}"),
+            Self::GoalViolatesConstraint(c) => return write!(f, "goal violates {c}"),
+            Self::ApproachInvalid => {
+                "approach is not finite, its axis is zero, its half-angle is not in (0, pi) or its radius is not positive"
+            }
+            Self::AlignmentInvalid => {
+                "alignment axis is zero or not finite, or its half-angle is not in (0, pi)"
+            }
+            Self::KeepInInvalid => {
+                "keep-in cone is not finite, its axis is zero, its half-angle is not in (0, pi), or there are too many"
+            }
+            Self::KeepOutConeInvalid => {
+                "keep-out cone axis or direction is zero or not finite, its half-angle is not in (0, pi), or there are too many"
+            }
             Self::ZeroCapacity => "node capacity is zero",
             Self::CapacityTooLarge => "node capacity exceeds MAX_NODES (2^21 - 1)",
             Self::BoundsNotFinite => "bounds are not finite",
@@ -137,8 +197,14 @@ impl ConfigError {
         match self {
             Self::ZeroCapacity | Self::CapacityTooLarge => I::Capacity,
             Self::BoundsNotFinite | Self::BoundsInverted => I::Bounds,
-            Self::StartInvalid | Self::StartOutOfBounds | Self::StartInCollision => I::Start,
-            Self::GoalInvalid | Self::GoalOutOfBounds | Self::GoalInCollision => I::Goal,
+            Self::StartInvalid
+            | Self::StartOutOfBounds
+            | Self::StartInCollision
+            | Self::StartViolatesConstraint(_) => I::Start,
+            Self::GoalInvalid
+            | Self::GoalOutOfBounds
+            | Self::GoalInCollision
+            | Self::GoalViolatesConstraint(_) => I::Goal,
             Self::NotPlanar => I::StartOrGoalAttitude,
             Self::GoalToleranceInvalid => I::GoalTolerance,
             Self::KeepOutInvalid => I::KeepOut,
@@ -152,6 +218,10 @@ impl ConfigError {
             Self::IndexSetup => I::Index,
             Self::BodyInvalid => I::Body,
             Self::EllipsoidInvalid => I::Ellipsoid,
+            Self::ApproachInvalid => I::Approach,
+            Self::AlignmentInvalid => I::Alignment,
+            Self::KeepInInvalid => I::KeepIn,
+            Self::KeepOutConeInvalid => I::KeepOutCone,
         }
     }
 }
@@ -206,6 +276,15 @@ pub enum ConfigInput {
     Body,
     /// A keep-out ellipsoid.
     Ellipsoid,
+    /// The approach corridor of a constrained world.
+    Approach,
+    /// The approach's alignment cone.
+    Alignment,
+    /// A keep-in cone.
+    KeepIn,
+    /// A keep-out cone (on a direction; keep-out spheres are
+    /// [`KeepOut`](Self::KeepOut)).
+    KeepOutCone,
 }
 
 /// A caller buffer was too small; `needed` elements would fit the answer.
@@ -357,10 +436,10 @@ impl core::error::Error for TrajectoryError {}
 
 #[cfg(test)]
 mod tests {
-    use super::{ConfigError as E, ConfigInput as I};
+    use super::{ConfigError as E, ConfigInput as I, Constraint};
 
     /// Every error with the input it must name, in declaration order.
-    const MAPPING: [(E, I); 24] = [
+    const MAPPING: [(E, I); 30] = [
         (E::ZeroCapacity, I::Capacity),
         (E::CapacityTooLarge, I::Capacity),
         (E::BoundsNotFinite, I::Bounds),
@@ -385,6 +464,12 @@ mod tests {
         (E::IndexSetup, I::Index),
         (E::BodyInvalid, I::Body),
         (E::EllipsoidInvalid, I::Ellipsoid),
+        (E::ApproachInvalid, I::Approach),
+        (E::AlignmentInvalid, I::Alignment),
+        (E::KeepInInvalid, I::KeepIn),
+        (E::KeepOutConeInvalid, I::KeepOutCone),
+        (E::StartViolatesConstraint(Constraint::Corridor), I::Start),
+        (E::GoalViolatesConstraint(Constraint::KeepOut(1)), I::Goal),
     ];
 
     /// The row of `e` in `MAPPING`. An exhaustive match: a new variant does
@@ -415,6 +500,12 @@ mod tests {
             E::IndexSetup => 21,
             E::BodyInvalid => 22,
             E::EllipsoidInvalid => 23,
+            E::ApproachInvalid => 24,
+            E::AlignmentInvalid => 25,
+            E::KeepInInvalid => 26,
+            E::KeepOutConeInvalid => 27,
+            E::StartViolatesConstraint(_) => 28,
+            E::GoalViolatesConstraint(_) => 29,
         }
     }
 
@@ -439,7 +530,11 @@ mod tests {
             | I::MaxNeighbours
             | I::Index
             | I::Body
-            | I::Ellipsoid => named(input),
+            | I::Ellipsoid
+            | I::Approach
+            | I::Alignment
+            | I::KeepIn
+            | I::KeepOutCone => named(input),
         }
     }
 
@@ -467,6 +562,10 @@ mod tests {
             I::Index,
             I::Body,
             I::Ellipsoid,
+            I::Approach,
+            I::Alignment,
+            I::KeepIn,
+            I::KeepOutCone,
         ];
         for input in inputs {
             assert!(some_error_names(input), "no error names {input:?}");

@@ -83,7 +83,7 @@ pub mod trajectory;
 pub mod tree;
 pub mod world;
 
-pub use error::{BufferTooSmall, ConfigError, ConfigInput, PathError, TrajectoryError};
+pub use error::{BufferTooSmall, ConfigError, ConfigInput, Constraint, PathError, TrajectoryError};
 pub use math::dual_quat::{DecoupledPath, DualQuat, Pose, Screw, ScrewPath, UnitDualQuat};
 pub use math::metric::Metric;
 pub use math::quat::Quat;
@@ -98,5 +98,6 @@ pub use trajectory::{
 };
 pub use tree::{Arena, MAX_NODES, Node, NodeId, Tree};
 pub use world::{
-    BodyWorld, Clearance, EdgeQuery, Ellipsoid, Limits, Scope, Sphere, SphereWorld, World,
+    Alignment, Approach, BodyWorld, Clearance, ConstrainedWorld, Constraints, EdgeQuery, Ellipsoid,
+    KeepIn, KeepOutCone, Limits, Margins, Scope, Sphere, SphereWorld, World,
 };

@@ -643,7 +643,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// The RRT* iteration proper.
     fn extend(&mut self) {
         self.iterations = self.iterations.saturating_add(1);
-        let target = space::sample(
+        let mut target = space::sample(
             &mut self.rng,
             &self.problem.bounds,
             self.planar_normal,
@@ -656,6 +656,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
                 self.config.goal_bias
             },
         );
+        if target != self.problem.goal {
+            self.world.guide(&self.limits, &mut self.rng, &mut target);
+        }
         let Some(near) = self.index.nearest(self.tree.nodes(), &self.metric, &target) else {
             return;
         };
@@ -963,6 +966,7 @@ impl<R: Real> Problem<'_, R> {
         if !b.contains(goal.translation, tol) {
             return Err(E::GoalOutOfBounds);
         }
+        world.check_ends(&start, &goal)?;
         if !world.is_valid(&start) {
             return Err(E::StartInCollision);
         }

@@ -114,6 +114,10 @@ fn field_of<R>(input: ConfigInput, rewire: &Rewire<R>, attitude: impl FnOnce() -
         I::Index => Field::Index,
         I::Body => Field::Body,
         I::Ellipsoid => Field::Ellipsoid,
+        I::Approach => Field::ApproachInvalid,
+        I::Alignment => Field::AlignmentInvalid,
+        I::KeepIn => Field::KeepInInvalid,
+        I::KeepOutCone => Field::KeepOutConeInvalid,
     }
 }
 

@@ -168,6 +168,20 @@ pub enum dqrrt_config_field {
     /// The memory `max_ellipsoids` keep-out ellipsoids need overflows
     /// `size_t`.
     MaxEllipsoids = 22,
+    /// The approach corridor: a non-finite port or docking point, an axis
+    /// that cannot be normalised, a half-angle outside `(0, pi)` or a radius
+    /// that is not positive and finite. (The start or goal breaking a
+    /// constraint is reported as `START` or `GOAL`.)
+    ApproachInvalid = 23,
+    /// The approach's alignment cone: an axis that cannot be normalised or a
+    /// half-angle outside `(0, pi)`.
+    AlignmentInvalid = 24,
+    /// A keep-in cone: an axis that cannot be normalised, a non-finite target,
+    /// a half-angle outside `(0, pi)`, or more than 16 cones.
+    KeepInInvalid = 25,
+    /// A keep-out cone: an axis or direction that cannot be normalised, a
+    /// half-angle outside `(0, pi)`, or more than 16 cones.
+    KeepOutConeInvalid = 26,
     /// A reason this version of the library has no name for.
     Other = 99,
 }

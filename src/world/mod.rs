@@ -37,6 +37,7 @@
 
 mod bisection;
 mod body;
+mod constraints;
 mod ellipsoid;
 mod sphere;
 mod sphere_edge;
@@ -44,6 +45,10 @@ mod zones;
 
 pub use bisection::Bisection;
 pub use body::BodyWorld;
+pub use constraints::{
+    Alignment, Approach, ConstrainedWorld, Constraint, Constraints, GUIDE_ATTITUDE, GUIDE_CORRIDOR,
+    KEEP_OUT_TRIES, KeepIn, KeepOutCone, MAX_CONES, Margins,
+};
 pub use ellipsoid::Ellipsoid;
 pub use sphere::{Sphere, SphereWorld};
 pub use zones::{NearZones, ZoneOrder};
@@ -51,6 +56,7 @@ pub use zones::{NearZones, ZoneOrder};
 use crate::error::ConfigError;
 use crate::math::dual_quat::Pose;
 use crate::math::real::Real;
+use crate::rng::Rng;
 use crate::space::{Bounds, Edge, Steering};
 
 /// How far a pose is from becoming invalid: every pose whose translation is
@@ -192,6 +198,27 @@ pub trait World<R: Real> {
     /// `true` when every pose of the edge's continuous motion is valid, and
     /// its end pose is free (see the module docs).
     fn edge_free(&self, limits: &Limits<R>, edge: &EdgeQuery<'_, R>) -> bool;
+
+    /// The start and goal against the world's own constraints, for an error
+    /// that names what is wrong (a [`ConstrainedWorld`] names the
+    /// constraint). Called by
+    /// [`Problem::validate_in`](crate::Problem::validate_in) once both are
+    /// normalised and in the bounds, before [`is_valid`](Self::is_valid).
+    /// The default refuses nothing.
+    fn check_ends(&self, start: &Pose<R>, goal: &Pose<R>) -> Result<(), ConfigError> {
+        let _ = (start, goal);
+        Ok(())
+    }
+
+    /// May change a uniform sample (never a goal sample) before the planner
+    /// steers toward it, drawing from `rng` (a [`ConstrainedWorld`] draws
+    /// samples in its corridor). A world that overrides it must keep the
+    /// sample density bounded below on the free space, which RRT*'s
+    /// asymptotic argument needs. The default leaves the sample and draws
+    /// nothing, so plans are unchanged.
+    fn guide(&self, limits: &Limits<R>, rng: &mut Rng, sample: &mut Pose<R>) {
+        let _ = (limits, rng, sample);
+    }
 }
 
 /// The sampled edge check of the module docs, for a world that reports
