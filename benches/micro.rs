@@ -1,6 +1,7 @@
 //! Micro-benchmarks: ScLERP, the metric, one edge check, a nearest query
-//! at 1k / 10k / 50k nodes (grid and linear), and timing a planned path
-//! against planning it, in f64.
+//! at 1k / 10k / 50k nodes (grid and linear), timing a planned path
+//! against planning it, and one keep-out cone checked exactly against
+//! sampled, in f64.
 //!
 //! `cargo bench --bench micro` (add `-- --quick` for a short run; `--
 //! trajectory` for the last group alone).
@@ -259,5 +260,66 @@ fn trajectory(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sclerp, metric, edge, nearest, trajectory);
+/// One keep-out cone (a star tracker 30 deg from the Sun) on one 8 m edge
+/// turning 1 rad past the cone (it clears it by about 0.1 rad): the exact
+/// closed form (`ConstrainedWorld::edge_free`, with an empty inner world,
+/// whose own check is `cone_inner_only`) against the sampled check of the
+/// same edge at the edge resolution (`sampled_edge_free` on the world's
+/// clearance: 16 poses and their margins).
+fn cone(c: &mut Criterion) {
+    let bounds = dqrrt::Bounds {
+        min: Vec3::new(-100.0, -100.0, -100.0),
+        max: Vec3::new(100.0, 100.0, 100.0),
+    };
+    let limits = Limits::new(bounds, 0.5);
+    let cones = [dqrrt::KeepOutCone {
+        body_axis: Vec3::new(0.0, 0.0, 1.0),
+        direction: Vec3::new(1.0, 0.0, 0.0),
+        half_angle: 30f64.to_radians(),
+    }];
+    let inner = SphereWorld::new(&[]);
+    let world = dqrrt::ConstrainedWorld::new(
+        inner,
+        dqrrt::Constraints {
+            approach: None,
+            keep_in: &[],
+            keep_out: &cones,
+        },
+    );
+    // the tracker swings from +z toward +x by 1 rad, ending 0.07 rad outside the cone
+    let a = Pose {
+        translation: Vec3::new(0.0, 0.0, 0.0),
+        rotation: Quat::IDENTITY,
+    };
+    let b = Pose {
+        translation: Vec3::new(8.0, 0.0, 0.0),
+        rotation: Quat::from_axis_angle(Vec3::new(0.0, 1.0, 0.0), 1.0),
+    };
+    let q = EdgeQuery {
+        steering: Steering::Decoupled,
+        from: &a,
+        to: &b,
+        from_checked: true,
+        scope: Scope::Anywhere,
+    };
+    assert!(world.edge_free(&limits, &q));
+    assert!(dqrrt::world::sampled_edge_free(&limits, &q, |p| world.clearance(p)));
+    let mut g = c.benchmark_group("cone");
+    g.bench_function("cone_exact", |bn| {
+        bn.iter(|| world.edge_free(black_box(&limits), black_box(&q)))
+    });
+    g.bench_function("cone_inner_only", |bn| {
+        bn.iter(|| inner.edge_free(black_box(&limits), black_box(&q)))
+    });
+    g.bench_function("cone_sampled", |bn| {
+        bn.iter(|| {
+            dqrrt::world::sampled_edge_free(black_box(&limits), black_box(&q), |p| {
+                world.clearance(p)
+            })
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, sclerp, metric, edge, nearest, trajectory, cone);
 criterion_main!(benches);

@@ -191,6 +191,20 @@ enum dqrrt_config_field
   /// The memory `max_ellipsoids` keep-out ellipsoids need overflows
   /// `size_t`.
   DQRRT_CONFIG_FIELD_MAX_ELLIPSOIDS = 22,
+  /// The approach corridor: a non-finite port or docking point, an axis
+  /// that cannot be normalised, a half-angle outside `(0, pi)` or a radius
+  /// that is not positive and finite. (The start or goal breaking a
+  /// constraint is reported as `START` or `GOAL`.)
+  DQRRT_CONFIG_FIELD_APPROACH_INVALID = 23,
+  /// The approach's alignment cone: an axis that cannot be normalised or a
+  /// half-angle outside `(0, pi)`.
+  DQRRT_CONFIG_FIELD_ALIGNMENT_INVALID = 24,
+  /// A keep-in cone: an axis that cannot be normalised, a non-finite target,
+  /// a half-angle outside `(0, pi)`, or more than 16 cones.
+  DQRRT_CONFIG_FIELD_KEEP_IN_INVALID = 25,
+  /// A keep-out cone: an axis or direction that cannot be normalised, a
+  /// half-angle outside `(0, pi)`, or more than 16 cones.
+  DQRRT_CONFIG_FIELD_KEEP_OUT_CONE_INVALID = 26,
   /// A reason this version of the library has no name for.
   DQRRT_CONFIG_FIELD_OTHER = 99,
 };

@@ -428,6 +428,25 @@ fn start_and_goal_violations_name_the_constraint() {
     let mut p = docking_problem();
     p.goal.translation = v(0.0, -1.0, 0.0);
     assert_eq!(attempt(p), Some(E::GoalInCollision));
+    // a bad constraint is refused by the planner too
+    let mut bad = approach;
+    bad.half_angle = 0.0;
+    let mut nodes = vec![Node::EMPTY; 16];
+    let r = Docking::with_world(
+        docking_problem(),
+        docking_config(Steering::Screw, 1),
+        &mut nodes,
+        Linear,
+        ConstrainedWorld::new(
+            SphereWorld::new(&zones),
+            Constraints {
+                approach: Some(bad),
+                ..c
+            },
+        ),
+    );
+    assert_eq!(r.err(), Some(E::ApproachInvalid));
+    assert!(nodes.iter().all(|n| *n == Node::EMPTY), "nodes untouched");
     // and the inputs are named for the C API
     assert_eq!(
         E::StartViolatesConstraint(Constraint::Corridor).input(),

@@ -495,6 +495,9 @@ impl<'a, R: Real, W: World<R>> ConstrainedWorld<'a, R, W> {
         if !self.pose_ok(e.to) {
             return false;
         }
+        if c.approach.is_none() && c.keep_in.is_empty() {
+            return true;
+        }
         let motion = Edge::new(e.steering, e.from, e.to);
         let lt = motion.translation_length();
         let theta = motion.angle();
