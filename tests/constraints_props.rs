@@ -580,3 +580,107 @@ fn random_small_scenes_give_clean_paths() {
     }
     assert!(solved >= 4, "{solved} scenes solved");
 }
+
+/// The f32 image of an f64 vector.
+fn v32(x: Vec3<f64>) -> Vec3<f32> {
+    Vec3::new(x.x as f32, x.y as f32, x.z as f32)
+}
+
+/// The f32 image of an f64 pose.
+fn pose32(p: &Pose<f64>) -> Pose<f32> {
+    let q = p.rotation;
+    Pose {
+        translation: v32(p.translation),
+        rotation: Quat::new(q.w as f32, q.x as f32, q.y as f32, q.z as f32),
+    }
+}
+
+/// The docking scene planned in f32 (both steerings, three seeds): solved,
+/// and every path clean under the f64 re-sampling of the f64 constraints
+/// (the f32 constraints are their rounding, so a margin may be off by
+/// rounding only).
+#[test]
+fn docking_in_f32_is_solved_and_clean() {
+    let (a, ki, ko) = docking();
+    let c64 = Constraints {
+        approach: Some(a),
+        keep_in: &ki,
+        keep_out: &ko,
+    };
+    let approach = Approach {
+        port: v32(a.port),
+        axis: v32(a.axis),
+        half_angle: a.half_angle as f32,
+        radius: a.radius as f32,
+        body_point: v32(a.body_point),
+        alignment: a.alignment.map(|al| Alignment {
+            body_axis: v32(al.body_axis),
+            half_angle: al.half_angle as f32,
+        }),
+    };
+    let keep_in = [KeepIn {
+        body_axis: v32(ki[0].body_axis),
+        target: v32(ki[0].target),
+        half_angle: ki[0].half_angle as f32,
+    }];
+    let keep_out = [KeepOutCone {
+        body_axis: v32(ko[0].body_axis),
+        direction: v32(ko[0].direction),
+        half_angle: ko[0].half_angle as f32,
+    }];
+    let c = Constraints {
+        approach: Some(approach),
+        keep_in: &keep_in,
+        keep_out: &keep_out,
+    };
+    let zones: Vec<Sphere<f32>> = target()
+        .iter()
+        .map(|s| Sphere {
+            center: v32(s.center),
+            radius: s.radius as f32,
+        })
+        .collect();
+    let base = docking_problem();
+    let problem = Problem {
+        bounds: Bounds {
+            min: v32(base.bounds.min),
+            max: v32(base.bounds.max),
+        },
+        start: pose32(&base.start),
+        goal: pose32(&base.goal),
+        goal_tolerance: GoalTolerance {
+            translation: 1.0,
+            rotation: 0.1,
+        },
+        keep_out: &[],
+    };
+    for steering in STEERINGS {
+        let mut solved = 0;
+        for seed in 1..=3 {
+            let mut nodes = vec![Node::<f32>::EMPTY; DOCKING_NODES];
+            let mut p = Planner::<f32, Linear, 64, _>::with_world(
+                problem,
+                Config {
+                    steering,
+                    seed,
+                    ..Config::scenario_defaults()
+                },
+                &mut nodes,
+                Linear,
+                ConstrainedWorld::new(SphereWorld::new(&zones), c),
+            )
+            .unwrap_or_else(|e| panic!("{e}"));
+            if !p.run(DOCKING_ITERATIONS).solved {
+                continue;
+            }
+            solved += 1;
+            let mut path = vec![Pose::<f32>::IDENTITY; p.path_len().unwrap_or(0)];
+            let n = p.path(&mut path).unwrap_or_else(|e| panic!("{e}"));
+            for (i, e) in path[..n].windows(2).enumerate() {
+                let m = edge_worst(&c64, steering, &p64(&e[0]), &p64(&e[1]), 2000);
+                assert!(m > -1e-5, "{steering:?} seed {seed} edge {i}: margin {m}");
+            }
+        }
+        assert!(solved >= 2, "{steering:?}: {solved} of 3 f32 seeds solved");
+    }
+}

@@ -700,3 +700,61 @@ fn grid_agrees_with_linear_for_the_largest_translation_weights() {
     case::<f64>();
     case::<f32>();
 }
+
+/// The planner target's constrained mode on a small docking problem (and on
+/// broken constraints): the input survives encoding, and the run and its
+/// re-checks (the path against every constraint, re-sampled with the
+/// checker's own geometry) pass in both precisions and steerings.
+#[test]
+fn the_constrained_fuzz_mode_plans_and_rechecks_a_docking_problem() {
+    let docking = problem::FuzzConstraints {
+        // port (0, -5, 0), axis -y, 20 deg within 30 m, docking point +y 1 m
+        approach: Some([0.0, -5.0, 0.0, 0.0, -1.0, 0.0, 0.35, 30.0, 0.0, 1.0, 0.0]),
+        alignment: Some([0.0, 1.0, 0.0, 0.2]),
+        keep_in: vec![[0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.5]],
+        keep_out: vec![[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.5]],
+    };
+    let base = problem::FuzzProblem {
+        f32: false,
+        shrinking: false,
+        decoupled: false,
+        capacity: 64,
+        iterations: 120,
+        max_neighbours: 16,
+        seed: 3,
+        bounds: [-20.0, -40.0, -20.0, 20.0, 0.0, 20.0],
+        start: [3.0, -35.0, 2.0, 1.0, 0.0, 0.0, 0.0],
+        goal: [0.0, -8.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        tolerance: [1.0, 0.2],
+        max_step: 6.0,
+        goal_bias: 0.1,
+        w_t: 1.0,
+        w_r: 10.0,
+        edge_resolution: 0.5,
+        rewire: 15.0,
+        zones: vec![[0.0, 0.0, 0.0, 4.0]],
+        body_world: false,
+        body: vec![],
+        ellipsoids: vec![],
+        constraints: Some(docking.clone()),
+    };
+    for f32 in [false, true] {
+        for decoupled in [false, true] {
+            let p = problem::FuzzProblem {
+                f32,
+                decoupled,
+                ..base.clone()
+            };
+            assert_eq!(problem::FuzzProblem::decode(&p.encode()), p);
+            p.exercise();
+        }
+    }
+    let mut bad = docking.clone();
+    bad.keep_out[0][6] = 4.0; // half-angle beyond pi
+    let p = problem::FuzzProblem {
+        constraints: Some(bad),
+        ..base.clone()
+    };
+    assert_eq!(problem::FuzzProblem::decode(&p.encode()), p);
+    p.exercise();
+}

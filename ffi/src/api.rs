@@ -116,6 +116,10 @@ pub extern "C" fn dqrrt_config_field_name(field: i32) -> *const c_char {
         20 => "ELLIPSOID\0",
         21 => "MAX_BODY_SPHERES\0",
         22 => "MAX_ELLIPSOIDS\0",
+        23 => "APPROACH_INVALID\0",
+        24 => "ALIGNMENT_INVALID\0",
+        25 => "KEEP_IN_INVALID\0",
+        26 => "KEEP_OUT_CONE_INVALID\0",
         99 => "OTHER\0",
         _ => "UNKNOWN\0",
     };

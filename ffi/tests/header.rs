@@ -55,7 +55,7 @@ fn status_constants_match_the_library() {
 #[test]
 fn field_constants_match_the_library() {
     let c = constants(&header(), "DQRRT_CONFIG_FIELD_");
-    assert_eq!(c.len(), 24, "{c:?}");
+    assert_eq!(c.len(), 28, "{c:?}");
     let mut seen = std::collections::HashSet::new();
     for (n, v) in &c {
         assert!(seen.insert(*v), "field number {v} used twice");

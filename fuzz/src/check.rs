@@ -10,9 +10,10 @@
 
 #![allow(dead_code)]
 
+use core::f64::consts::FRAC_PI_2;
 use dqrrt::{
-    Bounds, DecoupledPath, Ellipsoid, GoalTolerance, Metric, Node, Pose, Real, ScrewPath, Sphere,
-    Steering,
+    Bounds, Constraints, DecoupledPath, Ellipsoid, GoalTolerance, Metric, Node, Pose, Real,
+    ScrewPath, Sphere, Steering,
 };
 
 /// What a path must satisfy.
@@ -67,6 +68,16 @@ pub enum Violation {
         body: usize,
         zone: usize,
         depth: f64,
+    },
+    /// Constraint `which` ("corridor", "alignment", "keep-in", "keep-out";
+    /// `index` among the cones of its kind) is broken by `margin` rad at
+    /// parameter `s` of edge `edge`.
+    Constraint {
+        edge: usize,
+        s: f64,
+        which: &'static str,
+        index: usize,
+        margin: f64,
     },
     /// Body sphere `body` comes within `distance` m (not more than its
     /// radius) of keep-out ellipsoid `ellipsoid` at parameter `s` of edge
@@ -483,6 +494,93 @@ pub fn check_tree_with<R: Real>(
         }
         if c != 0 {
             return Err(TreeViolation::Orphan { node: c });
+        }
+    }
+    Ok(())
+}
+
+/// The angle (rad) between two non-zero vectors, from their normalised dot
+/// product, in f64.
+fn angle64(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    (d / (norm(a) * norm(b))).clamp(-1.0, 1.0).acos()
+}
+
+/// Every constraint of a constrained world along the path: each edge
+/// re-sampled at `n` evenly spaced poses (the pose math's interpolation),
+/// the margins from this file's own `f64` geometry (rotation, dot-product
+/// angles). Rounding room, `room` relative (e.g. `1e4 eps`): the rotation
+/// cones are allowed `room` rad; a keep-in cone `room (1 + (|t| +
+/// |target|) / |target - t|)` rad (a pose's rounding, seen from the
+/// target); the corridor is measured as a distance, the docking point's
+/// `|w| sin(min(half - alpha, pi/2))`, allowed `room (1 + |t| + |port| +
+/// |body point|)` m (an angle is ill-conditioned at the apex).
+pub fn check_constraints_path<R: Real>(
+    steering: Steering,
+    c: &Constraints<'_, R>,
+    path: &[Pose<R>],
+    n: u32,
+    room: f64,
+) -> Result<(), Violation> {
+    let mut edges: Vec<(Pose<R>, Pose<R>)> = path.windows(2).map(|w| (w[0], w[1])).collect();
+    if let [only] = path {
+        edges.push((*only, *only));
+    }
+    let n = n.max(1);
+    for (edge, &(a, b)) in edges.iter().enumerate() {
+        let (_, at) = motion(steering, a, b);
+        for i in 0..=n {
+            let s = f64::from(i) / f64::from(n);
+            let p = if i == 0 { a } else { at(R::from_f64(s)) };
+            let (t, q) = (t64(&p), q64(&p));
+            let check = |which: &'static str, index: usize, margin: f64, slack: f64| {
+                if margin < -slack || margin.is_nan() {
+                    Err(Violation::Constraint {
+                        edge,
+                        s,
+                        which,
+                        index,
+                        margin,
+                    })
+                } else {
+                    Ok(())
+                }
+            };
+            if let Some(ap) = &c.approach {
+                let bp = v64(ap.body_point);
+                let r = rotate64(q, bp);
+                let port = v64(ap.port);
+                let w = sub([t[0] + r[0], t[1] + r[1], t[2] + r[2]], port);
+                if norm(w) <= ap.radius.to_f64() {
+                    let axis = v64(ap.axis);
+                    let ang = (ap.half_angle.to_f64() - angle64(w, axis)).min(FRAC_PI_2);
+                    let dist = if norm(w) > 0.0 {
+                        norm(w) * ang.sin()
+                    } else {
+                        0.0
+                    };
+                    let slack = room * (1.0 + norm(t) + norm(port) + norm(bp));
+                    check("corridor", 0, dist, slack)?;
+                    if let Some(al) = &ap.alignment {
+                        let neg = [-axis[0], -axis[1], -axis[2]];
+                        let m =
+                            al.half_angle.to_f64() - angle64(rotate64(q, v64(al.body_axis)), neg);
+                        check("alignment", 0, m, room)?;
+                    }
+                }
+            }
+            for (k, ki) in c.keep_in.iter().enumerate() {
+                let target = v64(ki.target);
+                let v = sub(target, t);
+                let m = ki.half_angle.to_f64() - angle64(rotate64(q, v64(ki.body_axis)), v);
+                let slack = room * (1.0 + (norm(t) + norm(target)) / norm(v));
+                check("keep-in", k, m, slack)?;
+            }
+            for (k, ko) in c.keep_out.iter().enumerate() {
+                let m = angle64(rotate64(q, v64(ko.body_axis)), v64(ko.direction))
+                    - ko.half_angle.to_f64();
+                check("keep-out", k, m, room)?;
+            }
         }
     }
     Ok(())

@@ -10,18 +10,28 @@
 //! section: a mode byte (odd: plan in a `BodyWorld`), a body-sphere count
 //! byte (`% 9`) and 4 floats per sphere (body-frame centre, radius), an
 //! ellipsoid count byte (`% 5`) and 10 floats per ellipsoid (centre,
-//! semi-axes, orientation `w, x, y, z`). Truncated input reads zeros, so an
+//! semi-axes, orientation `w, x, y, z`). Then, optionally, the constraints
+//! section (after the body section, or after a mode byte of 0): a mode byte
+//! (odd: plan in a `ConstrainedWorld` around the keep-out spheres, the body
+//! ignored), an approach byte (odd: 11 floats, port, axis, half-angle,
+//! radius, docking point), an alignment byte (odd: 4 floats, axis,
+//! half-angle), a keep-in count byte (`% 4`) and 7 floats each (axis,
+//! target, half-angle), a keep-out count byte (`% 4`) and 7 floats each
+//! (axis, direction, half-angle). Truncated input reads zeros, so an
 //! input that ends after its zones (every input of the point chaser's
 //! format) plans with the point chaser as before.
 
 #![allow(dead_code)] // also included by the library's tests, which use a part
 
 use crate::bytes::{Bytes, Writer};
-use crate::check::{BodySpec, PathSpec, Violation, check_body_path, check_path, check_tree};
+use crate::check::{
+    BodySpec, PathSpec, Violation, check_body_path, check_constraints_path, check_path, check_tree,
+};
 use dqrrt::nn::Grid;
 use dqrrt::{
-    BodyWorld, Bounds, Config, Ellipsoid, GoalTolerance, Linear, NearestIndex, Node, Planner, Pose,
-    Problem, Quat, Real, Rewire, Sphere, Steering, Vec3, World,
+    Alignment, Approach, BodyWorld, Bounds, Config, ConstrainedWorld, Constraints, Ellipsoid,
+    GoalTolerance, KeepIn, KeepOutCone, Linear, NearestIndex, Node, Planner, Pose, Problem, Quat,
+    Real, Rewire, Sphere, SphereWorld, Steering, Vec3, World,
 };
 
 /// The planner's neighbour scratch capacity in the target (small, fast).
@@ -40,6 +50,22 @@ pub const MAX_ELLIPSOIDS: usize = 4;
 /// [`MAX_EDGE_SAMPLES`] with a body: every checked pose tests every body
 /// sphere, and the re-check samples by the body's sweep too.
 pub const MAX_BODY_EDGE_SAMPLES: f64 = 800.0;
+
+/// Most keep-in cones, and most keep-out cones.
+pub const MAX_CONES: usize = 3;
+
+/// Decoded rendezvous constraints, in f64.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FuzzConstraints {
+    /// Port, axis, half-angle, radius, docking point.
+    pub approach: Option<[f64; 11]>,
+    /// Body axis, half-angle.
+    pub alignment: Option<[f64; 4]>,
+    /// Body axis, target, half-angle.
+    pub keep_in: Vec<[f64; 7]>,
+    /// Body axis, direction, half-angle.
+    pub keep_out: Vec<[f64; 7]>,
+}
 
 /// A decoded problem, in f64 (converted to the run's precision).
 #[derive(Clone, Debug, PartialEq)]
@@ -69,6 +95,8 @@ pub struct FuzzProblem {
     pub body: Vec<[f64; 4]>,
     /// Keep-out ellipsoids: centre, semi-axes, orientation `w, x, y, z`.
     pub ellipsoids: Vec<[f64; 10]>,
+    /// Plan in a `ConstrainedWorld` with these (the body then ignored).
+    pub constraints: Option<FuzzConstraints>,
 }
 
 impl FuzzProblem {
@@ -111,6 +139,24 @@ impl FuzzProblem {
                 ellipsoids.push(b.floats());
             }
         }
+        let constraints = (b.u8() % 2 == 1).then(|| {
+            let approach = (b.u8() % 2 == 1).then(|| b.floats());
+            let alignment = (b.u8() % 2 == 1).then(|| b.floats());
+            let mut c = FuzzConstraints {
+                approach,
+                alignment,
+                ..FuzzConstraints::default()
+            };
+            let n = usize::from(b.u8()) % (MAX_CONES + 1);
+            for _ in 0..n {
+                c.keep_in.push(b.floats());
+            }
+            let n = usize::from(b.u8()) % (MAX_CONES + 1);
+            for _ in 0..n {
+                c.keep_out.push(b.floats());
+            }
+            c
+        });
         Self {
             f32: flags & 1 != 0,
             shrinking: flags & 2 != 0,
@@ -133,6 +179,7 @@ impl FuzzProblem {
             body_world,
             body,
             ellipsoids,
+            constraints,
         }
     }
 
@@ -173,6 +220,29 @@ impl FuzzProblem {
             w.u8(ells.len() as u8);
             for e in ells {
                 w.floats(e);
+            }
+        } else if self.constraints.is_some() {
+            w.u8(0);
+        }
+        if let Some(c) = &self.constraints {
+            w.u8(1);
+            w.u8(u8::from(c.approach.is_some()));
+            if let Some(a) = &c.approach {
+                w.floats(a);
+            }
+            w.u8(u8::from(c.alignment.is_some()));
+            if let Some(a) = &c.alignment {
+                w.floats(a);
+            }
+            let ki = &c.keep_in[..c.keep_in.len().min(MAX_CONES)];
+            w.u8(ki.len() as u8);
+            for k in ki {
+                w.floats(k);
+            }
+            let ko = &c.keep_out[..c.keep_out.len().min(MAX_CONES)];
+            w.u8(ko.len() as u8);
+            for k in ko {
+                w.floats(k);
             }
         }
         w.out
@@ -273,6 +343,10 @@ fn exercise<R: Real>(p: &FuzzProblem) {
             Steering::Screw
         },
     };
+    if let Some(c) = &p.constraints {
+        exercise_constrained(p, c, problem, config, &zones);
+        return;
+    }
     if p.body_world {
         exercise_body(p, problem, config, &zones);
         return;
@@ -504,6 +578,148 @@ fn exercise_body<R: Real>(
         Err(e) => panic!("grid storage of required_words refused: {e:?}"),
     };
     let mut gp = match BodyPlanner::<R, Grid<'_, R>>::with_world(
+        problem,
+        config,
+        &mut grid_nodes,
+        grid,
+        world(),
+    ) {
+        Ok(g) => g,
+        Err(e) => panic!("accepted with the linear index, rejected with the grid: {e:?}"),
+    };
+    replay(&mut gp, &costs, &snapshot, "with the grid");
+}
+
+/// `true` for a vector the library can normalise (finite, not tiny).
+fn normalisable<R: Real>(v: Vec3<R>) -> bool {
+    v.try_normalize().is_some()
+}
+
+/// The constrained world's run: `Planner::with_world` with a
+/// `ConstrainedWorld` around the keep-out spheres either rejects (storage
+/// untouched) or every accepted constraint has valid numbers and the run is
+/// checked as the point chaser's is, the path also re-sampled against every
+/// constraint with the checker's own geometry
+/// ([`check_constraints_path`]); the grid index gives the same tree.
+fn exercise_constrained<R: Real>(
+    p: &FuzzProblem,
+    fc: &FuzzConstraints,
+    problem: Problem<'_, R>,
+    config: Config<R>,
+    zones: &[Sphere<R>],
+) {
+    let f = R::from_f64;
+    let approach = fc.approach.map(|a| Approach {
+        port: v3(&a[..3]),
+        axis: v3(&a[3..6]),
+        half_angle: f(a[6]),
+        radius: f(a[7]),
+        body_point: v3(&a[8..]),
+        alignment: fc.alignment.map(|al| Alignment {
+            body_axis: v3(&al[..3]),
+            half_angle: f(al[3]),
+        }),
+    });
+    let keep_in: Vec<KeepIn<R>> = fc
+        .keep_in
+        .iter()
+        .map(|k| KeepIn {
+            body_axis: v3(&k[..3]),
+            target: v3(&k[3..6]),
+            half_angle: f(k[6]),
+        })
+        .collect();
+    let keep_out: Vec<KeepOutCone<R>> = fc
+        .keep_out
+        .iter()
+        .map(|k| KeepOutCone {
+            body_axis: v3(&k[..3]),
+            direction: v3(&k[3..6]),
+            half_angle: f(k[6]),
+        })
+        .collect();
+    let c = Constraints {
+        approach,
+        keep_in: &keep_in,
+        keep_out: &keep_out,
+    };
+    let problem = Problem {
+        keep_out: &[],
+        ..problem
+    };
+    let world = || ConstrainedWorld::new(SphereWorld::new(zones), c);
+    type CPlanner<'a, R, I> = Planner<'a, R, I, K, ConstrainedWorld<'a, R, SphereWorld<'a, R>>>;
+    let mut nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let before = nodes.clone();
+    let mut planner =
+        match CPlanner::<R, Linear>::with_world(problem, config, &mut nodes, Linear, world()) {
+            Ok(pl) => pl,
+            Err(_) => {
+                assert!(
+                    nodes == before,
+                    "Planner::with_world failed but wrote to the storage"
+                );
+                return;
+            }
+        };
+    let angle_ok = |a: R| a > R::ZERO && a < R::PI;
+    if let Some(a) = &approach {
+        assert!(
+            a.port.is_finite()
+                && a.body_point.is_finite()
+                && normalisable(a.axis)
+                && angle_ok(a.half_angle)
+                && a.radius > R::ZERO
+                && a.radius.is_finite(),
+            "accepted a bad approach"
+        );
+        if let Some(al) = &a.alignment {
+            assert!(
+                normalisable(al.body_axis) && angle_ok(al.half_angle),
+                "accepted a bad alignment"
+            );
+        }
+    }
+    assert!(
+        keep_in
+            .iter()
+            .all(|k| normalisable(k.body_axis) && k.target.is_finite() && angle_ok(k.half_angle)),
+        "accepted a bad keep-in cone"
+    );
+    assert!(
+        keep_out.iter().all(|k| normalisable(k.body_axis)
+            && normalisable(k.direction)
+            && angle_ok(k.half_angle)),
+        "accepted a bad keep-out cone"
+    );
+    if !(edge_samples_bound(&config, &problem.bounds) <= MAX_EDGE_SAMPLES) {
+        return;
+    }
+    let norm = *planner.problem();
+    let spec = PathSpec {
+        bounds: norm.bounds,
+        spheres: zones,
+        steering: config.steering,
+        resolution: config.edge_resolution,
+        start: norm.start,
+        goal: norm.goal,
+        tolerance: norm.goal_tolerance,
+    };
+    // rounding room of the re-check: the pose math's interpolation in R
+    // against the checker's f64 margins
+    let room = 1e4 * R::EPSILON.to_f64();
+    let (costs, snapshot) = run_checked(&mut planner, p, &config, |path| {
+        check_path(&spec, path)?;
+        check_constraints_path(config.steering, &c, path, 256, room)
+    });
+    let mut grid_nodes = vec![Node::<R>::EMPTY; p.capacity];
+    let mut words =
+        vec![0u32; Grid::required_words(&problem.bounds, config.neighbour_reach(), p.capacity)];
+    let grid = match Grid::from_block(config.neighbour_reach(), p.capacity, &mut words) {
+        Ok(g) => g,
+        Err(e) => panic!("grid storage of required_words refused: {e:?}"),
+    };
+    let mut gp = match CPlanner::<R, Grid<'_, R>>::with_world(
         problem,
         config,
         &mut grid_nodes,

@@ -143,6 +143,7 @@ fn main() -> std::io::Result<()> {
                 body_world,
                 body: body.clone(),
                 ellipsoids: ellipsoids.clone(),
+                constraints: None,
             };
             let tag = format!(
                 "{name}-{}-{}{}",

@@ -525,3 +525,45 @@ fn guided_samples_find_the_corridor() {
     let (mut a2, mut b2) = (a, b);
     assert_eq!(a2.unit::<f64>().to_bits(), b2.unit::<f64>().to_bits());
 }
+
+/// An edge whose translation passes through (or next to) a keep-in target
+/// has no lower bound of `|target - t|`: it is refused, never checked
+/// coarsely; the same edge moved off the target is accepted.
+#[test]
+fn an_edge_through_a_keep_in_target_is_refused() {
+    let keep_in = [KeepIn {
+        body_axis: v(1.0, 0.0, 0.0),
+        target: v(0.0, 0.0, 0.0),
+        half_angle: 3.0,
+    }];
+    let c = Constraints {
+        approach: None,
+        keep_in: &keep_in,
+        keep_out: &[],
+    };
+    let w = ConstrainedWorld::new(SphereWorld::new(&[]), c);
+    let lim = limits::<f64>();
+    let a = Pose {
+        translation: v(-5.0, 0.0, 0.0),
+        rotation: Quat::IDENTITY,
+    };
+    // turned round at the far end, so that both ends see the target
+    let b = Pose {
+        translation: v(5.0, 0.0, 0.0),
+        rotation: Quat::from_axis_angle(v(0.0, 0.0, 1.0), core::f64::consts::PI),
+    };
+    assert!(w.is_valid(&a) && w.is_valid(&b));
+    assert!(!w.edge_free(&lim, &query(Steering::Decoupled, &a, &b)));
+    let off = v(0.0, 50.0, 0.0);
+    let (a2, b2) = (
+        Pose {
+            translation: a.translation + off,
+            ..a
+        },
+        Pose {
+            translation: b.translation + off,
+            ..a
+        },
+    );
+    assert!(w.edge_free(&lim, &query(Steering::Decoupled, &a2, &b2)));
+}
