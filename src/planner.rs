@@ -2,7 +2,8 @@
 //!
 //! Heads up: read [`Planner::step`] first; it is one RRT* iteration
 //! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
-//! 1. sample a pose (the goal with probability `goal_bias`);
+//! 1. sample a pose (the goal with probability `goal_bias`; a world may
+//!    guide the other samples, [`World::guide`]);
 //! 2. find the nearest node in the metric and steer toward the sample: the
 //!    pose at `alpha = min(1, max_step / d)` along the edge (exactly
 //!    `max_step` away for decoupled edges; a screw edge's chord is not

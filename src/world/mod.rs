@@ -8,7 +8,12 @@
 //! ([`World::edge_free`]). [`SphereWorld`] (keep-out spheres and the bounds,
 //! for a point chaser) is the planner's default; [`BodyWorld`] is a chaser
 //! with a body among keep-out spheres and [`Ellipsoid`]s; a constraint on
-//! attitude is another world, or a world that wraps one of these.
+//! attitude is another world, or a world that wraps one of these:
+//! [`ConstrainedWorld`] adds a docking corridor, an alignment cone and
+//! keep-in / keep-out cones to any world. Two methods have defaults that
+//! change nothing: [`World::check_ends`] names what is wrong with a start
+//! or goal, and [`World::guide`] may replace a uniform sample (the
+//! constrained world draws some in its corridor).
 //!
 //! # What every world promises: the continuous path is safe
 //! An edge is free only when **every** pose of its continuous motion (the
