@@ -1,7 +1,8 @@
 //! Micro-benchmarks: ScLERP, the metric, one edge check, a nearest query
 //! at 1k / 10k / 50k nodes (grid and linear), timing a planned path
-//! against planning it, and one keep-out cone checked exactly against
-//! sampled, in f64.
+//! against planning it, one keep-out cone checked exactly against
+//! sampled, and the docking scene planned with and without its
+//! constraints, in f64.
 //!
 //! `cargo bench --bench micro` (add `-- --quick` for a short run; `--
 //! trajectory` for the last group alone).
@@ -321,5 +322,109 @@ fn cone(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sclerp, metric, edge, nearest, trajectory, cone);
+/// The docking test scene of tests/constraints_props.rs (corridor 15 deg
+/// within 60 m, alignment 5 deg, camera keep-in 20 deg, Sun keep-out 30 deg,
+/// start 250 m out rolled 170 deg), 6000 iterations, seed 1: the whole plan,
+/// and the same problem with no constraint (the inner world alone).
+fn docking(c: &mut Criterion) {
+    let v = Vec3::new;
+    let zones = [
+        Sphere {
+            center: v(0.0, 0.0, 0.0),
+            radius: 4.0,
+        },
+        Sphere {
+            center: v(9.0, 0.0, 0.0),
+            radius: 3.5,
+        },
+        Sphere {
+            center: v(-9.0, 0.0, 0.0),
+            radius: 3.5,
+        },
+    ];
+    let approach = dqrrt::Approach {
+        port: v(0.0, -5.0, 0.0),
+        axis: v(0.0, -1.0, 0.0),
+        half_angle: 15f64.to_radians(),
+        radius: 60.0,
+        body_point: v(0.0, 1.0, 0.0),
+        alignment: Some(dqrrt::Alignment {
+            body_axis: v(0.0, 1.0, 0.0),
+            half_angle: 5f64.to_radians(),
+        }),
+    };
+    let keep_in = [dqrrt::KeepIn {
+        body_axis: v(0.0, 1.0, 0.0),
+        target: v(0.0, 0.0, 0.0),
+        half_angle: 20f64.to_radians(),
+    }];
+    let keep_out = [dqrrt::KeepOutCone {
+        body_axis: v(0.0, 0.0, 1.0),
+        direction: v(1.0, 0.0, 0.0),
+        half_angle: 30f64.to_radians(),
+    }];
+    let full = dqrrt::Constraints {
+        approach: Some(approach),
+        keep_in: &keep_in,
+        keep_out: &keep_out,
+    };
+    let st = v(20.0, -250.0, 15.0);
+    let look = (v(0.0, 0.0, 0.0) - st).try_normalize().unwrap_or(v(0.0, 1.0, 0.0));
+    let y = v(0.0, 1.0, 0.0);
+    let cr = y.cross(look);
+    let onto = Quat::new(1.0 + y.dot(look), cr.x, cr.y, cr.z)
+        .try_normalize()
+        .unwrap_or(Quat::IDENTITY);
+    let problem = Problem {
+        bounds: dqrrt::Bounds {
+            min: v(-40.0, -260.0, -40.0),
+            max: v(40.0, 20.0, 40.0),
+        },
+        start: Pose {
+            translation: st,
+            rotation: onto * Quat::from_axis_angle(y, 170f64.to_radians()),
+        },
+        goal: Pose {
+            translation: v(0.0, -8.0, 0.0),
+            rotation: Quat::IDENTITY,
+        },
+        goal_tolerance: dqrrt::GoalTolerance {
+            translation: 1.0,
+            rotation: 0.1,
+        },
+        keep_out: &[],
+    };
+    let plan = |c: dqrrt::Constraints<'_, f64>, steering| {
+        let mut nodes = vec![Node::EMPTY; 6000];
+        let mut p = Planner::<f64, Linear, 64, _>::with_world(
+            problem,
+            dqrrt::Config {
+                steering,
+                seed: 1,
+                ..dqrrt::Config::scenario_defaults()
+            },
+            &mut nodes,
+            Linear,
+            dqrrt::ConstrainedWorld::new(SphereWorld::new(&zones), c),
+        )
+        .expect("the docking problem is valid");
+        p.run(6000).best_cost
+    };
+    let mut g = c.benchmark_group("docking");
+    g.sample_size(10);
+    for (name, st) in [
+        ("screw", Steering::Screw),
+        ("decoupled", Steering::Decoupled),
+    ] {
+        g.bench_function(format!("docking_constrained_{name}"), |bn| {
+            bn.iter(|| plan(black_box(full), st))
+        });
+        g.bench_function(format!("docking_unconstrained_{name}"), |bn| {
+            bn.iter(|| plan(black_box(dqrrt::Constraints::default()), st))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, sclerp, metric, edge, nearest, trajectory, cone, docking);
 criterion_main!(benches);
