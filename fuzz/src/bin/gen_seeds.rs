@@ -2,7 +2,8 @@
 //! `corpus/scenario_json/` (the files), `corpus/planner/` (each scenario in
 //! both precisions and steerings, clipped to the planner target's limits;
 //! a scenario with a `body` or `keep_out_ellipsoids` plans in the body world,
-//! the shapes read here from the file's JSON) and
+//! the shapes read here from the file's JSON; and a small docking problem in
+//! the constrained world) and
 //! `corpus/pose_math/` (start/goal pairs). Run it before fuzzing:
 //! `cargo run --manifest-path fuzz/Cargo.toml --bin gen_seeds [OUT_DIR]`
 //! (default `fuzz/corpus`). Deterministic; the corpora are not committed.
@@ -11,7 +12,7 @@
 mod scenario;
 
 use dqrrt_fuzz::bytes::Writer;
-use dqrrt_fuzz::problem::{FuzzProblem, K, MAX_CAPACITY};
+use dqrrt_fuzz::problem::{FuzzConstraints, FuzzProblem, K, MAX_CAPACITY};
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -25,6 +26,41 @@ const EASY: &str = r#"{"name": "easy",
   "keep_out": [{"center": [10, 10, 10], "radius": 2}],
   "planner": {"max_nodes": 48, "max_iterations": 200, "seed": 3, "max_step": 4,
     "goal_bias": 0.2, "w_t": 1, "w_r": 1, "edge_resolution": 0.25, "rewire_radius": 6}}"#;
+
+/// A docking problem for the planner target's constrained mode: port
+/// (0, -5, 0) on axis -y, corridor 20 deg within 30 m, alignment, a camera
+/// on the target's centre, a star tracker away from a Sun on +x.
+fn docking_seed(f32: bool, decoupled: bool) -> FuzzProblem {
+    FuzzProblem {
+        f32,
+        shrinking: false,
+        decoupled,
+        capacity: MAX_CAPACITY,
+        iterations: 200,
+        max_neighbours: K as u32,
+        seed: 3,
+        bounds: [-20.0, -40.0, -20.0, 20.0, 0.0, 20.0],
+        start: [8.0, -38.0, 6.0, 1.0, 0.0, 0.0, 0.0],
+        goal: [0.0, -8.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        tolerance: [1.0, 0.2],
+        max_step: 6.0,
+        goal_bias: 0.1,
+        w_t: 1.0,
+        w_r: 10.0,
+        edge_resolution: 0.5,
+        rewire: 15.0,
+        zones: vec![[0.0, 0.0, 0.0, 4.0]],
+        body_world: false,
+        body: vec![],
+        ellipsoids: vec![],
+        constraints: Some(FuzzConstraints {
+            approach: Some([0.0, -5.0, 0.0, 0.0, -1.0, 0.0, 0.35, 30.0, 0.0, 1.0, 0.0]),
+            alignment: Some([0.0, 1.0, 0.0, 0.2]),
+            keep_in: vec![[0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.5]],
+            keep_out: vec![[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.5]],
+        }),
+    }
+}
 
 /// The scenarios with a body or keep-out ellipsoids, for the planner seeds
 /// when the examples' list does not have them (yet).
@@ -179,6 +215,20 @@ fn main() -> std::io::Result<()> {
                 .concat(),
             );
             write(&out.join("pose_math"), &format!("{name}-{k}"), &w.out)?;
+            count += 1;
+        }
+    }
+    // the constrained world: a small docking problem (corridor, alignment,
+    // camera keep-in, Sun keep-out) in both precisions and steerings
+    for f32 in [false, true] {
+        for decoupled in [false, true] {
+            let p = docking_seed(f32, decoupled);
+            let tag = format!(
+                "docking-constraints-{}-{}",
+                if f32 { "f32" } else { "f64" },
+                if decoupled { "decoupled" } else { "screw" }
+            );
+            write(&out.join("planner"), &tag, &p.encode())?;
             count += 1;
         }
     }
