@@ -369,7 +369,9 @@ fn docking(c: &mut Criterion) {
         keep_out: &keep_out,
     };
     let st = v(20.0, -250.0, 15.0);
-    let look = (v(0.0, 0.0, 0.0) - st).try_normalize().unwrap_or(v(0.0, 1.0, 0.0));
+    let look = (v(0.0, 0.0, 0.0) - st)
+        .try_normalize()
+        .unwrap_or(v(0.0, 1.0, 0.0));
     let y = v(0.0, 1.0, 0.0);
     let cr = y.cross(look);
     let onto = Quat::new(1.0 + y.dot(look), cr.x, cr.y, cr.z)
@@ -426,5 +428,7 @@ fn docking(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sclerp, metric, edge, nearest, trajectory, cone, docking);
+criterion_group!(
+    benches, sclerp, metric, edge, nearest, trajectory, cone, docking
+);
 criterion_main!(benches);

@@ -370,7 +370,13 @@ impl<'a, R: Real, W: World<R>> ConstrainedWorld<'a, R, W> {
             }
         }
         for (slot, k) in m.keep_in.iter_mut().zip(c.keep_in) {
-            *slot = k.half_angle - angle(q.rotate(k.body_axis), k.target - pose.translation);
+            let v = k.target - pose.translation;
+            // at the target itself there is no direction to see it in
+            *slot = if v.norm_squared() > R::ZERO {
+                k.half_angle - angle(q.rotate(k.body_axis), v)
+            } else {
+                -R::INFINITY
+            };
         }
         for (slot, k) in m.keep_out.iter_mut().zip(c.keep_out) {
             *slot = angle(q.rotate(k.body_axis), k.direction) - k.half_angle;

@@ -567,3 +567,31 @@ fn an_edge_through_a_keep_in_target_is_refused() {
     );
     assert!(w.edge_free(&lim, &query(Steering::Decoupled, &a2, &b2)));
 }
+
+/// A chaser exactly at a keep-in target cannot see it: the pose is not
+/// valid (no direction, so no angle to call satisfied).
+#[test]
+fn a_pose_at_the_keep_in_target_is_invalid() {
+    let keep_in = [KeepIn {
+        body_axis: v(1.0, 0.0, 0.0),
+        target: v(1.0, 2.0, 3.0),
+        half_angle: 0.5,
+    }];
+    let c = Constraints {
+        approach: None,
+        keep_in: &keep_in,
+        keep_out: &[],
+    };
+    let w = ConstrainedWorld::new(SphereWorld::new(&[]), c);
+    let at = Pose {
+        translation: v(1.0, 2.0, 3.0),
+        rotation: Quat::IDENTITY,
+    };
+    assert_eq!(w.violated(&at), Some(Constraint::KeepIn(0)));
+    assert!(!w.is_valid(&at) && !w.pose_ok(&at));
+    let near = Pose {
+        translation: v(0.0, 2.0, 3.0),
+        ..at
+    };
+    assert!(w.is_valid(&near) && w.pose_ok(&near));
+}
