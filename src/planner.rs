@@ -2,7 +2,8 @@
 //!
 //! Heads up: read [`Planner::step`] first; it is one RRT* iteration
 //! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
-//! 1. sample a pose (the goal with probability `goal_bias`);
+//! 1. sample a pose (the goal with probability `goal_bias`; a world may
+//!    guide the other samples, [`World::guide`]);
 //! 2. find the nearest node in the metric and steer toward the sample: the
 //!    pose at `alpha = min(1, max_step / d)` along the edge (exactly
 //!    `max_step` away for decoupled edges; a screw edge's chord is not
@@ -643,7 +644,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// The RRT* iteration proper.
     fn extend(&mut self) {
         self.iterations = self.iterations.saturating_add(1);
-        let target = space::sample(
+        let mut target = space::sample(
             &mut self.rng,
             &self.problem.bounds,
             self.planar_normal,
@@ -656,6 +657,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
                 self.config.goal_bias
             },
         );
+        if target != self.problem.goal {
+            self.world.guide(&self.limits, &mut self.rng, &mut target);
+        }
         let Some(near) = self.index.nearest(self.tree.nodes(), &self.metric, &target) else {
             return;
         };
@@ -963,6 +967,7 @@ impl<R: Real> Problem<'_, R> {
         if !b.contains(goal.translation, tol) {
             return Err(E::GoalOutOfBounds);
         }
+        world.check_ends(&start, &goal)?;
         if !world.is_valid(&start) {
             return Err(E::StartInCollision);
         }
