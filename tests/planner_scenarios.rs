@@ -15,8 +15,8 @@ mod scenario;
 
 use checker::{Expect, Path64, Spec, check_path, check_tree, p64};
 use dqrrt::{
-    BodyWorld, Bounds, Config, GoalTolerance, Grid, Node, Planner, Pose, Problem, Quat, Real,
-    ScrewPath, Sphere, Steering, Vec3,
+    BodyWorld, Bounds, Config, ConstrainedWorld, Constraints, GoalTolerance, Grid, Node, Planner,
+    Pose, Problem, Quat, Real, ScrewPath, Sphere, Steering, Vec3,
 };
 use scenario::Scenario;
 
@@ -130,6 +130,135 @@ fn checker_rejects_a_sphere_between_the_planners_samples() {
     expect_err(
         check_path(&spec, &path, Expect::default()),
         "a tiny sphere mid-edge",
+    );
+}
+
+/// Checks `path` (no goal test) under a spec with no zones, decoupled
+/// steering, and the constraints `set` adds; `Err` when the checker refuses.
+fn check_constrained(
+    path: &[Pose<f64>],
+    set: impl FnOnce(&mut Spec),
+) -> Result<checker::Report, String> {
+    let mut spec = spec_for(path[0], path[path.len() - 1], &[], Steering::Decoupled);
+    set(&mut spec);
+    check_path(
+        &spec,
+        path,
+        Expect {
+            cost: None,
+            reaches_goal: false,
+        },
+    )
+}
+
+/// The rotation by `angle` about the unit `axis`.
+fn about(axis: [f64; 3], angle: f64) -> Quat<f64> {
+    Quat::from_axis_angle(Vec3::from_array(axis), angle)
+}
+
+/// A corridor about +x with its apex (the port) at the origin, 15 deg
+/// within 30 m, the docking point at the body origin.
+fn corridor(alignment: Option<([f64; 3], f64)>) -> checker::Approach64 {
+    checker::Approach64 {
+        port: [0.0; 3],
+        axis: [1.0, 0.0, 0.0],
+        half_angle: 15f64.to_radians(),
+        radius: 30.0,
+        body_point: [0.0; 3],
+        alignment,
+    }
+}
+
+#[test]
+fn checker_rejects_an_edge_that_cuts_the_corridor() {
+    // from outside the radius, off axis, to a point on the axis: the line
+    // enters the 30 m ball about 26 deg off the axis
+    let cut = [at(35.0, 20.0, 0.0), at(10.0, 0.0, 0.0)];
+    let set = |s: &mut Spec| s.approach = Some(corridor(None));
+    expect_err(check_constrained(&cut, set), "an edge cutting the corridor");
+    // the same ends along the axis stay inside: accepted, margin 15 deg
+    let along = [at(40.0, 0.0, 0.0), at(10.0, 0.0, 0.0)];
+    let rep = check_constrained(&along, set).unwrap_or_else(|e| panic!("{e}"));
+    // acos of a dot product rounded near 1 is good to about 1e-8 rad
+    assert!(
+        (rep.margins.corridor - 15f64.to_radians()).abs() < 1e-7,
+        "{rep:?}"
+    );
+    // beyond the radius the corridor does not hold
+    let far = [at(40.0, 20.0, 0.0), at(50.0, -20.0, 0.0)];
+    let rep = check_constrained(&far, set).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(rep.margins.corridor, f64::INFINITY, "{rep:?}");
+}
+
+#[test]
+fn checker_rejects_a_misaligned_pose_inside_the_corridor() {
+    // the body x axis must point within 5 deg of -x (into the port): the
+    // start, outside the radius, may point anywhere; the edge still turns
+    // while inside it
+    let set =
+        |s: &mut Spec| s.approach = Some(corridor(Some(([1.0, 0.0, 0.0], 5f64.to_radians()))));
+    let into = about([0.0, 0.0, 1.0], core::f64::consts::PI);
+    let turning = [
+        pose([40.0, 0.0, 0.0], Quat::IDENTITY),
+        pose([10.0, 0.0, 0.0], into),
+    ];
+    expect_err(
+        check_constrained(&turning, set),
+        "a turn inside the corridor",
+    );
+    let aligned = [pose([40.0, 0.0, 0.0], into), pose([10.0, 0.0, 0.0], into)];
+    let rep = check_constrained(&aligned, set).unwrap_or_else(|e| panic!("{e}"));
+    assert!(rep.margins.alignment > 5f64.to_radians() - 1e-7, "{rep:?}");
+}
+
+#[test]
+fn checker_rejects_a_boresight_that_leaves_its_target_mid_edge() {
+    // boresight body x on the target (origin) at both ends; in between the
+    // rotation turns at a constant rate while the line of sight turns as
+    // atan: 0.07 rad apart at a quarter of the edge
+    let path = [
+        pose(
+            [-20.0, -20.0, 0.0],
+            about([0.0, 0.0, 1.0], core::f64::consts::FRAC_PI_4),
+        ),
+        pose(
+            [-20.0, 20.0, 0.0],
+            about([0.0, 0.0, 1.0], -core::f64::consts::FRAC_PI_4),
+        ),
+    ];
+    let cone = |h: f64| move |s: &mut Spec| s.keep_in = vec![([1.0, 0.0, 0.0], [0.0; 3], h)];
+    expect_err(
+        check_constrained(&path, cone(0.05)),
+        "a keep-in violated mid-edge",
+    );
+    let rep = check_constrained(&path, cone(0.1)).unwrap_or_else(|e| panic!("{e}"));
+    let worst = 0.1 - rep.margins.keep_in;
+    assert!(
+        worst > 0.05 && worst < 0.1,
+        "largest boresight error {worst}"
+    );
+}
+
+#[test]
+fn checker_rejects_a_slew_through_the_sun() {
+    // body z turns from +z to +x about y; the Sun halfway, 45 deg from both
+    let path = [
+        pose([0.0; 3], Quat::IDENTITY),
+        pose(
+            [0.0; 3],
+            about([0.0, 1.0, 0.0], core::f64::consts::FRAC_PI_2),
+        ),
+    ];
+    let sun = |d: [f64; 3]| move |s: &mut Spec| s.keep_out_cones = vec![([0.0, 0.0, 1.0], d, 0.3)];
+    let h = core::f64::consts::FRAC_1_SQRT_2;
+    expect_err(
+        check_constrained(&path, sun([h, 0.0, h])),
+        "a slew through the Sun",
+    );
+    let rep = check_constrained(&path, sun([0.0, 1.0, 0.0])).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        (rep.margins.keep_out - (core::f64::consts::FRAC_PI_2 - 0.3)).abs() < 1e-9,
+        "{rep:?}"
     );
 }
 
@@ -540,6 +669,174 @@ fn ellipsoid_keep_out_both_steerings_ten_seeds() {
     }
 }
 
+/// A scenario with rendezvous constraints and a body, planned in a
+/// `ConstrainedWorld` around its `BodyWorld` with the grid index, every seed
+/// 1-10: at least `min_solved` must solve within the file's budget, and
+/// every path found must pass the independent checker with the body, the
+/// zones and the four constraints. Returns the number solved.
+fn constrained_scenario_case<R: Real>(name: &str, steering: Steering, min_solved: usize) -> usize {
+    let sc = load(name);
+    assert!(sc.has_constraints() && sc.has_body_world(), "{name}");
+    let (zones, body, ells) = (
+        sc.spheres::<R>(),
+        sc.body_spheres::<R>(),
+        sc.ellipsoids::<R>(),
+    );
+    let (keep_in, keep_out) = (sc.keep_in_of::<R>(), sc.keep_out_cones_of::<R>());
+    let constraints = Constraints {
+        approach: sc.approach_of::<R>(),
+        keep_in: &keep_in,
+        keep_out: &keep_out,
+    };
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<R>();
+    let problem = |keep_out| Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out,
+    };
+    let cap = sc.planner.max_nodes;
+    let mut solved = 0;
+    for seed in 1..=10 {
+        let tag = format!(
+            "{name} {steering:?} seed {seed} {}",
+            core::any::type_name::<R>()
+        );
+        let config = sc.config::<R>(steering, seed);
+        let mut nodes = vec![Node::<R>::EMPTY; cap];
+        let mut words =
+            vec![0u32; Grid::<R>::required_words(&bounds, config.neighbour_reach(), cap)];
+        let grid = Grid::from_block(config.neighbour_reach(), cap, &mut words)
+            .unwrap_or_else(|e| panic!("{tag}: grid: {e}"));
+        let world = ConstrainedWorld::new(BodyWorld::new(&body, &zones, &ells), constraints);
+        let mut p =
+            Planner::<R, Grid<'_, R>, 64, ConstrainedWorld<'_, R, BodyWorld<'_, R>>>::with_world(
+                problem(&[]),
+                config,
+                &mut nodes,
+                grid,
+                world,
+            )
+            .unwrap_or_else(|e| panic!("{tag}: rejected: {e}"));
+        let progress = p.run(sc.planner.max_iterations);
+        if !progress.solved {
+            eprintln!("{tag}: not solved");
+            continue;
+        }
+        solved += 1;
+        let mut path = vec![Pose::IDENTITY; p.path_len().unwrap_or(0)];
+        let n = p.path(&mut path).unwrap_or_else(|e| panic!("{tag}: {e}"));
+        let spec = Spec::new(&problem(&zones), &config)
+            .with_body(&body, &ells)
+            .with_constraints(&constraints);
+        let rep = check_path(
+            &spec,
+            &path[..n],
+            Expect {
+                cost: Some(progress.best_cost.to_f64()),
+                reaches_goal: true,
+            },
+        )
+        .unwrap_or_else(|e| panic!("{tag}: path fails the checker: {e}"));
+        check_tree(p.nodes(), spec.w_t, spec.w_r, spec.cost_rel_tol())
+            .unwrap_or_else(|e| panic!("{tag}: tree: {e}"));
+        eprintln!(
+            "{tag}: first solution {:?}, cost {:.2}, {} edges, margins {:?}",
+            p.first_solution_iteration(),
+            progress.best_cost.to_f64(),
+            rep.edges,
+            rep.margins
+        );
+    }
+    assert!(
+        solved >= min_solved,
+        "{name} {steering:?}: {solved} of 10 seeds solved"
+    );
+    solved
+}
+
+#[test]
+fn docking_approach_both_steerings_ten_seeds() {
+    for steering in [Steering::Screw, Steering::Decoupled] {
+        constrained_scenario_case::<f64>("docking-approach", steering, 9);
+    }
+}
+
+/// The claim of the docking scenario's description, in the checker's own
+/// geometry: start and goal satisfy every constraint, and the direct slew
+/// (the shortest rotation from the start's attitude to the goal's, at the
+/// start's position, where only the attitude cones apply) turns the star
+/// tracker through the Sun's keep-out cone, so the planned path cannot be
+/// that slew.
+#[test]
+fn docking_approach_direct_slew_crosses_the_sun() {
+    let sc = load("docking-approach");
+    let (zones, body, ells) = (
+        sc.spheres::<f64>(),
+        sc.body_spheres::<f64>(),
+        sc.ellipsoids::<f64>(),
+    );
+    let (keep_in, keep_out) = (sc.keep_in_of::<f64>(), sc.keep_out_cones_of::<f64>());
+    let constraints = Constraints {
+        approach: sc.approach_of::<f64>(),
+        keep_in: &keep_in,
+        keep_out: &keep_out,
+    };
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<f64>();
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
+    let config = sc.config::<f64>(Steering::Screw, 1);
+    let spec = Spec::new(&problem, &config)
+        .with_body(&body, &ells)
+        .with_constraints(&constraints);
+    let (a, b) = (spec.start, spec.goal);
+    for (what, p) in [("start", a), ("goal", b)] {
+        let m = checker::margins_at(&spec, p.t, p.q);
+        for v in [m.corridor, m.alignment, m.keep_in, m.keep_out] {
+            assert!(v > 0.0, "{what} violates a constraint: {m:?}");
+        }
+    }
+    let flip = checker::qdot(a.q, b.q) < 0.0;
+    let worst = (0..=10_000)
+        .map(|k| {
+            let q = checker::rotation_at(a.q, b.q, flip, f64::from(k) / 1e4);
+            checker::margins_at(&spec, a.t, q).keep_out
+        })
+        .fold(f64::INFINITY, f64::min);
+    // the star tracker passes within a few mrad of the Sun itself
+    let sun_half_angle = spec.keep_out_cones[0].2;
+    assert!(
+        worst < -0.9 * sun_half_angle,
+        "the direct slew keeps {worst} rad from the Sun's cone"
+    );
+    // and the planner's own world agrees at the slew's worst pose
+    let world = ConstrainedWorld::new(BodyWorld::new(&body, &zones, &ells), constraints);
+    let k_worst = (0..=10_000)
+        .min_by(|&i, &j| {
+            let m = |k: i32| {
+                let q = checker::rotation_at(a.q, b.q, flip, f64::from(k) / 1e4);
+                checker::margins_at(&spec, a.t, q).keep_out
+            };
+            m(i).total_cmp(&m(j))
+        })
+        .unwrap_or(0);
+    let q = checker::rotation_at(a.q, b.q, flip, f64::from(k_worst) / 1e4);
+    let pose = Pose {
+        translation: start.translation,
+        rotation: Quat::new(q[0], q[1], q[2], q[3]),
+    };
+    assert!(
+        !dqrrt::World::is_valid(&world, &pose),
+        "the world accepts the slew's worst pose"
+    );
+}
+
 #[test]
 fn every_shipped_scenario_has_a_test() {
     // a new scenario file must get a test case above (or be scale-50k)
@@ -552,6 +849,7 @@ fn every_shipped_scenario_has_a_test() {
         "scale-50k",
         "body-multi-obstacle-3d",
         "ellipsoid-keep-out",
+        "docking-approach",
     ];
     for (name, _) in scenario::builtin() {
         assert!(covered.contains(&name), "scenario {name} has no test");

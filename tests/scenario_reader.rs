@@ -13,7 +13,7 @@ mod scenario;
 
 use dqrrt::{BodyWorld, Edge, Linear, Node, Planner, Problem, Steering, World};
 use runner::{RunOptions, run_linear};
-use scenario::{ALL, Chaser, Scenario, WITH_BODY, builtin};
+use scenario::{ALL, Chaser, Scenario, WITH_BODY, WITH_CONSTRAINTS, builtin};
 use serde_json::{Value, json};
 
 fn text_of(name: &str) -> &'static str {
@@ -64,7 +64,21 @@ fn every_shipped_file_parses_and_only_the_new_ones_have_a_body_world() {
         let s = Scenario::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(s.has_body_world(), "{name}");
     }
-    assert_eq!(builtin().count(), ALL.len() + WITH_BODY.len());
+    for (name, text) in WITH_CONSTRAINTS {
+        let s = Scenario::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(s.has_constraints(), "{name}");
+    }
+    for (name, text) in ALL.into_iter().chain(WITH_BODY) {
+        let s = Scenario::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(
+            !s.has_constraints(),
+            "{name}: absent keys are no constraint"
+        );
+    }
+    assert_eq!(
+        builtin().count(),
+        ALL.len() + WITH_BODY.len() + WITH_CONSTRAINTS.len()
+    );
 }
 
 #[test]
@@ -361,4 +375,250 @@ fn a_body_scenario_plans_in_the_body_world() {
         }
     }
     assert!(point_collides > 0, "no point path would hit the body");
+}
+
+// ---------------------------------------------------------------------------
+// Rendezvous constraints: `approach` and `attitude`
+
+fn docking() -> Value {
+    serde_json::from_str(text_of("docking-approach")).expect("JSON")
+}
+
+/// `edit` applied to [`docking`] must fail with a message containing `want`.
+fn docking_rejects(edit: impl FnOnce(&mut Value), want: &str) {
+    let mut v = docking();
+    edit(&mut v);
+    match parse(&v) {
+        Ok(_) => panic!("accepted, expected an error containing {want:?}"),
+        Err(e) => assert!(e.contains(want), "error {e:?} does not contain {want:?}"),
+    }
+}
+
+#[test]
+fn the_constraint_keys_are_read_as_written() {
+    let s = load("docking-approach");
+    let a = s.approach.expect("approach");
+    assert_eq!(a.port, [0.0, -5.0, 0.0]);
+    assert_eq!(a.axis, [0.0, -1.0, 0.0]);
+    assert_eq!((a.half_angle, a.radius), (0.2618, 60.0));
+    assert_eq!(a.body_point, [1.2, 0.0, 0.0]);
+    assert_eq!(a.alignment, Some(([1.0, 0.0, 0.0], 0.0873)));
+    assert_eq!(s.keep_in.len(), 1);
+    assert_eq!(s.keep_in[0].target, [0.0; 3]);
+    assert_eq!(s.keep_in[0].half_angle, 0.3491);
+    assert_eq!(s.keep_out_cones.len(), 1);
+    assert_eq!(s.keep_out_cones[0].body_axis, [0.0, 0.0, 1.0]);
+    // 30 deg written to four digits (the file's number, not pi/6)
+    let sun = docking()["attitude"]["keep_out"][0]["half_angle"].as_f64();
+    assert_eq!(Some(s.keep_out_cones[0].half_angle), sun);
+    // the library types carry the same numbers
+    let l = s.approach_of::<f64>().expect("approach");
+    assert_eq!(l.alignment.map(|x| x.half_angle), Some(0.0873));
+    assert_eq!(s.keep_in_of::<f32>().len(), 1);
+    assert_eq!(Some(s.keep_out_cones_of::<f64>()[0].half_angle), sun);
+    // alignment is optional; so are both attitude arrays and the blocks
+    let mut v = docking();
+    let o = v["approach"].as_object_mut().expect("object");
+    o.remove("body_axis");
+    o.remove("alignment_half_angle");
+    v["attitude"] = json!({});
+    let t = parse(&v).expect("parses");
+    assert_eq!(t.approach.map(|a| a.alignment), Some(None));
+    assert!(t.keep_in.is_empty() && t.keep_out_cones.is_empty());
+    let mut v = docking();
+    let o = v.as_object_mut().expect("object");
+    o.remove("approach");
+    o.remove("attitude");
+    assert!(!parse(&v).expect("parses").has_constraints());
+}
+
+#[test]
+fn unknown_constraint_keys_are_errors_naming_the_key() {
+    docking_rejects(
+        |v| v["approach"]["alignment_halfangle"] = json!(0.1),
+        "unknown key \"alignment_halfangle\" in \"approach\" (did you mean \"alignment_half_angle\"?)",
+    );
+    docking_rejects(
+        |v| v["attitude"]["keep_ot"] = json!([]),
+        "unknown key \"keep_ot\" in \"attitude\" (did you mean \"keep_out\"?)",
+    );
+    docking_rejects(
+        |v| v["attitude"]["keep_in"][0]["boresight"] = json!([1, 0, 0]),
+        "unknown key \"boresight\" in \"attitude.keep_in[0]\"",
+    );
+    docking_rejects(
+        |v| v["attitude"]["keep_out"][0]["sun"] = json!([1, 0, 0]),
+        "unknown key \"sun\" in \"attitude.keep_out[0]\"",
+    );
+    // a port on a zone's surface is allowed (a port on the module)
+    let mut v = docking();
+    v["approach"]["port"] = json!([0.0, -4.5, 0.0]);
+    assert!(parse(&v).is_ok());
+    docking_rejects(
+        |v| v["approch"] = json!({}),
+        "unknown key \"approch\" in the scenario (did you mean \"approach\"?)",
+    );
+}
+
+/// Bad values of the constraint keys: zero axes, angles outside (0, pi),
+/// a radius that is not positive, a port inside a keep-out zone, missing or
+/// mistyped fields; each an error naming the field.
+#[test]
+fn bad_constraints_are_errors_naming_the_field() {
+    type Edit = Box<dyn FnOnce(&mut Value)>;
+    let mut cases: Vec<(Edit, String)> = vec![
+        (
+            Box::new(|v| v["approach"]["axis"] = json!([0.0, 0.0, 0.0])),
+            "approach.axis: zero vector".into(),
+        ),
+        (
+            Box::new(|v| v["approach"]["body_axis"] = json!([0.0, -0.0, 0.0])),
+            "approach.body_axis: zero vector".into(),
+        ),
+        (
+            Box::new(|v| v["attitude"]["keep_in"][0]["body_axis"] = json!([0, 0, 0])),
+            "attitude.keep_in[0].body_axis: zero vector".into(),
+        ),
+        (
+            Box::new(|v| v["attitude"]["keep_out"][0]["body_axis"] = json!([0, 0, 0])),
+            "attitude.keep_out[0].body_axis: zero vector".into(),
+        ),
+        (
+            Box::new(|v| v["attitude"]["keep_out"][0]["direction"] = json!([0, 0, 0])),
+            "attitude.keep_out[0].direction: zero vector".into(),
+        ),
+        (
+            Box::new(|v| v["approach"]["radius"] = json!(0.0)),
+            "approach.radius: must be positive (got 0)".into(),
+        ),
+        (
+            Box::new(|v| v["approach"]["radius"] = json!(-60.0)),
+            "approach.radius: must be positive (got -60)".into(),
+        ),
+        (
+            Box::new(|v| v["approach"]["port"] = json!([0.0, -4.0, 0.0])),
+            "approach.port: inside keep_out[0]".into(),
+        ),
+        (
+            Box::new(|v| {
+                v["attitude"]["keep_out"] = json!(vec![v["attitude"]["keep_out"][0].clone(); 17])
+            }),
+            "attitude: more than 16 keep_in or keep_out cones".into(),
+        ),
+        (
+            Box::new(|v| {
+                v["keep_out_ellipsoids"] = json!([{"center": [0.0, -5.0, 1.0],
+                    "semi_axes": [1.0, 1.0, 2.0], "orientation": [1.0, 0.0, 0.0, 0.0]}])
+            }),
+            "approach.port: inside keep_out_ellipsoids[0]".into(),
+        ),
+        (
+            Box::new(|v| {
+                v["approach"]
+                    .as_object_mut()
+                    .map(|o| o.remove("alignment_half_angle"));
+            }),
+            "approach: `body_axis` and `alignment_half_angle` go together".into(),
+        ),
+        (
+            Box::new(|v| {
+                v["approach"].as_object_mut().map(|o| o.remove("port"));
+            }),
+            "approach: missing field `port`".into(),
+        ),
+        (
+            Box::new(|v| v["approach"]["axis"] = json!([0.0, -1.0])),
+            "approach.axis: expected 3 numbers, got 2".into(),
+        ),
+        (
+            Box::new(|v| v["attitude"]["keep_in"] = json!({})),
+            "attitude.keep_in: expected an array".into(),
+        ),
+        (
+            Box::new(|v| v["attitude"]["keep_in"][0]["target"] = json!("centre")),
+            "attitude.keep_in[0].target: expected an array".into(),
+        ),
+        (
+            Box::new(|v| v["approach"] = json!(60.0)),
+            "approach: expected an object".into(),
+        ),
+    ];
+    // every angle field, at 0, negative, pi and beyond: outside (0, pi)
+    let angles: [fn(&mut Value) -> &mut Value; 4] = [
+        |v| &mut v["approach"]["half_angle"],
+        |v| &mut v["approach"]["alignment_half_angle"],
+        |v| &mut v["attitude"]["keep_in"][0]["half_angle"],
+        |v| &mut v["attitude"]["keep_out"][0]["half_angle"],
+    ];
+    let names = [
+        "approach.half_angle",
+        "approach.alignment_half_angle",
+        "attitude.keep_in[0].half_angle",
+        "attitude.keep_out[0].half_angle",
+    ];
+    for (slot, name) in angles.into_iter().zip(names) {
+        for bad in [0.0, -0.0, -0.1, core::f64::consts::PI, 4.0] {
+            cases.push((
+                Box::new(move |v| *slot(v) = json!(bad)),
+                format!("{name}: must be an angle in (0, pi) radians"),
+            ));
+        }
+        cases.push((
+            Box::new(move |v| *slot(v) = json!("wide")),
+            format!("{name}: expected a number"),
+        ));
+    }
+    for (edit, want) in cases {
+        docking_rejects(edit, &want);
+    }
+}
+
+/// The runner plans a constrained file in its `ConstrainedWorld`: every
+/// node of the tree satisfies the constraints (a plan without them would
+/// leave the camera's cone at once: the first samples are random
+/// attitudes).
+#[test]
+fn a_constrained_scenario_plans_in_the_constrained_world() {
+    let s = load("docking-approach");
+    let (body, zones, ells) = (
+        s.body_spheres::<f64>(),
+        s.spheres::<f64>(),
+        s.ellipsoids::<f64>(),
+    );
+    let (keep_in, keep_out) = (s.keep_in_of::<f64>(), s.keep_out_cones_of::<f64>());
+    let world = dqrrt::ConstrainedWorld::new(
+        BodyWorld::new(&body, &zones, &ells),
+        dqrrt::Constraints {
+            approach: s.approach_of::<f64>(),
+            keep_in: &keep_in,
+            keep_out: &keep_out,
+        },
+    );
+    let o = RunOptions {
+        steering: Steering::Screw,
+        seed: 3,
+        iterations: 300,
+        trace: false,
+        keep_tree: true,
+    };
+    let r = run_linear::<f64>(&s, o).expect("runs");
+    assert!(r.tree.len() > 10, "{} nodes", r.tree.len());
+    for (i, n) in r.tree.iter().enumerate() {
+        assert!(world.is_valid(n.pose()), "node {i} violates a constraint");
+    }
+    // the same tree is not what the body world alone plans
+    let plain = run_linear::<f64>(
+        &Scenario {
+            approach: None,
+            keep_in: Vec::new(),
+            keep_out_cones: Vec::new(),
+            ..s.clone()
+        },
+        o,
+    )
+    .expect("runs");
+    assert!(
+        plain.tree.iter().any(|n| !world.is_valid(n.pose())),
+        "without the constraints some node would violate them"
+    );
 }

@@ -7,14 +7,19 @@
 //! existed). One with either runs in a `BodyWorld` of the body, the spheres
 //! and the ellipsoids, through `Planner::with_world` with an empty
 //! `keep_out` (the world holds every constraint).
+//!
+//! A scenario with an `approach` or `attitude` block plans in a
+//! `ConstrainedWorld` of those constraints around the world it would have
+//! had without them (the sphere world, or the body world), again through
+//! `Planner::with_world` with an empty `keep_out`.
 
 #![allow(dead_code)]
 
 use super::scenario::Scenario;
 use dqrrt::nn::Grid;
 use dqrrt::{
-    Arena, BodyWorld, Config, Linear, NearestIndex, Node, Planner, Pose, Problem, Real, Steering,
-    World,
+    Arena, BodyWorld, Config, ConstrainedWorld, Constraints, Linear, NearestIndex, Node, Planner,
+    Pose, Problem, Real, SphereWorld, Steering, World,
 };
 use std::time::Instant;
 
@@ -182,6 +187,9 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
     if x.max_neighbours > 0 {
         config.max_neighbours = x.max_neighbours;
     }
+    if s.has_constraints() {
+        return run_constrained::<R, I, K>(s, o, index, index_bytes, x, config, &mut nodes);
+    }
     if s.has_body_world() {
         return run_body::<R, I, K>(s, o, index, index_bytes, x, config, &mut nodes);
     }
@@ -231,6 +239,48 @@ fn run_body<R: Real, I: NearestIndex<R>, const K: usize>(
         Planner::with_world(problem, config, nodes, index, world)
             .map_err(|e| format!("invalid problem: {e}"))?;
     drive(s, o, x, planner, index_bytes)
+}
+
+/// [`run_impl`] for a scenario with rendezvous constraints: a
+/// `ConstrainedWorld` around the body world (a body or ellipsoids) or the
+/// sphere world, the problem's `keep_out` empty.
+fn run_constrained<R: Real, I: NearestIndex<R>, const K: usize>(
+    s: &Scenario,
+    o: RunOptions,
+    index: I,
+    index_bytes: usize,
+    x: Extras,
+    config: Config<R>,
+    nodes: &mut [Node<R>],
+) -> Result<RunResult<R>, String> {
+    let (bounds, start, goal, goal_tolerance) = s.parts::<R>();
+    let (body, zones, ellipsoids) = (s.body_spheres::<R>(), s.spheres::<R>(), s.ellipsoids::<R>());
+    let (keep_in, keep_out) = (s.keep_in_of::<R>(), s.keep_out_cones_of::<R>());
+    let constraints = Constraints {
+        approach: s.approach_of::<R>(),
+        keep_in: &keep_in,
+        keep_out: &keep_out,
+    };
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &[],
+    };
+    if s.has_body_world() {
+        let world = ConstrainedWorld::new(BodyWorld::new(&body, &zones, &ellipsoids), constraints);
+        let planner: Planner<'_, R, I, K, ConstrainedWorld<'_, R, BodyWorld<'_, R>>> =
+            Planner::with_world(problem, config, nodes, index, world)
+                .map_err(|e| format!("invalid problem: {e}"))?;
+        drive(s, o, x, planner, index_bytes)
+    } else {
+        let world = ConstrainedWorld::new(SphereWorld::new(&zones), constraints);
+        let planner: Planner<'_, R, I, K, ConstrainedWorld<'_, R, SphereWorld<'_, R>>> =
+            Planner::with_world(problem, config, nodes, index, world)
+                .map_err(|e| format!("invalid problem: {e}"))?;
+        drive(s, o, x, planner, index_bytes)
+    }
 }
 
 /// Runs `o.iterations` iterations of a built planner and collects what

@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use dqrrt::{
-    Bounds, Config, Ellipsoid, GoalTolerance, Orbit, Pose, Quat, RateLimits, Real, Rewire, Sphere,
-    Steering, TrajectoryError, Vec3,
+    Alignment, Approach, Bounds, Config, Ellipsoid, GoalTolerance, KeepIn, KeepOutCone, Orbit,
+    Pose, Quat, RateLimits, Real, Rewire, Sphere, Steering, TrajectoryError, Vec3,
 };
 use serde_json::{Map, Value};
 
@@ -51,10 +51,18 @@ pub const WITH_BODY: [(&str, &str); 2] = [
     ),
 ];
 
+/// The scenario files with rendezvous constraints (`approach`,
+/// `attitude`), by name: planned in a `ConstrainedWorld` around their body
+/// or sphere world (see `runner.rs`).
+pub const WITH_CONSTRAINTS: [(&str, &str); 1] = [(
+    "docking-approach",
+    include_str!("../../scenarios/docking-approach.json"),
+)];
+
 /// Every scenario file shipped with the crate, by name: [`ALL`], then
-/// [`WITH_BODY`].
+/// [`WITH_BODY`], then [`WITH_CONSTRAINTS`].
 pub fn builtin() -> impl Iterator<Item = (&'static str, &'static str)> {
-    ALL.into_iter().chain(WITH_BODY)
+    ALL.into_iter().chain(WITH_BODY).chain(WITH_CONSTRAINTS)
 }
 
 /// The `planner` block of a scenario.
@@ -93,6 +101,48 @@ pub struct Scenario {
     pub body: Vec<([f64; 3], f64)>,
     /// Keep-out ellipsoids (scenario frame); empty without the key.
     pub keep_out_ellipsoids: Vec<EllipsoidSpec>,
+    /// The optional `approach` block: a docking corridor (and alignment).
+    pub approach: Option<ApproachSpec>,
+    /// `attitude.keep_in`: boresights that must point at a target.
+    pub keep_in: Vec<KeepInSpec>,
+    /// `attitude.keep_out`: body axes that must stay away from a direction.
+    pub keep_out_cones: Vec<KeepOutConeSpec>,
+}
+
+/// The `approach` block as the file writes it (angles in radians).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ApproachSpec {
+    /// The docking port (m), scenario frame: the cone's apex.
+    pub port: [f64; 3],
+    /// The corridor's axis, pointing out of the port (not zero).
+    pub axis: [f64; 3],
+    /// The corridor cone's half-angle, in `(0, pi)`.
+    pub half_angle: f64,
+    /// The corridor holds within this distance (m) of the port (positive).
+    pub radius: f64,
+    /// The chaser's docking point (m), body frame.
+    pub body_point: [f64; 3],
+    /// `(body_axis, alignment_half_angle)`: within `radius`, the body axis
+    /// must point within the angle of `-axis` (into the port).
+    pub alignment: Option<([f64; 3], f64)>,
+}
+
+/// One `attitude.keep_in` item: `body_axis` within `half_angle` of the
+/// direction from the chaser to `target`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeepInSpec {
+    pub body_axis: [f64; 3],
+    pub target: [f64; 3],
+    pub half_angle: f64,
+}
+
+/// One `attitude.keep_out` item: `body_axis` at least `half_angle` from
+/// `direction` (a fixed direction of the scenario frame, e.g. the Sun).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeepOutConeSpec {
+    pub body_axis: [f64; 3],
+    pub direction: [f64; 3],
+    pub half_angle: f64,
 }
 
 /// The chaser a run plans for (the `--chaser` flag of `bench` and
@@ -237,6 +287,12 @@ impl Scenario {
             edge_resolution: f("edge_resolution")?,
             rewire_radius: f("rewire_radius")?,
         };
+        let keep_out_ellipsoids = parse_ellipsoids(&v)?;
+        let approach = parse_approach(&v)?;
+        if let Some(a) = &approach {
+            port_outside_zones(a.port, &keep_out, &keep_out_ellipsoids)?;
+        }
+        let (keep_in, keep_out_cones) = parse_attitude(&v)?;
         Ok(Self {
             name,
             description,
@@ -257,7 +313,10 @@ impl Scenario {
             limits: limits_block(&v)?,
             orbit: orbit_block(&v)?,
             body: parse_body(&v)?,
-            keep_out_ellipsoids: parse_ellipsoids(&v)?,
+            keep_out_ellipsoids,
+            approach,
+            keep_in,
+            keep_out_cones,
         })
     }
 
@@ -529,6 +588,8 @@ const TOP_KEYS: &[&str] = &[
     "keep_out_ellipsoids",
     "limits",
     "orbit",
+    "approach",
+    "attitude",
 ];
 const BOUNDS_KEYS: &[&str] = &["min", "max"];
 const POSE_KEYS: &[&str] = &["position", "orientation"];
@@ -551,6 +612,18 @@ const ELLIPSOID_KEYS: &[&str] = &["center", "semi_axes", "orientation"];
 /// names are checked).
 const LIMITS_KEYS: &[&str] = &["v_max", "w_max", "a_max", "alpha_max"];
 const ORBIT_KEYS: &[&str] = &["mean_motion", "altitude_km"];
+const APPROACH_KEYS: &[&str] = &[
+    "port",
+    "axis",
+    "half_angle",
+    "radius",
+    "body_point",
+    "body_axis",
+    "alignment_half_angle",
+];
+const ATTITUDE_KEYS: &[&str] = &["keep_in", "keep_out"];
+const KEEP_IN_KEYS: &[&str] = &["body_axis", "target", "half_angle"];
+const KEEP_OUT_CONE_KEYS: &[&str] = &["body_axis", "direction", "half_angle"];
 
 /// Edit distance (insert, delete, substitute, swap of neighbours) between
 /// two short keys, for the "did you mean" hint.
@@ -623,7 +696,8 @@ fn known_items(v: &Value, key: &str, path: &str, known: &[&str]) -> Result<(), S
 
 /// Checks every object of the file against its known keys: the top level,
 /// bounds, start, goal, goal_tolerance, the keep_out items, planner, body
-/// and its spheres, the ellipsoid items, limits and orbit. A missing or
+/// and its spheres, the ellipsoid items, approach, attitude and its
+/// keep_in and keep_out items, limits and orbit. A missing or
 /// mistyped known key is left to the field readers.
 fn check_known_keys(v: &Value) -> Result<(), String> {
     let top = known_object(v, TOP_KEYS, "the scenario")?;
@@ -634,6 +708,8 @@ fn check_known_keys(v: &Value) -> Result<(), String> {
         ("goal_tolerance", TOLERANCE_KEYS),
         ("planner", PLANNER_KEYS),
         ("body", BODY_KEYS),
+        ("approach", APPROACH_KEYS),
+        ("attitude", ATTITUDE_KEYS),
     ] {
         if let Some(x) = top.get(key) {
             known_object(x, known, &format!("\"{key}\""))?;
@@ -649,6 +725,10 @@ fn check_known_keys(v: &Value) -> Result<(), String> {
         "keep_out_ellipsoids",
         ELLIPSOID_KEYS,
     )?;
+    if let Some(a) = top.get("attitude") {
+        known_items(a, "keep_in", "attitude.keep_in", KEEP_IN_KEYS)?;
+        known_items(a, "keep_out", "attitude.keep_out", KEEP_OUT_CONE_KEYS)?;
+    }
     check_trajectory_keys(top)
 }
 
@@ -752,4 +832,196 @@ fn parse_ellipsoids(v: &Value) -> Result<Vec<EllipsoidSpec>, String> {
             })
         })
         .collect()
+}
+
+// ---------------------------------------------------------------------------
+// Rendezvous constraints: `approach` and `attitude`.
+
+/// A direction: three finite numbers, not all zero.
+fn direction(v: &Value, what: &str) -> Result<[f64; 3], String> {
+    let a = finite_arr::<3>(v, what)?;
+    if a.iter().all(|x| *x == 0.0) {
+        Err(format!("{what}: zero vector (not a direction)"))
+    } else {
+        Ok(a)
+    }
+}
+
+/// A cone half-angle (rad): finite and strictly between 0 and pi.
+fn cone_angle(v: &Value, what: &str) -> Result<f64, String> {
+    let x = finite(v, what)?;
+    if x > 0.0 && x < core::f64::consts::PI {
+        Ok(x)
+    } else {
+        Err(format!(
+            "{what}: must be an angle in (0, pi) radians (got {x})"
+        ))
+    }
+}
+
+/// The optional `approach` block: `port`, `axis`, `half_angle`, `radius`,
+/// `body_point`, and `body_axis` with `alignment_half_angle` (both or
+/// neither).
+fn parse_approach(v: &Value) -> Result<Option<ApproachSpec>, String> {
+    let Some(a) = v.get("approach") else {
+        return Ok(None);
+    };
+    let ctx = "approach";
+    let port = finite_arr::<3>(field(a, "port", ctx)?, "approach.port")?;
+    let axis = direction(field(a, "axis", ctx)?, "approach.axis")?;
+    let half_angle = cone_angle(field(a, "half_angle", ctx)?, "approach.half_angle")?;
+    let what = "approach.radius";
+    let radius = positive(finite(field(a, "radius", ctx)?, what)?, what)?;
+    let body_point = finite_arr::<3>(field(a, "body_point", ctx)?, "approach.body_point")?;
+    let alignment = match (a.get("body_axis"), a.get("alignment_half_angle")) {
+        (None, None) => None,
+        (Some(b), Some(h)) => Some((
+            direction(b, "approach.body_axis")?,
+            cone_angle(h, "approach.alignment_half_angle")?,
+        )),
+        _ => {
+            return Err(
+                "approach: `body_axis` and `alignment_half_angle` go together \
+                        (both or neither)"
+                    .into(),
+            );
+        }
+    };
+    Ok(Some(ApproachSpec {
+        port,
+        axis,
+        half_angle,
+        radius,
+        body_point,
+        alignment,
+    }))
+}
+
+/// The optional `attitude` block: its `keep_in` and `keep_out` arrays (each
+/// optional, empty without the key).
+fn parse_attitude(v: &Value) -> Result<(Vec<KeepInSpec>, Vec<KeepOutConeSpec>), String> {
+    let Some(a) = v.get("attitude") else {
+        return Ok((Vec::new(), Vec::new()));
+    };
+    let items = |key: &str| -> Result<Vec<Value>, String> {
+        match a.get(key) {
+            None => Ok(Vec::new()),
+            Some(x) => x
+                .as_array()
+                .cloned()
+                .ok_or_else(|| format!("attitude.{key}: expected an array")),
+        }
+    };
+    let mut keep_in = Vec::new();
+    for (i, k) in items("keep_in")?.iter().enumerate() {
+        let ctx = format!("attitude.keep_in[{i}]");
+        keep_in.push(KeepInSpec {
+            body_axis: direction(field(k, "body_axis", &ctx)?, &format!("{ctx}.body_axis"))?,
+            target: finite_arr::<3>(field(k, "target", &ctx)?, &format!("{ctx}.target"))?,
+            half_angle: cone_angle(field(k, "half_angle", &ctx)?, &format!("{ctx}.half_angle"))?,
+        });
+    }
+    let mut keep_out = Vec::new();
+    for (i, k) in items("keep_out")?.iter().enumerate() {
+        let ctx = format!("attitude.keep_out[{i}]");
+        keep_out.push(KeepOutConeSpec {
+            body_axis: direction(field(k, "body_axis", &ctx)?, &format!("{ctx}.body_axis"))?,
+            direction: direction(field(k, "direction", &ctx)?, &format!("{ctx}.direction"))?,
+            half_angle: cone_angle(field(k, "half_angle", &ctx)?, &format!("{ctx}.half_angle"))?,
+        });
+    }
+    if keep_in.len() > dqrrt::world::MAX_CONES || keep_out.len() > dqrrt::world::MAX_CONES {
+        return Err(format!(
+            "attitude: more than {} keep_in or keep_out cones (the planner's bound)",
+            dqrrt::world::MAX_CONES
+        ));
+    }
+    Ok((keep_in, keep_out))
+}
+
+/// The port must not lie strictly inside a keep-out sphere or ellipsoid:
+/// the corridor's apex would be in a volume the chaser may never enter. On
+/// a zone's surface is allowed (a port on the module a sphere models).
+fn port_outside_zones(
+    port: [f64; 3],
+    spheres: &[([f64; 3], f64)],
+    ellipsoids: &[EllipsoidSpec],
+) -> Result<(), String> {
+    let d = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    for (i, (c, r)) in spheres.iter().enumerate() {
+        if d(port, *c) < *r {
+            return Err(format!(
+                "approach.port: inside keep_out[{i}] ({} m from its centre, radius {r})",
+                d(port, *c)
+            ));
+        }
+    }
+    for (i, e) in ellipsoids.iter().enumerate() {
+        // the port in the ellipsoid's own axes: R(q)^T (p - c)
+        let q = quat_of::<f64>(e.orientation)
+            .try_normalize()
+            .unwrap_or(Quat::IDENTITY);
+        let rel = v3::<f64>([
+            port[0] - e.center[0],
+            port[1] - e.center[1],
+            port[2] - e.center[2],
+        ]);
+        let l = q.conjugate().rotate(rel);
+        let s = e.semi_axes;
+        let k = (l.x / s[0]).powi(2) + (l.y / s[1]).powi(2) + (l.z / s[2]).powi(2);
+        if k < 1.0 {
+            return Err(format!("approach.port: inside keep_out_ellipsoids[{i}]"));
+        }
+    }
+    Ok(())
+}
+
+impl Scenario {
+    /// `true` when the file has an `approach` or any attitude cone: then it
+    /// plans in a `ConstrainedWorld` around its sphere or body world.
+    pub fn has_constraints(&self) -> bool {
+        self.approach.is_some() || !self.keep_in.is_empty() || !self.keep_out_cones.is_empty()
+    }
+
+    /// The approach corridor in precision `R` (axes as written; the library
+    /// normalises them).
+    pub fn approach_of<R: Real>(&self) -> Option<Approach<R>> {
+        self.approach.map(|a| Approach {
+            port: v3(a.port),
+            axis: v3(a.axis),
+            half_angle: R::from_f64(a.half_angle),
+            radius: R::from_f64(a.radius),
+            body_point: v3(a.body_point),
+            alignment: a.alignment.map(|(b, h)| Alignment {
+                body_axis: v3(b),
+                half_angle: R::from_f64(h),
+            }),
+        })
+    }
+
+    /// The keep-in cones in precision `R`.
+    pub fn keep_in_of<R: Real>(&self) -> Vec<KeepIn<R>> {
+        self.keep_in
+            .iter()
+            .map(|k| KeepIn {
+                body_axis: v3(k.body_axis),
+                target: v3(k.target),
+                half_angle: R::from_f64(k.half_angle),
+            })
+            .collect()
+    }
+
+    /// The keep-out cones in precision `R`.
+    pub fn keep_out_cones_of<R: Real>(&self) -> Vec<KeepOutCone<R>> {
+        self.keep_out_cones
+            .iter()
+            .map(|k| KeepOutCone {
+                body_axis: v3(k.body_axis),
+                direction: v3(k.direction),
+                half_angle: R::from_f64(k.half_angle),
+            })
+            .collect()
+    }
 }

@@ -34,6 +34,17 @@
 //! full rotation angle `2 acos(|q . q_g|)`); the reported cost equal to the
 //! sum over the edges of `w_t |t_a - t_b| + w_r acos(|q_a . q_b|)`.
 //!
+//! Rendezvous constraints (see [`Spec::with_constraints`]), checked at the
+//! same samples (the spacing then also keeps the rotation between two
+//! samples below [`ROTATION_SPACING`] and covers the docking point's sweep)
+//! straight from their definitions, each angle an `acos` of a dot product
+//! of unit vectors, with no closed form shared with the library: the
+//! docking point `t + R(q) body_point`, whenever within `radius` of the
+//! port, at most `half_angle` from the port axis seen from the port; within
+//! that radius `R(q) body_axis` at most the alignment angle from `-axis`;
+//! each keep-in boresight at most its angle from `target - t`; each
+//! keep-out axis at least its angle from its direction.
+//!
 //! Include with `#[path = "common/checker.rs"] mod checker;`.
 
 #![allow(dead_code)]
@@ -330,6 +341,111 @@ pub struct Spec {
     pub steering: Steering,
     /// Machine epsilon of the precision the planner ran in.
     pub eps: f64,
+    /// The docking corridor (none from [`Spec::new`]: see
+    /// [`Spec::with_constraints`]).
+    pub approach: Option<Approach64>,
+    /// Keep-in cones `(body_axis, target, half_angle)`.
+    pub keep_in: Vec<(V3, V3, f64)>,
+    /// Keep-out cones `(body_axis, direction, half_angle)`.
+    pub keep_out_cones: Vec<(V3, V3, f64)>,
+}
+
+/// A docking corridor in `f64` (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Approach64 {
+    pub port: V3,
+    pub axis: V3,
+    pub half_angle: f64,
+    pub radius: f64,
+    pub body_point: V3,
+    /// `(body_axis, half_angle)`.
+    pub alignment: Option<(V3, f64)>,
+}
+
+/// Longest rotation (rad) between two samples of an edge when the spec has
+/// attitude constraints.
+pub const ROTATION_SPACING: f64 = 1e-3;
+
+/// `a` scaled to unit length.
+pub fn unit(a: V3) -> V3 {
+    scale(a, 1.0 / norm(a))
+}
+
+/// The angle (rad) between two non-zero vectors: `acos` of the dot product
+/// of their unit vectors, clamped to `[-1, 1]` against rounding.
+pub fn angle_between(a: V3, b: V3) -> f64 {
+    dot(unit(a), unit(b)).clamp(-1.0, 1.0).acos()
+}
+
+/// How far (rad) each constraint kind is from being violated at one pose;
+/// `INFINITY` where the kind is absent or (corridor, alignment) the docking
+/// point is beyond the corridor's radius. Negative: violated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Margins64 {
+    pub corridor: f64,
+    pub alignment: f64,
+    pub keep_in: f64,
+    pub keep_out: f64,
+}
+
+impl Default for Margins64 {
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+impl Margins64 {
+    pub const NONE: Self = Self {
+        corridor: f64::INFINITY,
+        alignment: f64::INFINITY,
+        keep_in: f64::INFINITY,
+        keep_out: f64::INFINITY,
+    };
+
+    fn min(self, o: Self) -> Self {
+        Self {
+            corridor: self.corridor.min(o.corridor),
+            alignment: self.alignment.min(o.alignment),
+            keep_in: self.keep_in.min(o.keep_in),
+            keep_out: self.keep_out.min(o.keep_out),
+        }
+    }
+}
+
+/// The constraint margins of the pose `(t, q)` (`q` unit), from the
+/// definitions of the module docs. A keep-in target at the chaser's origin
+/// has no direction: margin `-INFINITY`.
+pub fn margins_at(spec: &Spec, t: V3, q: Q4) -> Margins64 {
+    let mut m = Margins64::NONE;
+    if let Some(a) = &spec.approach {
+        let dp = add(t, rotate(q, a.body_point));
+        let off = sub(dp, a.port);
+        let d = norm(off);
+        if d <= a.radius {
+            // the apex itself is in the cone
+            m.corridor = if d > 0.0 {
+                a.half_angle - angle_between(off, a.axis)
+            } else {
+                a.half_angle
+            };
+            if let Some((b, h)) = a.alignment {
+                m.alignment = h - angle_between(rotate(q, b), scale(a.axis, -1.0));
+            }
+        }
+    }
+    for (b, target, h) in &spec.keep_in {
+        let los = sub(*target, t);
+        let k = if norm(los) > 0.0 {
+            h - angle_between(rotate(q, *b), los)
+        } else {
+            f64::NEG_INFINITY
+        };
+        m.keep_in = m.keep_in.min(k);
+    }
+    for (b, dir, h) in &spec.keep_out_cones {
+        m.keep_out = m.keep_out.min(angle_between(rotate(q, *b), *dir) - h);
+    }
+    m
 }
 
 fn v<R: Real>(x: dqrrt::Vec3<R>) -> V3 {
@@ -359,7 +475,38 @@ impl Spec {
             edge_resolution: c.edge_resolution.to_f64(),
             steering: c.steering,
             eps: R::EPSILON.to_f64(),
+            approach: None,
+            keep_in: Vec::new(),
+            keep_out_cones: Vec::new(),
         }
+    }
+
+    /// This spec with the rendezvous constraints, converted exactly.
+    pub fn with_constraints<R: Real>(mut self, c: &dqrrt::Constraints<'_, R>) -> Self {
+        self.approach = c.approach.map(|a| Approach64 {
+            port: v(a.port),
+            axis: v(a.axis),
+            half_angle: a.half_angle.to_f64(),
+            radius: a.radius.to_f64(),
+            body_point: v(a.body_point),
+            alignment: a.alignment.map(|l| (v(l.body_axis), l.half_angle.to_f64())),
+        });
+        self.keep_in = c
+            .keep_in
+            .iter()
+            .map(|k| (v(k.body_axis), v(k.target), k.half_angle.to_f64()))
+            .collect();
+        self.keep_out_cones = c
+            .keep_out
+            .iter()
+            .map(|k| (v(k.body_axis), v(k.direction), k.half_angle.to_f64()))
+            .collect();
+        self
+    }
+
+    /// `true` when the spec has any rendezvous constraint.
+    pub fn has_constraints(&self) -> bool {
+        self.approach.is_some() || !self.keep_in.is_empty() || !self.keep_out_cones.is_empty()
     }
 
     /// This spec with a body (body-frame spheres) and keep-out ellipsoids,
@@ -427,6 +574,9 @@ pub struct Report {
     pub cost_rel_err: f64,
     /// Largest arc-length spacing between consecutive samples on an edge.
     pub max_spacing: f64,
+    /// Smallest margin (rad) of each constraint kind over all samples
+    /// (`INFINITY`: absent, or never within the corridor's radius).
+    pub margins: Margins64,
 }
 
 /// What to check besides the edges.
@@ -511,8 +661,10 @@ pub fn check_path<R: Real>(
     let mut rep = Report {
         edges: path.len() - 1,
         min_clearance: f64::INFINITY,
+        margins: Margins64::NONE,
         ..Report::default()
     };
+    let constrained = spec.has_constraints();
 
     // every pose (node) inside the bounds: exact on free axes
     for (i, p) in ps.iter().enumerate() {
@@ -551,9 +703,15 @@ pub fn check_path<R: Real>(
             ));
         }
         // a body point at `rho` from the origin moves up to `theta rho` more
-        let rho_max = spec.body.iter().fold(0.0f64, |m, (c, _)| m.max(norm(*c)));
+        let mut rho_max = spec.body.iter().fold(0.0f64, |m, (c, _)| m.max(norm(*c)));
+        if let Some(ap) = &spec.approach {
+            rho_max = rho_max.max(norm(ap.body_point));
+        }
         let theta = 2.0 * half_angle(a.q, b.q);
-        let n_f = ((len + theta * rho_max) / spacing_limit).ceil().max(1.0);
+        let mut n_f = ((len + theta * rho_max) / spacing_limit).ceil().max(1.0);
+        if constrained {
+            n_f = n_f.max((theta / ROTATION_SPACING).ceil());
+        }
         if !(n_f <= 1e8) {
             return Err(format!(
                 "edge {e}: arc length {len} would need {n_f} samples"
@@ -597,6 +755,22 @@ pub fn check_path<R: Real>(
                     if !(cl > 0.0) {
                         return Err(format!(
                             "edge {e} at s = {s}: body sphere {bi} at {w:?} meets ellipsoid {ei} (clearance {cl})"
+                        ));
+                    }
+                }
+            }
+            if constrained {
+                let m = margins_at(spec, x, q);
+                rep.margins = rep.margins.min(m);
+                for (kind, v) in [
+                    ("the corridor", m.corridor),
+                    ("the alignment", m.alignment),
+                    ("a keep-in cone", m.keep_in),
+                    ("a keep-out cone", m.keep_out),
+                ] {
+                    if !(v >= -angle_slack) {
+                        return Err(format!(
+                            "edge {e} at s = {s}: the pose at {x:?} violates {kind} (margin {v} rad)"
                         ));
                     }
                 }
