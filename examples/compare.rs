@@ -16,7 +16,11 @@
 //! A scenario with a body or keep-out ellipsoids plans in a `BodyWorld`
 //! (see `common/runner.rs`) and its clearance is the body's: the smallest
 //! distance from a body sphere's surface to a zone's. `--chaser point` or
-//! `enclosing-sphere` plans the same scene for another chaser.
+//! `enclosing-sphere` plans the same scene for another chaser. A scenario
+//! with rendezvous constraints (`approach`, `attitude`) plans in its
+//! `ConstrainedWorld`, and the table adds the smallest margin of each
+//! constraint kind along the path, re-sampled (every 5 cm of translation
+//! and every mrad of rotation).
 //! `--help` is the manual.
 
 #[path = "common/cli.rs"]
@@ -31,8 +35,8 @@ mod scenario;
 use clap::Parser;
 use dqrrt::metrics::{PathMetrics, path_metrics};
 use dqrrt::{
-    BodyWorld, Clearance, ConfigError, Edge, EdgeQuery, Limits, Pose, Rng, Scope, Sphere,
-    SphereWorld, Steering, Vec3, World,
+    BodyWorld, Clearance, ConfigError, ConstrainedWorld, Constraints, Edge, EdgeQuery, Limits,
+    Margins, Pose, Rng, Scope, Sphere, SphereWorld, Steering, Vec3, World,
 };
 use plot::{CostTraces, Scene};
 use runner::{RunOptions, RunResult, run_linear};
@@ -44,6 +48,40 @@ const MODES: [Steering; 2] = [Steering::Screw, Steering::Decoupled];
 
 /// Clearance sampling for the metrics (m of arc length).
 const CLEARANCE_SPACING: f64 = 0.05;
+
+/// Rotation between two re-sampled poses for the constraint margins (rad).
+const MARGIN_ROTATION_SPACING: f64 = 1e-3;
+
+/// The smallest margin (rad) of each constraint kind along a path: every
+/// edge re-sampled at [`CLEARANCE_SPACING`] of translation and
+/// [`MARGIN_ROTATION_SPACING`] of rotation, ends included, each pose's
+/// margins from `ConstrainedWorld::margins` (a report, not the planner's
+/// proof). `[corridor, alignment, keep-in, keep-out]`, infinite where a
+/// kind is absent or never applies.
+fn path_margins<W: World<f64>>(
+    world: &ConstrainedWorld<'_, f64, W>,
+    steering: Steering,
+    path: &[Pose<f64>],
+) -> [f64; 4] {
+    let mut m: Option<Margins<f64>> = None;
+    for w in path.windows(2) {
+        let e = Edge::new(steering, &w[0], &w[1]);
+        let theta = w[0].rotation.angle_to(w[1].rotation);
+        let n = (e.translation_length() / CLEARANCE_SPACING)
+            .max(theta / MARGIN_ROTATION_SPACING)
+            .ceil()
+            .clamp(1.0, 1e7) as u32;
+        let here = world.edge_margins(steering, &w[0], &w[1], n);
+        m = Some(match m {
+            Some(a) => a.min(&here),
+            None => here,
+        });
+    }
+    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    m.map_or([f64::INFINITY; 4], |m| {
+        [m.corridor, m.alignment, min(m.keep_in()), min(m.keep_out())]
+    })
+}
 
 /// Compares the screw (ScLERP) planner with the decoupled baseline on one scenario.
 ///
@@ -224,6 +262,8 @@ struct Row {
     /// With a body: the share of the path's sampled poses where attitude
     /// decides (see [`BodyGap::attitude_share`]).
     attitude: Option<f64>,
+    /// With constraints: [`path_margins`] of the solved path.
+    margins: Option<[f64; 4]>,
 }
 
 impl Row {
@@ -444,6 +484,40 @@ fn table(sc: &Scenario, args: &Args, iterations: u32, rows: &[Row]) -> String {
             }),
         );
     }
+    if rows.iter().any(|r| r.margins.is_some()) {
+        // with constraints only (the CSV keeps its columns); a kind that
+        // never applies along a path (infinite margin) is left out
+        let at = measures.len().saturating_sub(2);
+        let kinds: [Measure; 4] = [
+            ("smallest corridor margin (deg)", |r| {
+                r.margins
+                    .map(|m| m[0])
+                    .filter(|x| x.is_finite())
+                    .map(f64::to_degrees)
+            }),
+            ("smallest alignment margin (deg)", |r| {
+                r.margins
+                    .map(|m| m[1])
+                    .filter(|x| x.is_finite())
+                    .map(f64::to_degrees)
+            }),
+            ("smallest keep-in margin (deg)", |r| {
+                r.margins
+                    .map(|m| m[2])
+                    .filter(|x| x.is_finite())
+                    .map(f64::to_degrees)
+            }),
+            ("smallest keep-out margin (deg)", |r| {
+                r.margins
+                    .map(|m| m[3])
+                    .filter(|x| x.is_finite())
+                    .map(f64::to_degrees)
+            }),
+        ];
+        for (k, m) in kinds.into_iter().enumerate() {
+            measures.insert(at + k, m);
+        }
+    }
     for (name, f) in measures {
         let values = |s: Steering| -> Vec<f64> {
             rows.iter()
@@ -545,6 +619,18 @@ fn real_main() -> Result<ExitCode, String> {
     let gap = sc.has_body_world().then(|| BodyGap {
         world: BodyWorld::new(&body, &zones, &ellipsoids),
     });
+    let (keep_in, keep_out) = (sc.keep_in_of::<f64>(), sc.keep_out_cones_of::<f64>());
+    // the constraints alone around an empty world: only their margins are read
+    let constrained = sc.has_constraints().then(|| {
+        ConstrainedWorld::new(
+            SphereWorld::new(&[]),
+            Constraints {
+                approach: sc.approach_of::<f64>(),
+                keep_in: &keep_in,
+                keep_out: &keep_out,
+            },
+        )
+    });
     let metric = sc.config::<f64>(Steering::Screw, 0).metric();
     let mut rows = Vec::new();
     for i in 0..u64::from(args.seeds) {
@@ -579,12 +665,17 @@ fn real_main() -> Result<ExitCode, String> {
                 .as_ref()
                 .filter(|_| run.solved)
                 .and_then(|g| g.attitude_share(steering, &run.path, CLEARANCE_SPACING));
+            let margins = constrained
+                .as_ref()
+                .filter(|_| run.solved)
+                .map(|c| path_margins(c, steering, &run.path));
             rows.push(Row {
                 steering,
                 seed,
                 run,
                 metrics,
                 attitude,
+                margins,
             });
         }
     }

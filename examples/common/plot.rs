@@ -9,7 +9,11 @@
 //! facing the viewer, drawn exactly). Keep-out ellipsoids are drawn as the
 //! outlines of their projections (exact ellipses), and a chaser with a body
 //! as its body spheres, to scale, at every path pose (node) and at the
-//! body-axis arrows between them.
+//! body-axis arrows between them. A scenario with an approach corridor
+//! gets the corridor cone (eight generators from the port and the circle at
+//! its radius, dark green), and one with keep-out cones gets each cone's
+//! direction (the Sun) as an orange ray from every body-axis arrow's
+//! origin, so the angle to the arrow of the guarded axis can be read.
 
 #![allow(dead_code)]
 
@@ -35,6 +39,10 @@ const AXIS_COLOURS: [RGBColor; 3] = [
 const ZONE_FILL: RGBAColor = RGBAColor(200, 70, 70, 0.22);
 const ZONE_EDGE: RGBAColor = RGBAColor(160, 40, 40, 0.7);
 const TREE: RGBColor = RGBColor(200, 200, 200);
+/// The approach corridor's cone.
+const CORRIDOR: RGBColor = RGBColor(0, 110, 60);
+/// The keep-out cones' directions (the Sun).
+const SUN: RGBColor = RGBColor(240, 150, 0);
 /// Opacity of the body spheres drawn along the path (in the mode colour).
 const BODY_ALPHA: f64 = 0.35;
 const FONT: &str = "sans-serif";
@@ -268,6 +276,45 @@ struct Layers {
     bodies: Vec<([f64; 3], f64)>,
     /// The keep-out ellipsoids (see [`ellipsoid_axes`]).
     ellipsoids: Vec<([f64; 3], [Vec3<f64>; 3])>,
+    /// The approach corridor's cone as polylines (none without one).
+    corridor: Vec<Vec<[f64; 3]>>,
+    /// The keep-out cones' directions as rays from the arrows' origins.
+    sun: Vec<Vec<[f64; 3]>>,
+}
+
+/// Two unit vectors perpendicular to unit `a` and to each other.
+fn perpendiculars(a: Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
+    let helper = if a.x.abs() < 0.9 {
+        Vec3::new(1.0, 0.0, 0.0)
+    } else {
+        Vec3::new(0.0, 1.0, 0.0)
+    };
+    let u = a.cross(helper);
+    let u = u.scale(1.0 / u.norm());
+    (u, a.cross(u))
+}
+
+/// The corridor cone of `s`: generators from the port to the radius and
+/// the circle where the cone meets the sphere of that radius.
+fn corridor_lines(s: &Scenario) -> Vec<Vec<[f64; 3]>> {
+    let Some(a) = s.approach else {
+        return Vec::new();
+    };
+    let axis = Vec3::from_array(a.axis);
+    let axis = axis.scale(1.0 / axis.norm());
+    let (u, w) = perpendiculars(axis);
+    let port = Vec3::from_array(a.port);
+    let (c, r) = (a.radius * a.half_angle.cos(), a.radius * a.half_angle.sin());
+    let rim = |phi: f64| port + axis.scale(c) + (u.scale(phi.cos()) + w.scale(phi.sin())).scale(r);
+    let mut out: Vec<Vec<[f64; 3]>> = (0..8)
+        .map(|k| vec![v(port), v(rim(f64::from(k) * core::f64::consts::FRAC_PI_4))])
+        .collect();
+    out.push(
+        (0..=40)
+            .map(|k| v(rim(f64::from(k) * core::f64::consts::TAU / 40.0)))
+            .collect(),
+    );
+    out
 }
 
 fn layers(s: &Scene) -> Layers {
@@ -298,6 +345,18 @@ fn layers(s: &Scene) -> Layers {
         goal: s.scenario.goal.0,
         bodies,
         ellipsoids: ellipsoid_axes(s.scenario),
+        corridor: corridor_lines(s.scenario),
+        sun: s
+            .scenario
+            .keep_out_cones
+            .iter()
+            .flat_map(|k| {
+                let d = Vec3::from_array(k.direction);
+                let d = d.scale(1.5 * len / d.norm());
+                fr.iter()
+                    .map(move |p| vec![v(p.translation), v(p.translation + d)])
+            })
+            .collect(),
     }
 }
 
@@ -455,6 +514,13 @@ where
     CT::From: Clone + 'static,
 {
     let colour = mode_colour(s.steering);
+    for (lines, c) in [(&l.corridor, CORRIDOR), (&l.sun, SUN)] {
+        chart
+            .draw_series(lines.iter().map(|p| {
+                PathElement::new(p.iter().map(&proj).collect::<Vec<_>>(), c.stroke_width(2))
+            }))
+            .map_err(err)?;
+    }
     if l.path.len() > 1 {
         chart
             .draw_series(std::iter::once(PathElement::new(
@@ -614,6 +680,12 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Scene) -> 
         entries.splice(3..6, [("body x, y, z".into(), 3)]);
         entries.insert(3, ("chaser body".into(), 8));
     }
+    if s.scenario.approach.is_some() {
+        entries.push(("corridor".into(), 9));
+    }
+    if !s.scenario.keep_out_cones.is_empty() {
+        entries.push(("Sun".into(), 10));
+    }
     for (label, kind) in entries {
         let line = |c: ShapeStyle| PathElement::new(vec![(x, y), (x + 22, y)], c);
         match kind {
@@ -642,6 +714,8 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, s: &Scene) -> 
             3..=5 => area.draw(&line(AXIS_COLOURS[usize::from(kind - 3)].stroke_width(2))),
             6 => area.draw(&Circle::new((x + 11, y), 6, BLACK.filled())),
             7 => area.draw(&Circle::new((x + 11, y), 7, BLACK.stroke_width(2))),
+            9 => area.draw(&line(CORRIDOR.stroke_width(2))),
+            10 => area.draw(&line(SUN.stroke_width(2))),
             _ => area.draw(&Circle::new(
                 (x + 11, y),
                 7,
