@@ -975,3 +975,300 @@ fn every_reachable_error_variant_is_produced_and_displays_distinctly() {
     assert_eq!(texts.len(), all.len(), "two errors display the same text");
     assert!(texts.iter().all(|t| !t.is_empty()));
 }
+
+// ---------------------------------------------------------------------------
+// Rendezvous constraints: every bad input of a `ConstrainedWorld`, through
+// `Planner::with_world`, gives its own error and leaves the storage as it was
+
+/// The base problem with constraints that its start and goal satisfy: a
+/// corridor and alignment about the goal (port 4 m beyond it along +y, axis
+/// -y, the goal's body x along +y), a keep-in on body z toward a point high
+/// above the box, and a keep-out of body z from +x.
+#[derive(Clone, Debug)]
+struct Constrained<R: Real> {
+    case: Case<R>,
+    approach: Option<dqrrt::Approach<R>>,
+    keep_in: Vec<dqrrt::KeepIn<R>>,
+    keep_out: Vec<dqrrt::KeepOutCone<R>>,
+}
+
+fn constrained<R: Real>() -> Constrained<R> {
+    Constrained {
+        case: base::<R>(),
+        approach: Some(dqrrt::Approach {
+            port: v3([95.0, 99.0, 95.0]),
+            axis: v3([0.0, -1.0, 0.0]),
+            half_angle: r(0.26),
+            radius: r(10.0),
+            body_point: v3([0.0, 0.0, 0.0]),
+            alignment: Some(dqrrt::Alignment {
+                body_axis: v3([1.0, 0.0, 0.0]),
+                half_angle: r(0.2),
+            }),
+        }),
+        keep_in: vec![dqrrt::KeepIn {
+            body_axis: v3([0.0, 0.0, 1.0]),
+            target: v3([50.0, 50.0, 1000.0]),
+            half_angle: r(0.3),
+        }],
+        keep_out: vec![dqrrt::KeepOutCone {
+            body_axis: v3([0.0, 0.0, 1.0]),
+            direction: v3([1.0, 0.0, 0.0]),
+            half_angle: r(0.5),
+        }],
+    }
+}
+
+/// `Planner::with_world` on dirty storage with a `ConstrainedWorld` around
+/// the case's spheres; on error the storage must be bit-for-bit unchanged.
+fn try_constrained<R: Real>(label: &str, c: &Constrained<R>) -> Result<(), ConfigError> {
+    let mut nodes = dirty_storage::<R>(c.case.capacity);
+    let before: Vec<Vec<u64>> = nodes.iter().map(node_bits).collect();
+    let problem = Problem {
+        bounds: c.case.bounds,
+        start: c.case.start,
+        goal: c.case.goal,
+        goal_tolerance: c.case.tol,
+        keep_out: &[],
+    };
+    let world = dqrrt::ConstrainedWorld::new(
+        dqrrt::SphereWorld::new(&c.case.zones),
+        dqrrt::Constraints {
+            approach: c.approach,
+            keep_in: &c.keep_in,
+            keep_out: &c.keep_out,
+        },
+    );
+    let result = Planner::<'_, R, Linear, 64, _>::with_world(
+        problem,
+        c.case.config,
+        &mut nodes,
+        Linear,
+        world,
+    )
+    .map(|p| assert_eq!(p.nodes().len(), 1, "{label}: tree of the new planner"));
+    if result.is_err() {
+        let after: Vec<Vec<u64>> = nodes.iter().map(node_bits).collect();
+        assert!(
+            before == after,
+            "{label}: a rejected constrained planner changed the storage"
+        );
+    }
+    result
+}
+
+/// A mutation of a [`Constrained`] case.
+type ConstrainedEdit<R> = Box<dyn Fn(&mut Constrained<R>)>;
+
+/// A mutation of [`constrained`], the error it must give.
+type ConstrainedRow<R> = (String, ConstrainedEdit<R>, ConfigError);
+
+/// Every rejected constrained case: zero and non-finite axes, angles outside
+/// `(0, pi)` (0, `-0.0`, negative, pi, above pi, NaN, inf), radii that are not
+/// positive and finite, a non-finite port or target, too many cones, and
+/// starts and goals that break each constraint.
+fn constrained_rejected<R: Real>() -> Vec<ConstrainedRow<R>> {
+    use dqrrt::Constraint as C;
+    let bad_angles = [
+        0.0,
+        -0.0,
+        -0.1,
+        std::f64::consts::PI,
+        4.0,
+        f64::NAN,
+        f64::INFINITY,
+    ];
+    let bad_radii = [0.0, -0.0, -1.0, f64::NAN, f64::INFINITY];
+    let bad_axes = [
+        [0.0, 0.0, 0.0],
+        [f64::NAN, 1.0, 0.0],
+        [f64::INFINITY, 0.0, 0.0],
+    ];
+    let mut rows: Vec<ConstrainedRow<R>> = Vec::new();
+    let mut push = |what: String, f: ConstrainedEdit<R>, e: ConfigError| {
+        rows.push((what, f, e));
+    };
+    fn ap<R: Real>(c: &mut Constrained<R>) -> &mut dqrrt::Approach<R> {
+        c.approach.as_mut().expect("the base case has an approach")
+    }
+    fn al<R: Real>(c: &mut Constrained<R>) -> &mut dqrrt::Alignment<R> {
+        ap(c)
+            .alignment
+            .as_mut()
+            .expect("the base case has an alignment")
+    }
+    for x in bad_angles {
+        push(
+            format!("approach half_angle {x}"),
+            Box::new(move |c| ap(c).half_angle = r(x)),
+            E::ApproachInvalid,
+        );
+        push(
+            format!("alignment half_angle {x}"),
+            Box::new(move |c| al(c).half_angle = r(x)),
+            E::AlignmentInvalid,
+        );
+        push(
+            format!("keep-in half_angle {x}"),
+            Box::new(move |c| c.keep_in[0].half_angle = r(x)),
+            E::KeepInInvalid,
+        );
+        push(
+            format!("keep-out half_angle {x}"),
+            Box::new(move |c| c.keep_out[0].half_angle = r(x)),
+            E::KeepOutConeInvalid,
+        );
+    }
+    for x in bad_radii {
+        push(
+            format!("approach radius {x}"),
+            Box::new(move |c| ap(c).radius = r(x)),
+            E::ApproachInvalid,
+        );
+    }
+    for a in bad_axes {
+        push(
+            format!("approach axis {a:?}"),
+            Box::new(move |c| ap(c).axis = v3(a)),
+            E::ApproachInvalid,
+        );
+        push(
+            format!("alignment body_axis {a:?}"),
+            Box::new(move |c| al(c).body_axis = v3(a)),
+            E::AlignmentInvalid,
+        );
+        push(
+            format!("keep-in body_axis {a:?}"),
+            Box::new(move |c| c.keep_in[0].body_axis = v3(a)),
+            E::KeepInInvalid,
+        );
+        push(
+            format!("keep-out body_axis {a:?}"),
+            Box::new(move |c| c.keep_out[0].body_axis = v3(a)),
+            E::KeepOutConeInvalid,
+        );
+        push(
+            format!("keep-out direction {a:?}"),
+            Box::new(move |c| c.keep_out[0].direction = v3(a)),
+            E::KeepOutConeInvalid,
+        );
+    }
+    for x in [f64::NAN, f64::INFINITY] {
+        push(
+            format!("approach port {x}"),
+            Box::new(move |c| ap(c).port = v3([x, 99.0, 95.0])),
+            E::ApproachInvalid,
+        );
+        push(
+            format!("approach body_point {x}"),
+            Box::new(move |c| ap(c).body_point = v3([0.0, x, 0.0])),
+            E::ApproachInvalid,
+        );
+        push(
+            format!("keep-in target {x}"),
+            Box::new(move |c| c.keep_in[0].target = v3([50.0, 50.0, x])),
+            E::KeepInInvalid,
+        );
+    }
+    push(
+        "17 keep-in cones".into(),
+        Box::new(|c| c.keep_in = vec![c.keep_in[0]; 17]),
+        E::KeepInInvalid,
+    );
+    push(
+        "17 keep-out cones".into(),
+        Box::new(|c| c.keep_out = vec![c.keep_out[0]; 17]),
+        E::KeepOutConeInvalid,
+    );
+    // start and goal that break one constraint each
+    push(
+        "start's star tracker (body z) on the Sun (+x)".into(),
+        Box::new(|c| {
+            // without the keep-in on body z, which this start breaks first
+            c.keep_in.clear();
+            c.case.start.rotation = about([0.0, 1.0, 0.0], std::f64::consts::FRAC_PI_2);
+        }),
+        E::StartViolatesConstraint(C::KeepOut(0)),
+    );
+    push(
+        "keep-in target below the start".into(),
+        Box::new(|c| c.keep_in[0].target = v3([5.0, 5.0, -1000.0])),
+        E::StartViolatesConstraint(C::KeepIn(0)),
+    );
+    push(
+        "goal off the corridor's axis".into(),
+        Box::new(|c| ap(c).port = v3([95.0, 99.0, 99.0])),
+        E::GoalViolatesConstraint(C::Corridor),
+    );
+    push(
+        "goal's docking axis turned away from the port".into(),
+        Box::new(|c| c.case.goal.rotation = Quat::IDENTITY),
+        E::GoalViolatesConstraint(C::Alignment),
+    );
+    rows
+}
+
+fn constrained_cases_are_refused<R: Real>() {
+    let ok = constrained::<R>();
+    assert_eq!(
+        try_constrained("baseline", &ok),
+        Ok(()),
+        "the base case is valid"
+    );
+    let mut seen = BTreeSet::new();
+    for (what, set, want) in constrained_rejected::<R>() {
+        let label = format!("{}: {what}", core::any::type_name::<R>());
+        let mut c = constrained::<R>();
+        set(&mut c);
+        assert_eq!(try_constrained(&label, &c), Err(want), "{label}");
+        seen.insert(format!("{want:?}"));
+    }
+    // every constraint error of the API is among them
+    assert_eq!(seen.len(), 8, "{seen:?}");
+}
+
+#[test]
+fn each_invalid_constraint_gives_its_own_error_and_touches_nothing() {
+    constrained_cases_are_refused::<f64>();
+    constrained_cases_are_refused::<f32>();
+}
+
+/// Valid corner cases next to the rules: non-unit axes (normalised), no
+/// alignment, no constraint at all, a half-angle just below pi, and 16
+/// cones of each kind (the bound).
+#[test]
+fn valid_constraint_corner_cases_are_accepted() {
+    fn check<R: Real>() {
+        type Edit<R> = (&'static str, fn(&mut Constrained<R>));
+        let rows: [Edit<R>; 5] = [
+            ("non-unit axes", |c| {
+                let a = c.approach.as_mut().expect("approach");
+                a.axis = v3([0.0, -7.0, 0.0]);
+                c.keep_out[0].direction = v3([1e-3, 0.0, 0.0]);
+            }),
+            ("no alignment", |c| {
+                c.approach.as_mut().expect("approach").alignment = None
+            }),
+            ("no constraint", |c| {
+                c.approach = None;
+                c.keep_in.clear();
+                c.keep_out.clear();
+            }),
+            ("keep-in half_angle just below pi", |c| {
+                c.keep_in[0].half_angle = r(std::f64::consts::PI - 1e-3)
+            }),
+            ("16 cones of each kind", |c| {
+                c.keep_in = vec![c.keep_in[0]; 16];
+                c.keep_out = vec![c.keep_out[0]; 16];
+            }),
+        ];
+        for (what, set) in rows {
+            let mut c = constrained::<R>();
+            set(&mut c);
+            let label = format!("{}: {what}", core::any::type_name::<R>());
+            assert_eq!(try_constrained(&label, &c), Ok(()), "{label}");
+        }
+    }
+    check::<f64>();
+    check::<f32>();
+}
