@@ -760,6 +760,7 @@ fn constrained_scenario_case<R: Real>(name: &str, steering: Steering, min_solved
 fn docking_approach_both_steerings_ten_seeds() {
     for steering in [Steering::Screw, Steering::Decoupled] {
         constrained_scenario_case::<f64>("docking-approach", steering, 9);
+        constrained_scenario_case::<f32>("docking-approach", steering, 9);
     }
 }
 
