@@ -73,6 +73,7 @@
 pub struct ReadmeDoctests;
 
 pub mod error;
+pub mod informed;
 pub mod math;
 pub mod metrics;
 pub mod nn;

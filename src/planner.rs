@@ -76,6 +76,9 @@ use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
 use crate::tree::{Node, NodeId, Tree};
 use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
 
+mod anytime;
+pub use anytime::{ANCESTOR_DEPTH, INFORMED_TRIES, MAX_NODES_PER_STEP};
+
 /// How the neighbourhood radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -205,6 +208,15 @@ pub struct Planner<
     sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
     shortcut_on: bool,
+    /// The anytime steps that run ([`anytime`]).
+    anytime: anytime::Anytime,
+    /// The informed sampler of the problem.
+    informed: crate::informed::Informed<R>,
+    /// The node at the goal pose that the goal edge added, if any.
+    goal_node: Option<NodeId>,
+    /// The goal pose clears the constraints by the margin (the goal edge may
+    /// end there).
+    goal_free: bool,
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
@@ -354,8 +366,20 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             nbrs: Neighbours::new(config.max_neighbours as usize),
             sc: Shortcut::new(),
             shortcut_on: true,
+            anytime: anytime::Anytime::ON,
+            informed: crate::informed::Informed::new(
+                problem.bounds,
+                problem.start,
+                problem.goal,
+                problem.goal_tolerance,
+                metric,
+            ),
+            goal_node: None,
+            goal_free: false,
         };
+        p.goal_free = p.world.pose_free(&p.limits, &problem.goal, Scope::Anywhere);
         p.consider_goal(0);
+        p.goal_edge(0);
         Ok(p)
     }
 
@@ -378,7 +402,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.best = None;
         self.first_solution_iteration = None;
         self.sc = Shortcut::new();
+        self.goal_node = None;
         self.consider_goal(0);
+        self.goal_edge(0);
     }
 
     /// Turns the best-path shortcut (step 6 of the module docs) on or off;
@@ -643,19 +669,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// The RRT* iteration proper.
     fn extend(&mut self) {
         self.iterations = self.iterations.saturating_add(1);
-        let target = space::sample(
-            &mut self.rng,
-            &self.problem.bounds,
-            self.planar_normal,
-            &self.problem.goal,
-            // once the goal region is reached, a goal sample would only add a
-            // copy of an existing pose (as in OMPL's RRT*: no more goal samples)
-            if self.best.is_some() {
-                R::ZERO
-            } else {
-                self.config.goal_bias
-            },
-        );
+        let target = self.draw_target();
         let Some(near) = self.index.nearest(self.tree.nodes(), &self.metric, &target) else {
             return;
         };
@@ -699,7 +713,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.index.insert(id, &new);
         self.index.grow(self.tree.nodes());
         self.consider_goal(id);
+        self.ancestor_shortcut(id);
         self.rewire_through(id);
+        self.goal_edge(id);
     }
 
     /// The candidates (the neighbours, plus `near` when missing) in order

@@ -189,7 +189,8 @@ fn in_goal(spec: &Spec, p: &P64) -> bool {
 }
 
 /// Steps the planner `steps` times and checks after each step: iterations
-/// count up by one; the node count never falls and grows by at most one;
+/// count up by one; the node count never falls and grows by at most
+/// `dqrrt::planner::MAX_NODES_PER_STEP` (the new node, and the goal edge's corner and goal node);
 /// stored poses never change and node costs never rise; the tree is
 /// consistent (`check_tree`); the best cost never rises, a solved planner
 /// stays solved, and the best node is the cheapest node in the goal region;
@@ -213,7 +214,7 @@ fn watch<R: Real>(
         let at = format!("{tag}, step {i}");
         assert_eq!(now.iterations, prev.iterations + 1, "{at}");
         assert!(
-            now.nodes >= prev.nodes && now.nodes <= prev.nodes + 1,
+            now.nodes >= prev.nodes && now.nodes <= prev.nodes + dqrrt::planner::MAX_NODES_PER_STEP,
             "{at}: nodes {} -> {}",
             prev.nodes,
             now.nodes
