@@ -6,6 +6,8 @@
 //!     [--steering screw,decoupled] [--index linear,grid] [--iterations N]
 //!     [--precision f64|f32] [--scaling] [--no-shortcut] [--max-neighbours N]
 //!     [--chaser file|point|enclosing-sphere]
+//!     [--anytime [--checkpoints 10,20,...] [--iteration-checkpoints 1000,...] [--max-nodes N]]
+//!     [--no-informed] [--no-goal-edge] [--no-ancestors]
 //! ```
 //! `--help` is the manual: every flag with its default, and the keys of the
 //! JSON lines (of a run, and of `--scaling`'s per-block and summary lines).
@@ -40,6 +42,20 @@ use std::process::ExitCode;
 /// 10k and 49k nodes (scaling_at_nodes, block_nodes, ms_per_1000, cpu_ms_per_1000:
 /// the 1000-iteration block during which the tree passes that size; 49k is the last
 /// block before the arena is full, after which iterations only rewire).
+///
+/// With --anytime each run instead steps until both the last wall-clock checkpoint
+/// (--checkpoints, ms) and the last iteration checkpoint (--iteration-checkpoints) are
+/// passed, in an arena of --max-nodes nodes (default 131072, so that the arena does not
+/// fill), and prints one line in the shape of the OMPL anytime harness's: tool ("dqrrt"),
+/// planner ("dqrrt-screw" or "dqrrt-decoupled"), scenario, seed, steering, index,
+/// precision, options (shortcut, informed, goal_edge, ancestors), max_nodes, budget_ms,
+/// checkpoints_ms, cost_at (the best cost at each wall-clock checkpoint, null while
+/// unsolved; the clock starts before the planner is made, since making it already tries
+/// the start-goal edge), iteration_checkpoints, cost_at_iterations (the best cost after
+/// that many iterations: deterministic, the same on every machine), first_solution_ms,
+/// first_solution_iteration, first_solution_cost, final_cost, solved, iterations, nodes,
+/// wall_ms, cpu_ms, and trace ([wall ms, cost, iterations] at the first solution and at
+/// every improvement).
 #[derive(Parser)]
 #[command(
     name = "bench",
@@ -136,6 +152,41 @@ struct Args {
         verbatim_doc_comment
     )]
     chaser: Chaser,
+    /// Anytime mode: the best cost against wall-clock time and iterations (above).
+    #[arg(long, verbatim_doc_comment)]
+    anytime: bool,
+    /// Wall-clock checkpoints of --anytime, in ms, comma-separated; the last is the
+    /// budget.
+    #[arg(
+        long,
+        value_name = "MS,...",
+        value_delimiter = ',',
+        default_value = "10,20,50,100,200,500,1000",
+        verbatim_doc_comment
+    )]
+    checkpoints: Vec<f64>,
+    /// Iteration checkpoints of --anytime, comma-separated; the last is the least
+    /// number of iterations run (--iterations is ignored with --anytime).
+    #[arg(
+        long,
+        value_name = "N,...",
+        value_delimiter = ',',
+        default_value = "1000,2000,4000,10000,20000,50000,100000",
+        verbatim_doc_comment
+    )]
+    iteration_checkpoints: Vec<u32>,
+    /// Node capacity of an --anytime run. Default: 131072.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
+    max_nodes: Option<usize>,
+    /// Informed sampling off (on by default in the library).
+    #[arg(long, verbatim_doc_comment)]
+    no_informed: bool,
+    /// The goal edge (from new nodes and the start to the goal pose) off.
+    #[arg(long, verbatim_doc_comment)]
+    no_goal_edge: bool,
+    /// The ancestor shortcut of new nodes off.
+    #[arg(long, verbatim_doc_comment)]
+    no_ancestors: bool,
     /// Print this manual.
     #[arg(short, long, action = clap::ArgAction::HelpLong)]
     help: Option<bool>,
@@ -187,6 +238,7 @@ fn one<R: dqrrt::Real>(
         tree: Vec::new(),
         checkpoints: r.checkpoints,
         cpu_ms: r.cpu_ms,
+        improvements: r.improvements,
     })
 }
 
@@ -209,15 +261,24 @@ fn real_main() -> Result<(), String> {
             cli::SCENARIO_FORMAT
         ))
     });
-    let scenarios: Vec<Scenario> = scenarios(&a)?
+    let mut scenarios: Vec<Scenario> = scenarios(&a)?
         .iter()
         .map(|s| s.with_chaser(a.chaser))
         .collect();
+    if a.anytime {
+        for s in &mut scenarios {
+            s.planner.max_nodes = a.max_nodes.unwrap_or(131_072);
+        }
+    }
     let f32 = a.precision == Precision::F32;
     let precision = if f32 { "f32" } else { "f64" };
     let max_neighbours = a.max_neighbours.unwrap_or(0);
     for s in &scenarios {
-        let iterations = a.iterations.unwrap_or(s.planner.max_iterations);
+        let iterations = if a.anytime {
+            a.iteration_checkpoints.iter().copied().max().unwrap_or(0)
+        } else {
+            a.iterations.unwrap_or(s.planner.max_iterations)
+        };
         for &seed in &a.seeds.0 {
             for &steering in &a.steering {
                 for &index in &a.index {
@@ -232,6 +293,17 @@ fn real_main() -> Result<(), String> {
                         checkpoint_every: if a.scaling { 1000 } else { 0 },
                         no_shortcut: a.no_shortcut,
                         max_neighbours,
+                        no_informed: a.no_informed,
+                        no_goal_edge: a.no_goal_edge,
+                        no_ancestors: a.no_ancestors,
+                        budget_ms: if a.anytime {
+                            a.checkpoints
+                                .iter()
+                                .copied()
+                                .fold(f64::MIN_POSITIVE, f64::max)
+                        } else {
+                            0.0
+                        },
                     };
                     let r = if f32 {
                         one::<f32>(s, o, index, x)?
@@ -258,6 +330,10 @@ fn real_main() -> Result<(), String> {
                         scaling_lines(&base, &r, s.planner.max_nodes);
                         continue;
                     }
+                    if a.anytime {
+                        anytime_line(&a, s, base, &r, steering);
+                        continue;
+                    }
                     let mut line = base;
                     let fields = json!({
                         "iterations": r.iterations,
@@ -280,6 +356,57 @@ fn real_main() -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// The --anytime line of a run (keys in `Args`' manual).
+fn anytime_line(
+    a: &Args,
+    s: &Scenario,
+    mut line: serde_json::Value,
+    r: &RunResult<f64>,
+    steering: dqrrt::Steering,
+) {
+    let imp = &r.improvements;
+    let at_ms: Vec<Option<f64>> = a
+        .checkpoints
+        .iter()
+        .map(|&c| imp.iter().filter(|e| e.0 <= c).last().map(|e| e.2))
+        .collect();
+    let at_it: Vec<Option<f64>> = a
+        .iteration_checkpoints
+        .iter()
+        .map(|&c| imp.iter().filter(|e| e.1 <= c).last().map(|e| e.2))
+        .collect();
+    merge(
+        &mut line,
+        json!({
+            "tool": "dqrrt",
+            "planner": format!("dqrrt-{}", steering_name(steering)),
+            "options": {
+                "shortcut": !a.no_shortcut,
+                "informed": !a.no_informed,
+                "goal_edge": !a.no_goal_edge,
+                "ancestors": !a.no_ancestors,
+            },
+            "max_nodes": s.planner.max_nodes,
+            "budget_ms": a.checkpoints.iter().copied().fold(0.0, f64::max),
+            "checkpoints_ms": a.checkpoints,
+            "cost_at": at_ms,
+            "iteration_checkpoints": a.iteration_checkpoints,
+            "cost_at_iterations": at_it,
+            "first_solution_ms": r.first_solution_ms,
+            "first_solution_iteration": r.first_solution_iteration,
+            "first_solution_cost": imp.first().map(|e| e.2),
+            "final_cost": r.cost,
+            "solved": r.solved,
+            "iterations": r.iterations,
+            "nodes": r.nodes,
+            "wall_ms": r.wall_ms,
+            "cpu_ms": r.cpu_ms,
+            "trace": imp.iter().map(|e| json!([e.0, e.2, e.1])).collect::<Vec<_>>(),
+        }),
+    );
+    println!("{line}");
 }
 
 fn merge(a: &mut serde_json::Value, b: serde_json::Value) {

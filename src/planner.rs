@@ -713,7 +713,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.index.insert(id, &new);
         self.index.grow(self.tree.nodes());
         self.consider_goal(id);
-        self.ancestor_shortcut(id);
+        self.ancestor_shortcut(id, reach);
         self.rewire_through(id);
         self.goal_edge(id);
     }

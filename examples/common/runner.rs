@@ -44,6 +44,10 @@ pub struct RunResult<R> {
     /// (Linux: `/proc/thread-self/schedstat`); on a loaded machine it is
     /// steadier than `wall_ms`.
     pub cpu_ms: Option<f64>,
+    /// `(wall ms since the planner was made, iterations, best cost)` at the
+    /// first solution and at every improvement after it (the construction
+    /// counts: the goal edge from the start can solve before the first step).
+    pub improvements: Vec<(f64, u32, f64)>,
 }
 
 /// Nanoseconds this thread has run on a CPU (the thread CPU clock, read
@@ -91,6 +95,16 @@ pub struct Extras {
     /// library's, 64); up to [`NARROW_K`] runs a `Planner` of that
     /// capacity, up to [`WIDE_K`] one of capacity [`WIDE_K`].
     pub max_neighbours: u32,
+    /// The planner's anytime steps off: informed sampling, the goal edge,
+    /// the ancestor shortcut (each on by default in the library).
+    pub no_informed: bool,
+    pub no_goal_edge: bool,
+    pub no_ancestors: bool,
+    /// Anytime mode: run until both this wall-clock budget (ms) and
+    /// `RunOptions::iterations` are spent, recording every improvement of
+    /// the best cost in `RunResult::improvements` (0: a plain run of
+    /// `RunOptions::iterations`).
+    pub budget_ms: f64,
 }
 
 /// The neighbour capacity of a default run: `Planner`'s default `K`.
@@ -194,6 +208,7 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
         keep_out: &zones,
     };
     let mut zone_order = vec![0u16; zones.len()];
+    let t_build = Instant::now();
     let mut planner: Planner<'_, R, I, K> = Planner::new(problem, config, &mut nodes, index)
         .map_err(|e| format!("invalid problem: {e}"))?;
     // many zones: each iteration reads only a slab of them (same plan)
@@ -202,7 +217,7 @@ fn run_impl<R: Real, I: NearestIndex<R>, const K: usize>(
     } else {
         0
     };
-    drive(s, o, x, planner, index_bytes + order_bytes)
+    drive(s, o, x, planner, index_bytes + order_bytes, t_build)
 }
 
 /// [`run_impl`] for a scenario with a body or ellipsoids: a `BodyWorld` of
@@ -227,10 +242,11 @@ fn run_body<R: Real, I: NearestIndex<R>, const K: usize>(
         keep_out: &[],
     };
     let world = BodyWorld::new(&body, &zones, &ellipsoids);
+    let t_build = Instant::now();
     let planner: Planner<'_, R, I, K, BodyWorld<'_, R>> =
         Planner::with_world(problem, config, nodes, index, world)
             .map_err(|e| format!("invalid problem: {e}"))?;
-    drive(s, o, x, planner, index_bytes)
+    drive(s, o, x, planner, index_bytes, t_build)
 }
 
 /// Runs `o.iterations` iterations of a built planner and collects what
@@ -241,10 +257,21 @@ fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
     x: Extras,
     mut planner: Planner<'_, R, I, K, W>,
     extra_bytes: usize,
+    t_build: Instant,
 ) -> Result<RunResult<R>, String> {
     let cpu0 = thread_cpu_ns();
     if x.no_shortcut {
         planner.set_path_shortcut(false);
+    }
+    planner.set_informed_sampling(!x.no_informed);
+    planner.set_ancestor_shortcut(!x.no_ancestors);
+    if x.no_goal_edge {
+        // the start's goal edge ran in `new`: rebuild the run without it
+        planner.set_goal_edge(false);
+        planner.reset();
+    }
+    if x.budget_ms > 0.0 {
+        return drive_anytime(s, o, x, planner, extra_bytes, t_build);
     }
     let t0 = Instant::now();
     let mut first_ms = None;
@@ -300,6 +327,71 @@ fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
         },
         checkpoints,
         cpu_ms,
+        improvements: Vec::new(),
+    })
+}
+
+/// [`drive`] in anytime mode: steps until both `x.budget_ms` and
+/// `o.iterations` are spent, recording every improvement of the best cost.
+fn drive_anytime<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
+    s: &Scenario,
+    o: RunOptions,
+    x: Extras,
+    mut planner: Planner<'_, R, I, K, W>,
+    extra_bytes: usize,
+    t_build: Instant,
+) -> Result<RunResult<R>, String> {
+    let cpu0 = thread_cpu_ns();
+    let mut improvements = Vec::new();
+    let mut best = planner.progress().best_cost.to_f64();
+    let mut first_ms = None;
+    if best.is_finite() {
+        let ms = t_build.elapsed().as_secs_f64() * 1e3;
+        first_ms = Some(ms);
+        improvements.push((ms, 0, best));
+    }
+    loop {
+        let p = planner.step();
+        let c = p.best_cost.to_f64();
+        let ms = t_build.elapsed().as_secs_f64() * 1e3;
+        if c < best {
+            best = c;
+            first_ms.get_or_insert(ms);
+            improvements.push((ms, p.iterations, c));
+        }
+        if p.iterations >= o.iterations && ms >= x.budget_ms {
+            break;
+        }
+    }
+    let wall_ms = t_build.elapsed().as_secs_f64() * 1e3;
+    let cpu_ms = match (cpu0, thread_cpu_ns()) {
+        (Some(a), Some(b)) => Some(b.saturating_sub(a) as f64 * 1e-6),
+        _ => None,
+    };
+    let p = planner.progress();
+    let mut path = Vec::new();
+    if let Some(n) = planner.path_len() {
+        path = vec![Pose::IDENTITY; n];
+        planner.path(&mut path).map_err(|e| e.to_string())?;
+    }
+    let bytes = core::mem::size_of::<Planner<'_, R, I, K, W>>()
+        + s.planner.max_nodes * core::mem::size_of::<Node<R>>()
+        + extra_bytes;
+    Ok(RunResult {
+        solved: p.solved,
+        iterations: p.iterations,
+        nodes: p.nodes,
+        cost: planner.best_cost(),
+        wall_ms,
+        first_solution_iteration: planner.first_solution_iteration(),
+        first_solution_ms: first_ms,
+        path,
+        bytes,
+        cost_trace: Vec::new(),
+        tree: Vec::new(),
+        checkpoints: Vec::new(),
+        cpu_ms,
+        improvements,
     })
 }
 

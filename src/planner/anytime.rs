@@ -38,7 +38,7 @@ use crate::tree::NodeId;
 use crate::world::{EdgeQuery, Scope, World};
 
 /// Most ancestors of a new node's parent that the ancestor shortcut tries.
-pub const ANCESTOR_DEPTH: u32 = 4;
+pub const ANCESTOR_DEPTH: u32 = 1;
 
 /// Most nodes one iteration adds: the new node, then the goal edge's corner
 /// pose and the goal pose.
@@ -122,21 +122,41 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     }
 
     /// Hangs the new leaf `v` on its parent's ancestors while that is cheaper
-    /// and the edge is free (at most [`ANCESTOR_DEPTH`] tries).
-    pub(super) fn ancestor_shortcut(&mut self, v: NodeId) {
+    /// and the edge is free (at most [`ANCESTOR_DEPTH`] tries). `reach` is
+    /// the translation the world was prepared for around `v`; it is widened
+    /// to the farthest ancestor tried, so the checks stay in the prepared
+    /// region (the rewiring after it still is: the region only grew).
+    pub(super) fn ancestor_shortcut(&mut self, v: NodeId, reach: R) {
         if !self.anytime.ancestors {
             return;
         }
         let pose = *self.tree.get(v).pose();
-        let mut up = self
+        let first = self
             .tree
             .get(v)
             .parent()
             .and_then(|p| self.tree.get(p).parent());
+        let (mut far, mut up) = (reach, first);
+        for _ in 0..ANCESTOR_DEPTH {
+            let Some(g) = up else { break };
+            far = far.max(
+                self.tree
+                    .get(g)
+                    .pose()
+                    .translation
+                    .distance(pose.translation),
+            );
+            up = self.tree.get(g).parent();
+        }
+        if far > reach {
+            self.world.prepare(&self.limits, &pose, far);
+        }
+        let mut up = first;
         for _ in 0..ANCESTOR_DEPTH {
             let Some(g) = up else { return };
-            let c = self.tree.get(g).cost() + self.metric.distance(self.tree.get(g).pose(), &pose);
-            if !(c < self.tree.get(v).cost()) || !self.edge_free_anywhere(g, &pose) {
+            let gp = *self.tree.get(g).pose();
+            let c = self.tree.get(g).cost() + self.metric.distance(&gp, &pose);
+            if !(c < self.tree.get(v).cost()) || !self.edge_free(g, &gp, &pose) {
                 return;
             }
             self.reparent(v, g, c);
