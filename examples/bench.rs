@@ -370,12 +370,12 @@ fn anytime_line(
     let at_ms: Vec<Option<f64>> = a
         .checkpoints
         .iter()
-        .map(|&c| imp.iter().filter(|e| e.0 <= c).last().map(|e| e.2))
+        .map(|&c| imp.iter().rev().find(|e| e.0 <= c).map(|e| e.2))
         .collect();
     let at_it: Vec<Option<f64>> = a
         .iteration_checkpoints
         .iter()
-        .map(|&c| imp.iter().filter(|e| e.1 <= c).last().map(|e| e.2))
+        .map(|&c| imp.iter().rev().find(|e| e.1 <= c).map(|e| e.2))
         .collect();
     merge(
         &mut line,

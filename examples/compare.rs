@@ -224,6 +224,11 @@ struct Row {
     /// With a body: the share of the path's sampled poses where attitude
     /// decides (see [`BodyGap::attitude_share`]).
     attitude: Option<f64>,
+    /// The motion-length cost of the path: `w_t` times the translation's
+    /// arc length along the flown motion (helix or line) plus `w_r` times
+    /// the half angles swept. The planner's cost charges each edge its chord
+    /// instead; a screw edge's helix is longer than its chord.
+    motion_cost: Option<f64>,
 }
 
 impl Row {
@@ -236,7 +241,7 @@ const CSV_HEADER: &str = "scenario,steering,seed,iterations,solved,nodes,first_s
 first_solution_ms,wall_ms,us_per_iteration,cost,path_poses,translation_length_m,chord_length_m,\
 rotation_angle_rad,direct_rotation_rad,excess_rotation_rad,linear_turn_sum_rad,linear_turn_max_rad,\
 linear_turn_total_rad,body_turn_total_rad,angular_turn_sum_rad,angular_turn_max_rad,screw_axis_angle_mean_rad,\
-screw_axis_distance_mean_m,screw_axis_pairs,min_clearance_m";
+screw_axis_distance_mean_m,screw_axis_pairs,min_clearance_m,motion_cost";
 
 fn opt<T: ToString>(x: Option<T>) -> String {
     x.map_or(String::new(), |v| v.to_string())
@@ -275,6 +280,7 @@ fn csv_line(scenario: &str, r: &Row) -> String {
         f(|m| m.screw_axis_distance_mean),
         opt(m.map(|m| m.screw_axis_pairs)),
         f(|m| m.min_clearance),
+        opt(r.motion_cost),
     ] {
         s.push(',');
         s.push_str(&v);
@@ -307,6 +313,9 @@ fn measures() -> Vec<Measure> {
         }),
         ("time to first solution (ms)", |r| r.run.first_solution_ms),
         ("final cost (metric)", |r| r.run.cost),
+        ("motion-length cost (w_t arc + w_r half angle)", |r| {
+            r.motion_cost
+        }),
         ("path poses", |r| r.metrics.map(|_| r.run.path.len() as f64)),
         ("translation length, actual motion (m)", |r| {
             r.metrics.map(|m| m.translation_length)
@@ -579,12 +588,16 @@ fn real_main() -> Result<ExitCode, String> {
                 .as_ref()
                 .filter(|_| run.solved)
                 .and_then(|g| g.attitude_share(steering, &run.path, CLEARANCE_SPACING));
+            let motion_cost = metrics.map(|m| {
+                sc.planner.w_t * m.translation_length + sc.planner.w_r * 0.5 * m.rotation_angle
+            });
             rows.push(Row {
                 steering,
                 seed,
                 run,
                 metrics,
                 attitude,
+                motion_cost,
             });
         }
     }

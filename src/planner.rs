@@ -2,7 +2,8 @@
 //!
 //! Heads up: read [`Planner::step`] first; it is one RRT* iteration
 //! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
-//! 1. sample a pose (the goal with probability `goal_bias`);
+//! 1. sample a pose (the goal with probability `goal_bias`; once solved, a
+//!    pose of the informed set, see [`informed`](crate::informed));
 //! 2. find the nearest node in the metric and steer toward the sample: the
 //!    pose at `alpha = min(1, max_step / d)` along the edge (exactly
 //!    `max_step` away for decoupled edges; a screw edge's chord is not
@@ -17,6 +18,11 @@
 //! 4. rewire: every neighbour that the new node would make cheaper, and whose
 //!    edge from the new node is free, is moved under it; the cost change is
 //!    propagated to its subtree;
+//!    Before rewiring, the new node is hung on its grandparent when that is
+//!    cheaper and free (the ancestor shortcut); after it, the new node tries
+//!    the edge to the goal pose when that would lower the best cost (the goal
+//!    edge; the start tries it when the planner is made): see the
+//!    `anytime` steps' docs ([`set_goal_edge`](Planner::set_goal_edge));
 //! 5. keep the cheapest node inside the goal region;
 //! 6. once solved, shorten the best path by one step (see below).
 //!
@@ -24,7 +30,7 @@
 //! sample instead of a new node ("rewire only"), so the tree still improves.
 //! Once a node is in the goal region, step 1 stops sampling the goal: a goal
 //! sample would only add a copy of an existing pose (OMPL's RRT* does the
-//! same).
+//! same); the goal edge keeps trying the goal pose itself.
 //!
 //! # Best-path shortcut (step 6)
 //! A cursor walks the best path from the goal end toward the root. Each
@@ -54,7 +60,14 @@
 //! distances for deferred neighbours, in at most `2K + 3` choose-parent
 //! rounds of `O(K)` each; the shortcut adds one
 //! edge check (its chord is at most the bounds' diagonal) and one more
-//! propagation of at most `n` nodes. Most of that bound is never spent:
+//! propagation of at most `n` nodes. The anytime steps add at most
+//! [`INFORMED_TRIES`] tries of the informed sampler (a few square roots and
+//! trigonometric functions each), [`ANCESTOR_DEPTH`] edge checks and one
+//! propagation of the ancestor shortcut, and three edge checks, one pose
+//! check, two node inserts and one propagation of at most `n` nodes for the
+//! goal edge (each of the bounds' diagonal at most, times `pi/2` for a
+//! helix); one iteration adds at most [`MAX_NODES_PER_STEP`] nodes. Most of
+//! that bound is never spent:
 //! see the sphere world's broad phase ([`world`](crate::world)).
 //! Nothing else loops; nothing allocates; nothing recurses.
 //!
@@ -63,7 +76,10 @@
 //! `cost(v) + d(v, x) < cost(x)`. If `x` were an ancestor of `v`, then
 //! `cost(v) >= cost(x)` (edge costs are non-negative and float addition of a
 //! non-negative number never decreases), so the test fails. The shortcut
-//! hangs a node on its own grandparent, which is never in its subtree.
+//! and the ancestor shortcut hang a node on one of its own ancestors, which
+//! is never in its subtree; the goal edge hangs the goal node on a node `v`
+//! only when `cost(v) + d(v, goal) < cost(goal node)`, which fails for any
+//! `v` below it.
 
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
