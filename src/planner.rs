@@ -20,8 +20,9 @@
 //!    propagated to its subtree;
 //!    Before rewiring, the new node is hung on its grandparent when that is
 //!    cheaper and free (the ancestor shortcut); after it, the new node tries
-//!    the edge to the goal pose when that would lower the best cost (the goal
-//!    edge; the start tries it when the planner is made): see the
+//!    the edge to the nearest pose of the goal region when that would lower
+//!    the best cost (the goal edge; the start tries it when the planner is
+//!    made): see the
 //!    `anytime` steps' docs ([`set_goal_edge`](Planner::set_goal_edge));
 //! 5. keep the cheapest node inside the goal region;
 //! 6. once solved, shorten the best path by one step (see below).
@@ -30,7 +31,7 @@
 //! sample instead of a new node ("rewire only"), so the tree still improves.
 //! Once a node is in the goal region, step 1 stops sampling the goal: a goal
 //! sample would only add a copy of an existing pose (OMPL's RRT* does the
-//! same); the goal edge keeps trying the goal pose itself.
+//! same); the goal edge keeps trying the goal region itself.
 //!
 //! # Best-path shortcut (step 6)
 //! A cursor walks the best path from the goal end toward the root. Each
@@ -66,7 +67,7 @@
 //! propagation of the ancestor shortcut, and three edge checks, one pose
 //! check, two node inserts and one propagation of at most `n` nodes for the
 //! goal edge (each of the bounds' diagonal at most, times `pi/2` for a
-//! helix); one iteration adds at most [`MAX_NODES_PER_STEP`] nodes. Most of
+//! helix; two pose checks); one iteration adds at most [`MAX_NODES_PER_STEP`] nodes. Most of
 //! that bound is never spent:
 //! see the sphere world's broad phase ([`world`](crate::world)).
 //! Nothing else loops; nothing allocates; nothing recurses.
@@ -77,9 +78,7 @@
 //! `cost(v) >= cost(x)` (edge costs are non-negative and float addition of a
 //! non-negative number never decreases), so the test fails. The shortcut
 //! and the ancestor shortcut hang a node on one of its own ancestors, which
-//! is never in its subtree; the goal edge hangs the goal node on a node `v`
-//! only when `cost(v) + d(v, goal) < cost(goal node)`, which fails for any
-//! `v` below it.
+//! is never in its subtree; the goal edge only adds new leaves.
 
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
@@ -93,7 +92,7 @@ use crate::tree::{Node, NodeId, Tree};
 use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
 
 mod anytime;
-pub use anytime::{ANCESTOR_DEPTH, INFORMED_TRIES, MAX_NODES_PER_STEP};
+pub use anytime::{ANCESTOR_DEPTH, GOAL_INSET, INFORMED_TRIES, MAX_NODES_PER_STEP};
 
 /// How the neighbourhood radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -228,11 +227,6 @@ pub struct Planner<
     anytime: anytime::Anytime,
     /// The informed sampler of the problem.
     informed: crate::informed::Informed<R>,
-    /// The node at the goal pose that the goal edge added, if any.
-    goal_node: Option<NodeId>,
-    /// The goal pose clears the constraints by the margin (the goal edge may
-    /// end there).
-    goal_free: bool,
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
@@ -390,10 +384,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
                 problem.goal_tolerance,
                 metric,
             ),
-            goal_node: None,
-            goal_free: false,
         };
-        p.goal_free = p.world.pose_free(&p.limits, &problem.goal, Scope::Anywhere);
         p.consider_goal(0);
         p.goal_edge(0);
         Ok(p)
@@ -418,7 +409,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.best = None;
         self.first_solution_iteration = None;
         self.sc = Shortcut::new();
-        self.goal_node = None;
         self.consider_goal(0);
         self.goal_edge(0);
     }

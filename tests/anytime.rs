@@ -21,12 +21,16 @@ fn load(name: &str) -> Scenario {
     Scenario::parse(text).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
-/// The start-goal metric distance from the scenario file's numbers, with the
-/// checker's own quaternion arithmetic (not the crate's).
-fn start_goal_distance(sc: &Scenario) -> f64 {
-    let (_, start, goal, _) = sc.parts::<f64>();
+/// The least cost from the start into the goal region pulled
+/// `GOAL_INSET` inside its tolerances, `w_t (|t_s - t_g| - tol_t') +
+/// w_r (a(q_s, q_g) - tol_r' / 2)`, from the scenario file's numbers with
+/// the checker's own quaternion arithmetic (not the crate's).
+fn start_region_distance(sc: &Scenario) -> f64 {
+    let (_, start, goal, tol) = sc.parts::<f64>();
     let (a, b) = (checker::p64(&start), checker::p64(&goal));
-    sc.planner.w_t * checker::dist(a.t, b.t) + sc.planner.w_r * checker::half_angle(a.q, b.q)
+    let keep = 1.0 - dqrrt::planner::GOAL_INSET;
+    sc.planner.w_t * (checker::dist(a.t, b.t) - keep * tol.translation)
+        + sc.planner.w_r * (checker::half_angle(a.q, b.q) - keep * tol.rotation / 2.0)
 }
 
 fn path_of(p: &Planner<'_, f64>) -> Vec<Pose<f64>> {
@@ -39,9 +43,10 @@ fn path_of(p: &Planner<'_, f64>) -> Vec<Pose<f64>> {
 /// clutter-300's straight start-goal line is free. With screw steering the
 /// start-goal screw is a helix, but the goal edge's corner path (the straight
 /// line, then a turn in place) has the same chord cost: the planner is solved
-/// before its first iteration, at exactly the start-goal metric distance.
+/// before its first iteration, at exactly the metric's lower bound into the
+/// (inset) goal region: nothing can be cheaper.
 #[test]
-fn clutter_300_screw_is_solved_at_the_start_goal_distance_when_made() {
+fn clutter_300_is_solved_at_the_lower_bound_when_made() {
     let sc = load("clutter-300");
     let zones = sc.spheres::<f64>();
     let (bounds, start, goal, goal_tolerance) = sc.parts::<f64>();
@@ -59,7 +64,7 @@ fn clutter_300_screw_is_solved_at_the_start_goal_distance_when_made() {
             .unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(p.first_solution_iteration(), Some(0), "{steering:?}");
         let cost = p.best_cost().unwrap_or(f64::INFINITY);
-        let want = start_goal_distance(&sc);
+        let want = start_region_distance(&sc);
         assert!(
             (cost - want).abs() <= 1e-9 * want,
             "{steering:?}: cost {cost}, start-goal distance {want}"
@@ -141,8 +146,9 @@ fn the_anytime_steps_can_be_switched_off() {
 
 /// The median best cost over seeds 1-5 (screw steering, an arena that does
 /// not fill) is strictly lower after 100,000 iterations than after 4,000, on
-/// multi-obstacle-3d, narrow-gap and clutter-300; every final path passes the
-/// checker. Release only:
+/// multi-obstacle-3d and narrow-gap; clutter-300 is at its lower bound from
+/// the start (test above), so there it must stay there. Every final path
+/// passes the checker. Release only:
 /// `cargo test --release --features _slow --test anytime`
 #[cfg(feature = "_slow")]
 #[test]
@@ -185,6 +191,11 @@ fn median_cost_falls_between_4k_and_100k_iterations() {
             v[v.len() / 2]
         };
         let (a, b) = (median(&mut at4k), median(&mut at100k));
-        assert!(b < a, "{name}: median {a} at 4k, {b} at 100k");
+        if name == "clutter-300" {
+            let lb = start_region_distance(&sc);
+            assert!((a - lb).abs() <= 1e-9 * lb && b == a, "{name}: {a}, {b}");
+        } else {
+            assert!(b < a, "{name}: median {a} at 4k, {b} at 100k");
+        }
     }
 }

@@ -151,7 +151,18 @@ fn valid_problem_solves() {
         let mut nodes = vec![Node::<R>::EMPTY; CAP];
         let mut p = P::new(problem(&z), config(), &mut nodes, Linear).expect("accepted");
         let path = solve_and_verify(&mut p, &z);
-        assert!(path.len() >= 3, "the sphere forces a detour");
+        // the straight start-goal segment crosses the sphere: a path of one
+        // edge must be a screw edge that bends round it (this one's helix is
+        // a quarter turn about z, whose arc passes 2.49 m off the axis)
+        if let [a, b] = path[..] {
+            let mid = dqrrt::Edge::new(Steering::Screw, &a, &b).at(R::HALF);
+            assert!(
+                mid.translation.norm() > R::from_f64(2.0),
+                "a one-edge path through the sphere"
+            );
+        } else {
+            assert!(path.len() >= 3, "a path of {} poses", path.len());
+        }
     }
     both(case::<f32>, case::<f64>);
 }
@@ -571,7 +582,7 @@ fn iteration_counts_zero_and_budget_splitting() {
         let mut pa = P::new(problem(&z), config(), &mut a, Linear).expect("accepted");
         let before = pa.progress();
         assert_eq!(pa.run(0), before);
-        assert_eq!(pa.nodes().len(), 1);
+        assert_eq!(pa.nodes().len(), before.nodes as usize);
         let one = pa.run(400);
         assert!(one.full && one.iterations == 400);
         let mut b = vec![Node::<R>::EMPTY; 32];
@@ -690,9 +701,14 @@ fn zero_tolerances_and_zero_knobs() {
             rotation: R::ZERO,
         };
         let mut pl = P::new(p, c, &mut nodes, Linear).expect("accepted");
+        // the goal edge reaches the exact goal pose itself
+        assert!(pl.run(300).solved, "the goal edge missed an exact goal");
+        solve_and_verify(&mut pl, &z);
+        pl.set_goal_edge(false);
+        pl.reset();
         assert!(
             !pl.run(300).solved,
-            "without goal bias an exact goal is never sampled"
+            "without goal bias and the goal edge an exact goal is never sampled"
         );
     }
     both(case::<f32>, case::<f64>);

@@ -14,21 +14,25 @@
 //!   best path's, gets near-visibility-graph costs.
 //! - The **goal edge** (BIT*'s first batch tries the start-goal edge; RRT
 //!   planners' goal connection): a new node whose cost plus its metric
-//!   distance to the goal beats the best cost tries the edge to the goal
-//!   pose; the first such edge adds the goal pose as a node, later ones hang
-//!   that node on the new node. The start tries it when the planner is made.
+//!   distance to the nearest pose of the goal region beats the best cost
+//!   tries the edge to that pose, and adds it as a node when free (for
+//!   screw steering, whose edge is a helix, also the straight line at the
+//!   node's rotation then a turn in place: the same chord cost). The start
+//!   tries it when the planner is made, so a free start-goal motion is found
+//!   before the first iteration at the region's lower bound.
 //! - **Informed sampling** ([`Informed`](crate::informed::Informed)): once
 //!   solved, poses are drawn uniformly from the set that can still lower the
 //!   cost, rotation included; after [`INFORMED_TRIES`] failed tries, from the
 //!   whole space.
 //!
 //! # Work
-//! The goal edge is one edge check of at most the bounds' diagonal (a screw
-//! edge's helix at most `pi/2` of that), tried at most once per new node;
+//! The goal edge is at most two pose checks and three edge checks of at
+//! most the bounds' diagonal each (a screw edge's helix at most `pi/2` of
+//! that), tried at most once per new node, adding at most two nodes;
 //! the ancestor shortcut at most [`ANCESTOR_DEPTH`] edge checks of the same
 //! bound; the informed sampler at most [`INFORMED_TRIES`] tries of a few
-//! square roots and trigonometric functions each. Rewiring the goal node
-//! propagates at most its subtree. None allocates or recurses.
+//! square roots and trigonometric functions each. None allocates or
+//! recurses.
 
 use super::{Planner, Real};
 use crate::math::dual_quat::Pose;
@@ -43,6 +47,10 @@ pub const ANCESTOR_DEPTH: u32 = 1;
 /// Most nodes one iteration adds: the new node, then the goal edge's corner
 /// pose and the goal pose.
 pub const MAX_NODES_PER_STEP: u32 = 3;
+
+/// How far inside both goal tolerances (a fraction of each) the goal edge's
+/// target lies, so that rounding keeps it in the region.
+pub const GOAL_INSET: f64 = 1e-3;
 
 /// Most tries of the informed sampler per sample before the plain sampler.
 pub const INFORMED_TRIES: u32 = 32;
@@ -164,42 +172,72 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         }
     }
 
-    /// Tries the edge from node `v` to the goal pose when it would lower the
-    /// best cost: the first free one adds the goal pose as a node, later ones
-    /// hang that node on `v`.
-    pub(super) fn goal_edge(&mut self, v: NodeId) {
-        if !self.anytime.goal_edge || !self.goal_free || Some(v) == self.goal_node {
-            return;
-        }
+    /// The pose of the goal region nearest `from` in the metric, pulled
+    /// [`GOAL_INSET`] inside both tolerances (so that rounding keeps it in the
+    /// region): the goal's translation moved toward `from` by the translation
+    /// tolerance, the goal's rotation turned toward `from`'s by half the
+    /// full-angle tolerance (the metric's half angle). `None` when `from` is
+    /// in the region already.
+    fn goal_target(&self, from: &Pose<R>) -> Option<Pose<R>> {
         let goal = self.problem.goal;
-        let from = *self.tree.get(v).pose();
-        let d = self.metric.distance(&from, &goal);
-        if !(d > R::ZERO) {
-            return;
+        let tol = self.problem.goal_tolerance;
+        if tol.contains(&goal, from) {
+            return None;
         }
-        let c = self.tree.get(v).cost() + d;
-        let beats = match (self.goal_node, self.best_cost()) {
-            (Some(g), _) => c < self.tree.get(g).cost(),
-            (None, Some(b)) => c < b,
-            (None, None) => true,
+        let keep = R::ONE - R::from_f64(GOAL_INSET);
+        let dt = from.translation - goal.translation;
+        let dist = dt.norm();
+        let step = (tol.translation * keep).min(dist);
+        let translation = if dist > R::ZERO {
+            goal.translation + dt.scale(step / dist)
+        } else {
+            goal.translation
         };
-        if !beats {
+        let a = goal.rotation.half_angle_to(from.rotation);
+        let turn = (tol.rotation * R::HALF * keep).min(a);
+        let rotation = if a > R::ZERO {
+            goal.rotation.slerp(from.rotation, turn / a)
+        } else {
+            goal.rotation
+        };
+        let target = Pose::try_new(translation, rotation)?;
+        // rounding could still leave it outside: then the goal pose itself
+        Some(if tol.contains(&goal, &target) {
+            target
+        } else {
+            goal
+        })
+    }
+
+    /// Tries the edge from node `v` to the nearest pose of the goal region
+    /// ([`goal_target`](Self::goal_target)) when it would lower the best
+    /// cost, and adds that pose as a node under `v` when it is free.
+    pub(super) fn goal_edge(&mut self, v: NodeId) {
+        if !self.anytime.goal_edge || self.tree.len() as usize >= self.tree.capacity() {
             return;
         }
-        if self.edge_free_anywhere(v, &goal) {
-            self.hang_goal(v, c);
+        let from = *self.tree.get(v).pose();
+        let Some(target) = self.goal_target(&from) else {
+            return;
+        };
+        let c = self.tree.get(v).cost() + self.metric.distance(&from, &target);
+        if !self.beats(c) || !self.world.pose_free(&self.limits, &target, Scope::Anywhere) {
+            return;
+        }
+        if self.edge_free_anywhere(v, &target) {
+            self.add_node(target, c, v);
             return;
         }
         // a screw edge between poses of different rotation is a helix; the
         // same chord cost is reached by the straight line at `v`'s rotation
-        // and a turn in place at the goal (the metric adds the two terms)
+        // and a turn in place at the target (the metric adds the two terms)
         if self.config.steering != crate::space::Steering::Screw
             || self.tree.len() as usize + 2 > self.tree.capacity()
         {
             return;
         }
         let corner = Pose {
-            translation: goal.translation,
+            translation: target.translation,
             rotation: from.rotation,
         };
         if !self.world.pose_free(&self.limits, &corner, Scope::Anywhere)
@@ -208,52 +246,37 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             return;
         }
         let cc = self.tree.get(v).cost() + self.metric.distance(&from, &corner);
-        let c2 = cc + self.metric.distance(&corner, &goal);
+        let c2 = cc + self.metric.distance(&corner, &target);
         let corner_ok = self.world.edge_free(
             &self.limits,
             &EdgeQuery {
                 steering: self.config.steering,
                 from: &corner,
-                to: &goal,
+                to: &target,
                 from_checked: true,
                 scope: Scope::Anywhere,
             },
         );
-        if !corner_ok || !(c2 < c + c * R::from_f64(1e-9) + R::from_f64(1e-9)) {
+        if !corner_ok || !self.beats(c2) {
             return;
         }
-        let Ok(k) = self.tree.push(corner, cc, v) else {
-            return;
-        };
-        self.index.insert(k, &corner);
-        self.index.grow(self.tree.nodes());
-        self.consider_goal(k);
-        let beats = match (self.goal_node, self.best_cost()) {
-            (Some(g), _) => c2 < self.tree.get(g).cost(),
-            (None, Some(b)) => c2 < b,
-            (None, None) => true,
-        };
-        if beats {
-            self.hang_goal(k, c2);
+        if let Some(k) = self.add_node(corner, cc, v) {
+            self.add_node(target, c2, k);
         }
     }
 
-    /// Adds the goal pose as a node under `v` at cost `c`, or, once it is a
-    /// node, hangs it on `v` (cheaper: `v` is not below it, since its cost
-    /// would then be at least the goal node's).
-    fn hang_goal(&mut self, v: NodeId, c: R) {
-        let goal = self.problem.goal;
-        match self.goal_node {
-            Some(g) => self.reparent(g, v, c),
-            None => {
-                let Ok(id) = self.tree.push(goal, c, v) else {
-                    return;
-                };
-                self.index.insert(id, &goal);
-                self.index.grow(self.tree.nodes());
-                self.goal_node = Some(id);
-                self.consider_goal(id);
-            }
-        }
+    /// Would a path of cost `c` into the goal region beat the best one?
+    fn beats(&self, c: R) -> bool {
+        self.best_cost().is_none_or(|b| c < b)
+    }
+
+    /// Adds a node (the goal edge's: not a neighbour of this iteration's
+    /// pose, so no rewiring) and watches the goal region.
+    fn add_node(&mut self, pose: Pose<R>, cost: R, parent: NodeId) -> Option<NodeId> {
+        let id = self.tree.push(pose, cost, parent).ok()?;
+        self.index.insert(id, &pose);
+        self.index.grow(self.tree.nodes());
+        self.consider_goal(id);
+        Some(id)
     }
 }
