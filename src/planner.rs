@@ -21,8 +21,8 @@
 //!    Before rewiring, the new node is hung on its grandparent when that is
 //!    cheaper and free (the ancestor shortcut); after it, the new node tries
 //!    the edge to the nearest pose of the goal region when that would lower
-//!    the best cost (the goal edge; the start tries it when the planner is
-//!    made): see the
+//!    the best cost (the goal edge; the start tries it in the first
+//!    iteration, which does nothing else when that solves): see the
 //!    `anytime` steps' docs ([`set_goal_edge`](Planner::set_goal_edge));
 //! 5. keep the cheapest node inside the goal region;
 //! 6. once solved, shorten the best path by one step (see below).
@@ -386,7 +386,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             ),
         };
         p.consider_goal(0);
-        p.goal_edge(0);
         Ok(p)
     }
 
@@ -410,7 +409,6 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.first_solution_iteration = None;
         self.sc = Shortcut::new();
         self.consider_goal(0);
-        self.goal_edge(0);
     }
 
     /// Turns the best-path shortcut (step 6 of the module docs) on or off;
@@ -608,6 +606,16 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
 
     /// One RRT* iteration.
     fn iterate(&mut self) {
+        // the first iteration tries the start's goal edge; when it solves,
+        // that is the iteration's work (so it adds at most two nodes)
+        if self.iterations == 0 {
+            // counted first, so that a solution here is iteration 1's
+            self.iterations = 1;
+            if self.start_goal_edge() {
+                return;
+            }
+            self.iterations = 0;
+        }
         self.extend();
         if self.shortcut_on {
             self.shortcut();

@@ -43,8 +43,9 @@ fn path_of(p: &Planner<'_, f64>) -> Vec<Pose<f64>> {
 /// clutter-300's straight start-goal line is free. With screw steering the
 /// start-goal screw is a helix, but the goal edge's corner path (the straight
 /// line, then a turn in place) has the same chord cost: the planner is solved
-/// before its first iteration, at exactly the metric's lower bound into the
-/// (inset) goal region: nothing can be cheaper.
+/// in its first iteration (a new planner holds only the start), at exactly
+/// the metric's lower bound into the (inset) goal region: nothing can be
+/// cheaper.
 #[test]
 fn clutter_300_is_solved_at_the_lower_bound_when_made() {
     let sc = load("clutter-300");
@@ -60,9 +61,11 @@ fn clutter_300_is_solved_at_the_lower_bound_when_made() {
     for steering in [Steering::Screw, Steering::Decoupled] {
         let config = sc.config::<f64>(steering, 1);
         let mut nodes = vec![Node::<f64>::EMPTY; sc.planner.max_nodes];
-        let p: Planner<'_, f64> = Planner::new(problem, config, &mut nodes, dqrrt::Linear)
+        let mut p: Planner<'_, f64> = Planner::new(problem, config, &mut nodes, dqrrt::Linear)
             .unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!(p.first_solution_iteration(), Some(0), "{steering:?}");
+        assert_eq!(p.nodes().len(), 1);
+        p.step();
+        assert_eq!(p.first_solution_iteration(), Some(1), "{steering:?}");
         let cost = p.best_cost().unwrap_or(f64::INFINITY);
         let want = start_region_distance(&sc);
         assert!(
@@ -83,9 +86,8 @@ fn clutter_300_is_solved_at_the_lower_bound_when_made() {
     }
 }
 
-/// Each step has a switch: with the goal edge off (and the planner reset,
-/// since making it already tried the start), clutter-300 is not solved
-/// before the first iteration; informed sampling and the ancestor shortcut
+/// Each step has a switch: with the goal edge off, clutter-300 is not
+/// solved in the first iteration; informed sampling and the ancestor shortcut
 /// off change the plan of multi-obstacle-3d.
 #[test]
 fn the_anytime_steps_can_be_switched_off() {
@@ -104,7 +106,7 @@ fn the_anytime_steps_can_be_switched_off() {
     let mut p: Planner<'_, f64> =
         Planner::new(problem, config, &mut nodes, dqrrt::Linear).unwrap_or_else(|e| panic!("{e}"));
     p.set_goal_edge(false);
-    p.reset();
+    p.step();
     assert!(p.best_cost().is_none());
 
     let sc = load("multi-obstacle-3d");

@@ -45,8 +45,7 @@ pub struct RunResult<R> {
     /// steadier than `wall_ms`.
     pub cpu_ms: Option<f64>,
     /// `(wall ms since the planner was made, iterations, best cost)` at the
-    /// first solution and at every improvement after it (the construction
-    /// counts: the goal edge from the start can solve before the first step).
+    /// first solution and at every improvement after it.
     pub improvements: Vec<(f64, u32, f64)>,
 }
 
@@ -265,11 +264,7 @@ fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
     }
     planner.set_informed_sampling(!x.no_informed);
     planner.set_ancestor_shortcut(!x.no_ancestors);
-    if x.no_goal_edge {
-        // the start's goal edge ran in `new`: rebuild the run without it
-        planner.set_goal_edge(false);
-        planner.reset();
-    }
+    planner.set_goal_edge(!x.no_goal_edge);
     if x.budget_ms > 0.0 {
         return drive_anytime(s, o, x, planner, extra_bytes, t_build);
     }

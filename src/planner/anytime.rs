@@ -18,8 +18,9 @@
 //!   tries the edge to that pose, and adds it as a node when free (for
 //!   screw steering, whose edge is a helix, also the straight line at the
 //!   node's rotation then a turn in place: the same chord cost). The start
-//!   tries it when the planner is made, so a free start-goal motion is found
-//!   before the first iteration at the region's lower bound.
+//!   tries it in the first iteration (which then does nothing else when it
+//!   succeeds), so a free start-goal motion is found in iteration 1 at the
+//!   region's lower bound. A new planner still holds only the start.
 //! - **Informed sampling** ([`Informed`](crate::informed::Informed)): once
 //!   solved, poses are drawn uniformly from the set that can still lower the
 //!   cost, rotation included; after [`INFORMED_TRIES`] failed tries, from the
@@ -263,6 +264,14 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         if let Some(k) = self.add_node(corner, cc, v) {
             self.add_node(target, c2, k);
         }
+    }
+
+    /// The first iteration's goal edge from the start: `true` when it added
+    /// nodes (then it is that iteration's whole work).
+    pub(super) fn start_goal_edge(&mut self) -> bool {
+        let before = self.tree.len();
+        self.goal_edge(0);
+        self.tree.len() != before
     }
 
     /// Would a path of cost `c` into the goal region beat the best one?
