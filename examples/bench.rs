@@ -50,8 +50,9 @@ use std::process::ExitCode;
 /// planner ("dqrrt-screw" or "dqrrt-decoupled"), scenario, seed, steering, index,
 /// precision, options (shortcut, informed, goal_edge, ancestors), max_nodes, budget_ms,
 /// checkpoints_ms, cost_at (the best cost at each wall-clock checkpoint, null while
-/// unsolved; the clock starts before the planner is made), iteration_checkpoints, cost_at_iterations (the best cost after
-/// that many iterations: deterministic, the same on every machine), first_solution_ms,
+/// unsolved; the clock starts before the planner is made), iteration_checkpoints,
+/// cost_at_iterations (the best cost after that many iterations: deterministic, the
+/// same on every machine), first_solution_ms,
 /// first_solution_iteration, first_solution_cost, final_cost, solved, iterations, nodes,
 /// wall_ms, cpu_ms, and trace ([wall ms, cost, iterations] at the first solution and at
 /// every improvement).
