@@ -2,8 +2,9 @@
 //!
 //! Heads up: read [`Planner::step`] first; it is one RRT* iteration
 //! (Karaman & Frazzoli 2011, with the seed paper's dual-quaternion steering):
-//! 1. sample a pose (the goal with probability `goal_bias`; a world may
-//!    guide the other samples, [`World::guide`]);
+//! 1. sample a pose (the goal with probability `goal_bias`; once solved, a
+//!    pose of the informed set, see [`informed`](crate::informed); a world
+//!    may guide the uniform samples, [`World::guide`]);
 //! 2. find the nearest node in the metric and steer toward the sample: the
 //!    pose at `alpha = min(1, max_step / d)` along the edge (exactly
 //!    `max_step` away for decoupled edges; a screw edge's chord is not
@@ -18,6 +19,12 @@
 //! 4. rewire: every neighbour that the new node would make cheaper, and whose
 //!    edge from the new node is free, is moved under it; the cost change is
 //!    propagated to its subtree;
+//!    Before rewiring, the new node is hung on its grandparent when that is
+//!    cheaper and free (the ancestor shortcut); after it, the new node tries
+//!    the edge to the nearest pose of the goal region when that would lower
+//!    the best cost (the goal edge; the start tries it in the first
+//!    iteration, which does nothing else when that solves): see the
+//!    `anytime` steps' docs ([`set_goal_edge`](Planner::set_goal_edge));
 //! 5. keep the cheapest node inside the goal region;
 //! 6. once solved, shorten the best path by one step (see below).
 //!
@@ -25,7 +32,7 @@
 //! sample instead of a new node ("rewire only"), so the tree still improves.
 //! Once a node is in the goal region, step 1 stops sampling the goal: a goal
 //! sample would only add a copy of an existing pose (OMPL's RRT* does the
-//! same).
+//! same); the goal edge keeps trying the goal region itself.
 //!
 //! # Best-path shortcut (step 6)
 //! A cursor walks the best path from the goal end toward the root. Each
@@ -55,7 +62,14 @@
 //! distances for deferred neighbours, in at most `2K + 3` choose-parent
 //! rounds of `O(K)` each; the shortcut adds one
 //! edge check (its chord is at most the bounds' diagonal) and one more
-//! propagation of at most `n` nodes. Most of that bound is never spent:
+//! propagation of at most `n` nodes. The anytime steps add at most
+//! [`INFORMED_TRIES`] tries of the informed sampler (a few square roots and
+//! trigonometric functions each), [`ANCESTOR_DEPTH`] edge checks and one
+//! propagation of the ancestor shortcut, and three edge checks, one pose
+//! check, two node inserts and one propagation of at most `n` nodes for the
+//! goal edge (each of the bounds' diagonal at most, times `pi/2` for a
+//! helix; two pose checks); one iteration adds at most [`MAX_NODES_PER_STEP`] nodes. Most of
+//! that bound is never spent:
 //! see the sphere world's broad phase ([`world`](crate::world)).
 //! Nothing else loops; nothing allocates; nothing recurses.
 //!
@@ -64,7 +78,8 @@
 //! `cost(v) + d(v, x) < cost(x)`. If `x` were an ancestor of `v`, then
 //! `cost(v) >= cost(x)` (edge costs are non-negative and float addition of a
 //! non-negative number never decreases), so the test fails. The shortcut
-//! hangs a node on its own grandparent, which is never in its subtree.
+//! and the ancestor shortcut hang a node on one of its own ancestors, which
+//! is never in its subtree; the goal edge only adds new leaves.
 
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
@@ -76,6 +91,9 @@ use crate::rng::Rng;
 use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
 use crate::tree::{Node, NodeId, Tree};
 use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
+
+mod anytime;
+pub use anytime::{ANCESTOR_DEPTH, GOAL_INSET, INFORMED_TRIES, MAX_NODES_PER_STEP};
 
 /// How the neighbourhood radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -206,6 +224,10 @@ pub struct Planner<
     sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
     shortcut_on: bool,
+    /// The anytime steps that run ([`anytime`]).
+    anytime: anytime::Anytime,
+    /// The informed sampler of the problem.
+    informed: crate::informed::Informed<R>,
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
@@ -355,6 +377,14 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             nbrs: Neighbours::new(config.max_neighbours as usize),
             sc: Shortcut::new(),
             shortcut_on: true,
+            anytime: anytime::Anytime::ON,
+            informed: crate::informed::Informed::new(
+                problem.bounds,
+                problem.start,
+                problem.goal,
+                problem.goal_tolerance,
+                metric,
+            ),
         };
         p.consider_goal(0);
         Ok(p)
@@ -577,6 +607,16 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
 
     /// One RRT* iteration.
     fn iterate(&mut self) {
+        // the first iteration tries the start's goal edge; when it solves,
+        // that is the iteration's work (so it adds at most two nodes)
+        if self.iterations == 0 {
+            // counted first, so that a solution here is iteration 1's
+            self.iterations = 1;
+            if self.start_goal_edge() {
+                return;
+            }
+            self.iterations = 0;
+        }
         self.extend();
         if self.shortcut_on {
             self.shortcut();
@@ -644,22 +684,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
     /// The RRT* iteration proper.
     fn extend(&mut self) {
         self.iterations = self.iterations.saturating_add(1);
-        let mut target = space::sample(
-            &mut self.rng,
-            &self.problem.bounds,
-            self.planar_normal,
-            &self.problem.goal,
-            // once the goal region is reached, a goal sample would only add a
-            // copy of an existing pose (as in OMPL's RRT*: no more goal samples)
-            if self.best.is_some() {
-                R::ZERO
-            } else {
-                self.config.goal_bias
-            },
-        );
-        if target != self.problem.goal {
-            self.world.guide(&self.limits, &mut self.rng, &mut target);
-        }
+        let target = self.draw_target();
         let Some(near) = self.index.nearest(self.tree.nodes(), &self.metric, &target) else {
             return;
         };
@@ -703,7 +728,9 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.index.insert(id, &new);
         self.index.grow(self.tree.nodes());
         self.consider_goal(id);
+        self.ancestor_shortcut(id, reach);
         self.rewire_through(id);
+        self.goal_edge(id);
     }
 
     /// The candidates (the neighbours, plus `near` when missing) in order
