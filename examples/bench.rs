@@ -5,7 +5,7 @@
 //! cargo run --release --example bench -- [--scenario NAME|FILE]... [--seeds 1-10|1,2,5]
 //!     [--steering screw,decoupled] [--index linear,grid] [--iterations N]
 //!     [--precision f64|f32] [--scaling] [--no-shortcut] [--max-neighbours N]
-//!     [--chaser file|point|enclosing-sphere]
+//!     [--chaser file|point|enclosing-sphere] [--no-prune] [--no-reclaim]
 //! ```
 //! `--help` is the manual: every flag with its default, and the keys of the
 //! JSON lines (of a run, and of `--scaling`'s per-block and summary lines).
@@ -112,6 +112,14 @@ struct Args {
     /// Plain RRT*: the planner's best-path shortcut off. Default: on.
     #[arg(long, verbatim_doc_comment)]
     no_shortcut: bool,
+    /// Pruning off: nodes that cannot lie on a cheaper path stay in the tree.
+    /// Default: on. Lines of such a run carry `"prune": false`.
+    #[arg(long, verbatim_doc_comment)]
+    no_prune: bool,
+    /// Reclaiming off: a full arena without a path only rewires. Default: on.
+    /// Lines of such a run carry `"reclaim": false`.
+    #[arg(long, verbatim_doc_comment)]
+    no_reclaim: bool,
     /// Cap on the neighbours choose-parent and rewiring see (a count, 1 to 256).
     /// Default: 64, the library's. Above 64 the planner is built with room for 256,
     /// more than any scenario's rewire radius holds, so the neighbour set is the
@@ -231,6 +239,8 @@ fn real_main() -> Result<(), String> {
                     let x = Extras {
                         checkpoint_every: if a.scaling { 1000 } else { 0 },
                         no_shortcut: a.no_shortcut,
+                        no_prune: a.no_prune,
+                        no_reclaim: a.no_reclaim,
                         max_neighbours,
                     };
                     let r = if f32 {
@@ -253,6 +263,12 @@ fn real_main() -> Result<(), String> {
                     });
                     if a.chaser != Chaser::File {
                         merge(&mut base, json!({ "chaser": a.chaser.name() }));
+                    }
+                    if a.no_prune {
+                        merge(&mut base, json!({ "prune": false }));
+                    }
+                    if a.no_reclaim {
+                        merge(&mut base, json!({ "reclaim": false }));
                     }
                     if a.scaling {
                         scaling_lines(&base, &r, s.planner.max_nodes);

@@ -73,6 +73,7 @@
 pub struct ReadmeDoctests;
 
 pub mod error;
+mod heuristic;
 pub mod math;
 pub mod metrics;
 pub mod nn;

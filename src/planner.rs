@@ -65,6 +65,8 @@
 //! non-negative number never decreases), so the test fails. The shortcut
 //! hangs a node on its own grandparent, which is never in its subtree.
 
+mod reclaim;
+
 use crate::error::{ConfigError, PathError};
 use crate::math::dual_quat::Pose;
 use crate::math::metric::Metric;
@@ -75,6 +77,7 @@ use crate::rng::Rng;
 use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
 use crate::tree::{Node, NodeId, Tree};
 use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
+use reclaim::Memory;
 
 /// How the neighbourhood radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -205,6 +208,8 @@ pub struct Planner<
     sc: Shortcut<R>,
     /// Step 6 on (the default) or off.
     shortcut_on: bool,
+    /// Slot reuse: pruning and reclaiming (module docs, "Memory").
+    memory: Memory,
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
@@ -354,6 +359,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             nbrs: Neighbours::new(config.max_neighbours as usize),
             sc: Shortcut::new(),
             shortcut_on: true,
+            memory: Memory::new(),
         };
         p.consider_goal(0);
         Ok(p)
@@ -378,6 +384,11 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.best = None;
         self.first_solution_iteration = None;
         self.sc = Shortcut::new();
+        self.memory = Memory {
+            prune_on: self.memory.prune_on,
+            reclaim_on: self.memory.reclaim_on,
+            ..Memory::new()
+        };
         self.consider_goal(0);
     }
 
@@ -576,6 +587,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
 
     /// One RRT* iteration.
     fn iterate(&mut self) {
+        self.free_slots();
         self.extend();
         if self.shortcut_on {
             self.shortcut();

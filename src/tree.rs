@@ -9,7 +9,19 @@
 //! through parents. The arena is caller memory (`&mut [Node]`); a full arena
 //! is reported by [`Tree::push`] returning `Err(Full)`, never a panic.
 //!
+//! # Removal keeps the arena dense
+//! The live nodes are always the slots `0..len`, so [`Tree::nodes`] (and the
+//! planner's node export, the indices' scans, the plots) never see a dead
+//! slot. Only a leaf other than the root is removed
+//! ([`Tree::remove_leaf`]): the last node moves into its slot (swap-remove)
+//! and takes its id, so its parent's child list, its children's parent
+//! links and every id the caller keeps must be relabelled from `len - 1` to
+//! the freed id; nothing else moves. A subtree goes leaf by leaf: the
+//! ancestors of a kept node are never leaves, so removing only leaves
+//! never cuts a kept node off the root.
+//!
 //! Complexity: `push` O(1); `reparent` O(siblings of the old parent);
+//! `remove_leaf` O(siblings of both parents + children of the moved node);
 //! `propagate` O(subtree); `path` O(depth).
 
 use crate::math::dual_quat::Pose;
@@ -296,25 +308,7 @@ impl<'a, R: Real> Tree<'a, R> {
         }
         // unlink from the old parent's child list
         let next = self.get(child).next();
-        if self.get(old).first() == child {
-            if let Some(p) = self.get_mut(old) {
-                p.set_first(next);
-            }
-        } else {
-            let mut c = self.get(old).first();
-            let mut guard = self.len;
-            while c != NONE && guard > 0 {
-                let n = self.get(c).next();
-                if n == child {
-                    if let Some(x) = self.get_mut(c) {
-                        x.set_next(next);
-                    }
-                    break;
-                }
-                c = n;
-                guard -= 1;
-            }
-        }
+        self.replace_child(old, child, next);
         let head = self.get(new_parent).first();
         if let Some(x) = self.get_mut(child) {
             x.set_par(new_parent);
@@ -324,6 +318,87 @@ impl<'a, R: Real> Tree<'a, R> {
         if let Some(p) = self.get_mut(new_parent) {
             p.set_first(child);
         }
+    }
+
+    /// In `parent`'s child list, puts `with` where `child` was (`with` is
+    /// `child`'s next sibling to unlink it, or a new id to relabel it).
+    /// O(siblings).
+    fn replace_child(&mut self, parent: NodeId, child: NodeId, with: NodeId) {
+        if self.get(parent).first() == child {
+            if let Some(p) = self.get_mut(parent) {
+                p.set_first(with);
+            }
+            return;
+        }
+        let mut c = self.get(parent).first();
+        let mut guard = self.len;
+        while c != NONE && guard > 0 {
+            let n = self.get(c).next();
+            if n == child {
+                if let Some(x) = self.get_mut(c) {
+                    x.set_next(with);
+                }
+                return;
+            }
+            c = n;
+            guard -= 1;
+        }
+    }
+
+    /// `true` when `id` is a live node without children.
+    #[inline]
+    pub(crate) fn is_leaf(&self, id: NodeId) -> bool {
+        id < self.len && self.get(id).first() == NONE
+    }
+
+    /// A leaf of `id`'s subtree (`id` itself when it is one), down the
+    /// first-child links: O(depth).
+    pub(crate) fn leaf_below(&self, id: NodeId) -> NodeId {
+        let mut c = id.min(self.len.saturating_sub(1));
+        let mut guard = self.len;
+        while guard > 0 {
+            let f = self.get(c).first();
+            if f == NONE {
+                break;
+            }
+            c = f;
+            guard -= 1;
+        }
+        c
+    }
+
+    /// Removes the leaf `id` (not the root): the last node moves into its
+    /// slot and takes its id (module docs, "Removal keeps the arena dense").
+    /// Returns the id the moved node had (`len - 1` before the call; `id`
+    /// itself when it was the last), or `None`, with nothing changed, when
+    /// `id` is the root, not live, or has children.
+    pub(crate) fn remove_leaf(&mut self, id: NodeId) -> Option<NodeId> {
+        if id == 0 || !self.is_leaf(id) {
+            return None;
+        }
+        let parent = self.get(id).par();
+        let next = self.get(id).next();
+        self.replace_child(parent, id, next);
+        let last = self.len - 1;
+        if id != last {
+            let moved = *self.get(last);
+            // `moved` is not `id` (a leaf has no children, `last != id`), and
+            // its parent's list no longer holds `id`
+            self.replace_child(moved.par(), last, id);
+            let mut c = moved.first();
+            let mut guard = self.len;
+            while c != NONE && guard > 0 {
+                let Some(n) = self.get_mut(c) else { break };
+                n.set_par(id);
+                c = n.next();
+                guard -= 1;
+            }
+            if let Some(slot) = self.get_mut(id) {
+                *slot = moved;
+            }
+        }
+        self.len = last;
+        Some(last)
     }
 
     /// Recomputes the cost of every node below `top` as its parent's cost plus
@@ -438,6 +513,93 @@ mod tests {
             n.set_next(3);
             assert_eq!((n.par(), n.first(), n.next()), (NONE, 7, 3));
             assert_eq!(n.parent(), None);
+        }
+    }
+
+    /// Every live node's links agree: the parent lists the node among its
+    /// children, the child lists hold exactly the nodes naming that parent,
+    /// and every node reaches the root. Returns the set of poses (by x).
+    fn check_links(t: &Tree<'_, f64>) -> Vec<f64> {
+        let n = t.len();
+        for id in 0..n {
+            let node = t.get(id);
+            let mut kids = 0usize;
+            let mut c = node.first();
+            while c != NONE {
+                assert!(c < n, "child {c} of {id} dead");
+                assert_eq!(t.get(c).par(), id, "child {c} of {id}");
+                kids += 1;
+                c = t.get(c).next();
+                assert!(kids <= n as usize);
+            }
+            let naming = (0..n).filter(|&c| t.get(c).par() == id).count();
+            assert_eq!(kids, naming, "children of {id}");
+            assert!(t.depth(id) <= n as usize, "{id} off the root");
+            assert_eq!(t.get(id).parent().is_none(), id == 0);
+        }
+        let mut xs: Vec<f64> = t.nodes().iter().map(|n| n.pose().translation.x).collect();
+        xs.sort_by(f64::total_cmp);
+        xs
+    }
+
+    /// Random trees, leaves removed in random order (and refused for inner
+    /// nodes and the root), slots refilled: the links stay a tree over
+    /// exactly the poses kept, and the moved node keeps its pose, cost,
+    /// parent and children under its new id.
+    #[test]
+    fn remove_leaf_relabels_the_last_node_and_keeps_a_tree() {
+        let mut rng = crate::rng::Rng::new(4);
+        for case in 0..40 {
+            let mut a = Arena::<f64, 64>::new();
+            let mut t = Tree::with_root(a.as_mut_slice(), p(0.0)).unwrap_or_else(|| unreachable!());
+            let mut kept: Vec<f64> = vec![0.0];
+            let mut next_x = 1.0;
+            for round in 0..300 {
+                let len = t.len();
+                let r: f64 = rng.unit();
+                if r < 0.55 && (len as usize) < t.capacity() {
+                    let parent = ((rng.unit::<f64>() * len as f64) as u32).min(len - 1);
+                    let cost = t.get(parent).cost() + 1.0;
+                    assert_eq!(t.push(p(next_x), cost, parent), Ok(len));
+                    kept.push(next_x);
+                    next_x += 1.0;
+                } else if r < 0.65 && len > 2 {
+                    // reparenting keeps working after removals
+                    let c = 1 + ((rng.unit::<f64>() * (len - 1) as f64) as u32).min(len - 2);
+                    let to = t.leaf_below(0);
+                    let mut a = to;
+                    let mut below = false;
+                    while a != NONE {
+                        below |= a == c;
+                        a = t.get(a).par();
+                    }
+                    if !below {
+                        t.reparent(c, to, t.get(to).cost() + 1.0);
+                    }
+                } else {
+                    let id = ((rng.unit::<f64>() * len as f64) as u32).min(len - 1);
+                    let before = *t.get(len - 1);
+                    let gone = t.get(id).pose().translation.x;
+                    let leaf = t.is_leaf(id);
+                    let got = t.remove_leaf(id);
+                    if id == 0 || !leaf {
+                        assert_eq!(got, None, "case {case} round {round}");
+                        assert_eq!(t.len(), len);
+                    } else {
+                        assert_eq!(got, Some(len - 1));
+                        assert_eq!(t.len(), len - 1);
+                        kept.retain(|&x| x != gone);
+                        if id != len - 1 {
+                            let now = t.get(id);
+                            assert_eq!((now.pose(), now.cost()), (before.pose(), before.cost()));
+                            assert_eq!(now.parent(), before.parent());
+                        }
+                    }
+                }
+                let mut want = kept.clone();
+                want.sort_by(f64::total_cmp);
+                assert_eq!(check_links(&t), want, "case {case} round {round}");
+            }
         }
     }
 

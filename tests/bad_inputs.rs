@@ -562,20 +562,29 @@ fn too_small_buffers_report_the_needed_length() {
 /// run here). A cyclic executive gives each frame a small budget; splitting
 /// a budget over frames gives bit for bit the same tree as one long call,
 /// shown here on a small arena that fills (so the rewire-only iterations of
-/// a full arena are covered too).
+/// a full arena are covered too), and with pruning freeing its slots.
 #[test]
 fn iteration_counts_zero_and_budget_splitting() {
-    fn case<R: Real>() {
+    // pruning on (the default: a solved run then removes nodes) and off (the
+    // arena fills and stays full)
+    fn case<R: Real>(prune: bool) {
         let z = zones::<R>();
         let mut a = vec![Node::<R>::EMPTY; 32];
         let mut pa = P::new(problem(&z), config(), &mut a, Linear).expect("accepted");
+        pa.set_pruning(prune);
         let before = pa.progress();
         assert_eq!(pa.run(0), before);
         assert_eq!(pa.nodes().len(), 1);
         let one = pa.run(400);
-        assert!(one.full && one.iterations == 400);
+        assert_eq!(one.iterations, 400);
+        if prune {
+            assert!(pa.removed_nodes().0 > 0, "nothing pruned");
+        } else {
+            assert!(one.full);
+        }
         let mut b = vec![Node::<R>::EMPTY; 32];
         let mut pb = P::new(problem(&z), config(), &mut b, Linear).expect("accepted");
+        pb.set_pruning(prune);
         let mut last = pb.progress();
         for frame in 0..100 {
             // budgets 0..7 per frame, 400 in all
@@ -596,7 +605,8 @@ fn iteration_counts_zero_and_budget_splitting() {
         assert!(pa.nodes() == pb.nodes(), "split budgets gave another tree");
         assert_eq!(pa.step().iterations, 401);
     }
-    both(case::<f32>, case::<f64>);
+    both(|| case::<f32>(true), || case::<f64>(true));
+    both(|| case::<f32>(false), || case::<f64>(false));
 }
 
 /// Zero-valued knobs: goal tolerances of 0 are accepted (only the exact goal

@@ -222,6 +222,8 @@ fn the_body_binds_where_the_point_passes() {
         Linear,
     )
     .unwrap_or_else(|e| panic!("{e}"));
+    // the whole explored tree: pruning would keep only the promising part
+    p.set_pruning(false);
     p.run(s.planner.max_iterations);
     let world = BodyWorld::new(&body, &zones, &[]);
     let blocked = p

@@ -207,8 +207,90 @@ fn check_cloud_scaled<R: Real>(
     assert_agree(&nodes, &grid, &metric, &queries, &radii)
 }
 
+/// Removal and slot reuse, as the planner does them: half the cloud is
+/// inserted, then each op either removes a node (the last node takes its id,
+/// [`NearestIndex::swap_remove`], mirrored by `Vec::swap_remove`) or inserts
+/// the next pose of the cloud under the next id (with the re-layouts of
+/// `grow`); every few ops, and at the end, the grid answers exactly as the
+/// brute force over the live nodes, without falling back to the scan.
+fn check_removals<R: Real>(
+    planar: bool,
+    pts: &[([f64; 3], [f64; 4])],
+    qs: &[([f64; 3], [f64; 4])],
+    heads_len: usize,
+    ops: &[(bool, usize)],
+) -> Result<(), TestCaseError> {
+    let bounds = Bounds::new(
+        Vec3::new(R::ZERO, R::ZERO, R::ZERO),
+        Vec3::new(
+            R::from_f64(100.0),
+            R::from_f64(100.0),
+            R::from_f64(if planar { 0.0 } else { 100.0 }),
+        ),
+    );
+    let config = dqrrt::Config::<R>::scenario_defaults();
+    let metric = config.metric();
+    let cloud: Vec<Node<R>> = pts
+        .iter()
+        .map(|&(t, q)| Node::new(pose(t, q), R::ZERO))
+        .collect();
+    let mut heads = vec![0u32; heads_len];
+    let mut next = vec![0u32; cloud.len()];
+    let mut grid = Grid::new(config.neighbour_reach(), &mut heads, &mut next);
+    prop_assert!(grid.reset(&bounds, &metric, cloud.len()).is_ok());
+    let half = cloud.len().div_ceil(2);
+    let mut nodes: Vec<Node<R>> = Vec::new();
+    for n in &cloud[..half] {
+        grid.insert(nodes.len() as u32, n.pose());
+        nodes.push(*n);
+        grid.grow(&nodes);
+    }
+    let mut fresh = cloud[half..].iter();
+    let queries: Vec<Pose<R>> = qs.iter().map(|&(t, q)| pose(t, q)).collect();
+    let radii = [
+        (R::from_f64(20.0), 64),
+        (R::from_f64(8.0), 3),
+        (R::from_f64(60.0), 64),
+        (R::INFINITY, 5),
+    ];
+    for (k, &(remove, pick)) in ops.iter().enumerate() {
+        if remove && nodes.len() > 1 {
+            let id = pick % nodes.len();
+            prop_assert!(grid.swap_remove(id as u32, &nodes), "op {}", k);
+            nodes.swap_remove(id);
+        } else if let Some(n) = fresh.next() {
+            grid.insert(nodes.len() as u32, n.pose());
+            nodes.push(*n);
+            grid.grow(&nodes);
+        }
+        prop_assert!(
+            grid.lists_intact(),
+            "op {}: the grid fell back to the scan",
+            k
+        );
+        if k % 8 == 7 {
+            let mut q = queries.clone();
+            q.extend(nodes.iter().step_by(11).map(|n| *n.pose()));
+            assert_agree(&nodes, &grid, &metric, &q, &radii)?;
+        }
+    }
+    let mut q = queries.clone();
+    q.extend(nodes.iter().step_by(5).map(|n| *n.pose()));
+    assert_agree(&nodes, &grid, &metric, &q, &radii)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn grid_equals_linear_under_removal_and_slot_reuse(
+        (planar, pts, qs) in cloud_strategy(),
+        heads in 1usize..3000,
+        ops in prop::collection::vec((prop::bool::weighted(0.6), 0usize..10_000), 1..200),
+    ) {
+        check_removals::<f64>(planar, &pts, &qs, heads, &ops)?;
+        check_removals::<f32>(planar, &pts, &qs, pts.len() / 8 + 1, &ops)?;
+    }
 
     #[test]
     fn grid_equals_linear_on_random_clouds_f64((planar, pts, qs) in cloud_strategy(), heads in 1usize..3000) {

@@ -188,13 +188,28 @@ fn in_goal(spec: &Spec, p: &P64) -> bool {
     checker::dist(p.t, spec.goal.t) <= spec.tol_translation && full <= spec.tol_rotation
 }
 
+/// The goal-region lower bound from its definition, in f64: the distance
+/// to the translation ball plus the distance to the rotation ball (half
+/// angles), each weighted.
+fn to_goal(spec: &Spec, p: &P64) -> f64 {
+    let dt = (checker::dist(p.t, spec.goal.t) - spec.tol_translation).max(0.0);
+    let dr = (checker::half_angle(p.q, spec.goal.q) - spec.tol_rotation / 2.0).max(0.0);
+    spec.w_t * dt + spec.w_r * dr
+}
+
 /// Steps the planner `steps` times and checks after each step: iterations
-/// count up by one; the node count never falls and grows by at most one;
-/// stored poses never change and node costs never rise; the tree is
+/// count up by one; stored poses never change and node costs never rise,
+/// nodes being followed by pose when the step removed some (pruning and
+/// reclaiming relabel the last node); the node count falls only by the
+/// nodes the planner says it removed, and grows by at most one; each
+/// removed node was a leaf, and once solved, could not lie on a cheaper
+/// path (cost plus the lower bound to the goal region at least the best
+/// cost); a full arena stays full unless nodes were removed; the tree is
 /// consistent (`check_tree`); the best cost never rises, a solved planner
 /// stays solved, and the best node is the cheapest node in the goal region;
 /// every `path_every` steps the path passes the checker. Returns how many
-/// node costs fell (rewires and their propagation) after the arena was full.
+/// node costs fell and nodes were reparented (rewires and their
+/// propagation) after the arena was full, in steps that removed nothing.
 fn watch<R: Real>(
     p: &mut Planner<'_, R>,
     spec: &Spec,
@@ -205,16 +220,22 @@ fn watch<R: Real>(
     let tol = spec.cost_rel_tol();
     let mut prev = p.progress();
     let mut prev_tree: Vec<Node<R>> = p.nodes().to_vec();
+    let mut prev_removed = p.removed_nodes();
     let mut lowered_when_full = 0u32;
     let mut reparented_when_full = 0u32;
     for i in 1..=steps {
         let was_full = prev.full;
         let now = p.step();
         let at = format!("{tag}, step {i}");
+        let removed_now = p.removed_nodes();
+        let gone = (removed_now.0 - prev_removed.0) + (removed_now.1 - prev_removed.1);
+        if !prev.solved {
+            assert_eq!(removed_now.0, prev_removed.0, "{at}: pruned while unsolved");
+        }
         assert_eq!(now.iterations, prev.iterations + 1, "{at}");
         assert!(
-            now.nodes >= prev.nodes && now.nodes <= prev.nodes + 1,
-            "{at}: nodes {} -> {}",
+            now.nodes + gone >= prev.nodes && now.nodes + gone <= prev.nodes + 1,
+            "{at}: nodes {} -> {} with {gone} removed",
             prev.nodes,
             now.nodes
         );
@@ -227,28 +248,72 @@ fn watch<R: Real>(
         );
         assert!(now.solved || !prev.solved, "{at}: lost the solution");
         assert_eq!(now.solved, now.best_cost.is_finite(), "{at}");
-        if was_full {
+        if was_full && gone == 0 {
             assert!(now.full, "{at}: a full arena became not full");
             assert_eq!(now.nodes, prev.nodes, "{at}: nodes added to a full arena");
         }
         let nodes = p.nodes();
-        for (k, (old, new)) in prev_tree.iter().zip(nodes).enumerate() {
-            assert_eq!(
-                pose_bits(old.pose()),
-                pose_bits(new.pose()),
-                "{at}: node {k} moved"
-            );
-            assert!(
-                !(new.cost() > old.cost()),
-                "{at}: node {k}'s cost rose {} -> {}",
-                old.cost(),
-                new.cost()
-            );
-            if was_full && new.cost() < old.cost() {
-                lowered_when_full += 1;
+        if gone == 0 {
+            for (k, (old, new)) in prev_tree.iter().zip(nodes).enumerate() {
+                assert_eq!(
+                    pose_bits(old.pose()),
+                    pose_bits(new.pose()),
+                    "{at}: node {k} moved"
+                );
+                assert!(
+                    !(new.cost() > old.cost()),
+                    "{at}: node {k}'s cost rose {} -> {}",
+                    old.cost(),
+                    new.cost()
+                );
+                if was_full && new.cost() < old.cost() {
+                    lowered_when_full += 1;
+                }
+                if was_full && new.parent() != old.parent() {
+                    reparented_when_full += 1;
+                }
             }
-            if was_full && new.parent() != old.parent() {
-                reparented_when_full += 1;
+        } else {
+            // follow the nodes by pose: each kept one keeps its pose and no
+            // cost rises; what is left over was removed
+            let mut by_pose: std::collections::HashMap<[u64; 7], Vec<usize>> =
+                std::collections::HashMap::new();
+            for (k, old) in prev_tree.iter().enumerate() {
+                by_pose.entry(pose_bits(old.pose())).or_default().push(k);
+            }
+            let mut added = 0;
+            for new in nodes {
+                match by_pose.get_mut(&pose_bits(new.pose())).and_then(Vec::pop) {
+                    Some(k) => assert!(
+                        !(new.cost() > prev_tree[k].cost()),
+                        "{at}: old node {k}'s cost rose"
+                    ),
+                    None => added += 1,
+                }
+            }
+            assert!(added <= 1, "{at}: {added} nodes added");
+            let removed: Vec<usize> = by_pose.into_values().flatten().collect();
+            assert_eq!(removed.len() as u32, gone, "{at}: removed nodes");
+            for &k in &removed {
+                assert!(k != 0, "{at}: the root was removed");
+                // a leaf of the tree before the step (a subtree goes leaf by
+                // leaf within one step: a parent may go with its children)
+                let kids: Vec<usize> = (0..prev_tree.len())
+                    .filter(|&c| prev_tree[c].parent() == Some(k as u32))
+                    .collect();
+                assert!(
+                    kids.iter().all(|c| removed.contains(c)),
+                    "{at}: old node {k} removed with children kept"
+                );
+                if prev.solved && removed_now.1 == prev_removed.1 {
+                    let old = &prev_tree[k];
+                    let promise = old.cost().to_f64() + to_goal(spec, &p64(old.pose()));
+                    assert!(
+                        promise >= prev.best_cost.to_f64() * (1.0 - 1e-9),
+                        "{at}: pruned old node {k} of promise {promise} < best {}",
+                        prev.best_cost
+                    );
+                }
             }
         }
         check_tree(nodes, spec.w_t, spec.w_r, tol).unwrap_or_else(|e| panic!("{at}: {e}"));
@@ -293,6 +358,7 @@ fn watch<R: Real>(
         }
         prev = now;
         prev_tree = nodes.to_vec();
+        prev_removed = removed_now;
     }
     (lowered_when_full, reparented_when_full)
 }
@@ -312,6 +378,8 @@ fn never_rises<R: Real>(name: &str, steering: Steering, rewire: Option<Rewire<R>
     let tag = format!("{name} {steering:?} {}", core::any::type_name::<R>());
     watch(&mut p, &spec, sc.planner.max_iterations, 100, &tag);
     assert!(p.progress().solved, "{tag}: not solved");
+    // the checks of steps that removed nodes did run
+    assert!(p.removed_nodes().0 > 0, "{tag}: nothing was pruned");
 }
 
 #[test]
@@ -421,6 +489,9 @@ fn full_arena_is_a_status_that_keeps_the_best_path() {
         let mut nodes = [Node::<f64>::EMPTY; 50];
         let mut p: Planner<'_, f64> =
             Planner::new(problem, config, &mut nodes, Linear).unwrap_or_else(|e| panic!("{e}"));
+        // the rewire-only mode of a full solved arena: pruning would free
+        // slots (its own tests are in planner_memory.rs)
+        p.set_pruning(false);
         let tag = format!("50-node arena {steering:?}");
         // fill it, checking every step on the way
         let mut steps = 0;
@@ -461,6 +532,8 @@ fn full_arena_still_rewires() {
     let mut nodes = vec![Node::<f64>::EMPTY; 500];
     let mut p: Planner<'_, f64> =
         Planner::new(problem, config, &mut nodes, Linear).unwrap_or_else(|e| panic!("{e}"));
+    // rewire only: without pruning a full solved arena stays full
+    p.set_pruning(false);
     while !p.progress().full {
         p.step();
     }

@@ -142,6 +142,8 @@ fn a_walled_world_plans_paths_the_checker_accepts() {
             let mut open =
                 Planner::<f64, Linear>::new(problem(&s, &zones), config, &mut free_nodes, Linear)
                     .unwrap_or_else(|e| panic!("{e}"));
+            // the whole explored tree: pruning would keep only the promising part
+            open.set_pruning(false);
             open.run(s.planner.max_iterations);
             assert!(
                 beyond(p.world(), open.nodes()) > 100,

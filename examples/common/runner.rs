@@ -87,6 +87,10 @@ pub struct Extras {
     pub checkpoint_every: u32,
     /// Plain RRT*: the best-path shortcut off.
     pub no_shortcut: bool,
+    /// Pruning off (`Planner::set_pruning(false)`).
+    pub no_prune: bool,
+    /// Reclaiming off (`Planner::set_reclaim(false)`).
+    pub no_reclaim: bool,
     /// `Config::max_neighbours`: 0 keeps the scenario default (the
     /// library's, 64); up to [`NARROW_K`] runs a `Planner` of that
     /// capacity, up to [`WIDE_K`] one of capacity [`WIDE_K`].
@@ -246,6 +250,8 @@ fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
     if x.no_shortcut {
         planner.set_path_shortcut(false);
     }
+    planner.set_pruning(!x.no_prune);
+    planner.set_reclaim(!x.no_reclaim);
     let t0 = Instant::now();
     let mut first_ms = None;
     let mut trace = Vec::new();

@@ -23,6 +23,11 @@ impl<R: Real> NearestIndex<R> for Linear {
 
     fn insert(&mut self, _: NodeId, _: &Pose<R>) {}
 
+    /// The scan reads the tree's nodes as they are: nothing to follow.
+    fn swap_remove(&mut self, _: NodeId, _: &[Node<R>]) -> bool {
+        true
+    }
+
     fn nearest(
         &self,
         nodes: &[Node<R>],

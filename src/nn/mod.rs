@@ -57,7 +57,9 @@ pub trait NearestIndex<R: Real> {
         capacity: usize,
     ) -> Result<(), ConfigError>;
 
-    /// Adds node `id` (ids arrive in order 0, 1, 2, ...).
+    /// Adds node `id` (ids arrive in order 0, 1, 2, ...: the next id is
+    /// always the number of nodes, also after a
+    /// [`swap_remove`](Self::swap_remove)).
     fn insert(&mut self, id: NodeId, pose: &Pose<R>);
 
     /// Called after each insert with the tree's nodes (`nodes[id]` is the
@@ -66,6 +68,19 @@ pub trait NearestIndex<R: Real> {
     #[inline]
     fn grow(&mut self, nodes: &[Node<R>]) {
         let _ = nodes;
+    }
+
+    /// Node `id` leaves the tree and the last node, `nodes.len() - 1`, takes
+    /// its id (the tree's swap-remove: see [`Tree`](crate::Tree)). `nodes`
+    /// is the tree as it was before, so both poses are there; the next
+    /// insert is id `nodes.len() - 1`. Returns `true` when the index
+    /// followed; the default returns `false` and changes nothing, and the
+    /// planner then removes no node (no pruning, no reclaiming), so an
+    /// index written before removal existed keeps working as it did.
+    #[inline]
+    fn swap_remove(&mut self, id: NodeId, nodes: &[Node<R>]) -> bool {
+        let _ = (id, nodes);
+        false
     }
 
     /// The nearest node to `query` and its distance; `None` only when empty.

@@ -13,9 +13,22 @@
 //! rows run along the axis with the most cells (a plane `x = const` gets
 //! rows along `y`, not rows of one cell), and a row longer than 64 cells is
 //! cut into lists of 64, so that an insert, which walks back over the empty
-//! cells before its own, does at most 64 steps of it. Nodes never move, so nothing is
-//! ever unlinked. With the planner's node arena that is `4 + 4 * cells /
-//! capacity` bytes per node.
+//! cells before its own, does at most 64 steps of it. With the planner's
+//! node arena that is `4 + 4 * cells / capacity` bytes per node.
+//!
+//! # Removal
+//! When the planner removes a node, the tree's last node takes its id
+//! ([`swap_remove`](NearestIndex::swap_remove)): the grid unlinks the
+//! removed node and the moved one, and links the moved one again under its
+//! new id, in the cell its pose gives (the same cell: the layout did not
+//! change). Unlinking mirrors linking: the cell's head, the empty cells
+//! before it in its segment that started at the node (at most 64), and the
+//! predecessor, found along the cell's nodes or the previous non-empty
+//! cell's. A relinked id goes to the front of its cell's part, so after
+//! removals a cell's nodes are no longer in id order; no answer depends on
+//! the order in which a query is offered the nodes (module docs of
+//! [`nn`](super), "Why both indexes give the same bits"), and a re-layout
+//! relinks in id order again.
 //! [`Grid::required_cells`] sizes the heads for a problem, [`Grid::new`] takes
 //! two slices, [`Grid::from_block`] splits one block (the C API's shape), and
 //! [`GridStorage`] holds both arrays with the sizes in the type.
@@ -247,6 +260,14 @@ impl<'a, R: Real> Grid<'a, R> {
         })
     }
 
+    /// `true` after a successful reset while every insert and removal kept
+    /// to the contract; `false` once one did not (an id out of order, a
+    /// removal of a node the grid does not hold): the queries then scan
+    /// the nodes linearly, still exact, until the next reset.
+    pub fn lists_intact(&self) -> bool {
+        self.layout.is_some() && !self.broken
+    }
+
     /// Bytes of index storage in use: the heads in use (more as the tree
     /// grows) plus the links.
     pub fn bytes_used(&self) -> usize {
@@ -297,6 +318,62 @@ impl<'a, R: Real> Grid<'a, R> {
             if *nx == old {
                 *nx = id;
                 return true;
+            }
+            t = *nx;
+        }
+        false
+    }
+
+    /// Unlinks node `id` from `cell` of `layout` (the reverse of
+    /// [`link`](Self::link)); `false` when it is not found there.
+    #[inline]
+    fn unlink(&mut self, layout: &Layout<R>, cell: usize, id: NodeId) -> bool {
+        let d0 = layout.dims[0].max(1) as usize;
+        let row = cell - cell % d0 % SEGMENT as usize;
+        let (Some(&head), Some(&after)) = (self.heads.get(cell), self.next.get(id as usize)) else {
+            return false;
+        };
+        // the node before `id` in the list: inside its cell, or the tail of
+        // the previous non-empty cell of the segment
+        let mut pred = None;
+        if head == id {
+            // `cell` and the empty cells before it that started at `id` now
+            // start at what followed it
+            let mut c = cell;
+            loop {
+                if let Some(h) = self.heads.get_mut(c) {
+                    *h = after;
+                }
+                if c == row {
+                    break;
+                }
+                c -= 1;
+                match self.heads.get(c) {
+                    Some(&h) if h == id => {}
+                    Some(&h) => {
+                        pred = Some(h);
+                        break;
+                    }
+                    None => return false,
+                }
+            }
+            if pred.is_none() {
+                return true;
+            }
+        } else {
+            pred = Some(head);
+        }
+        let Some(mut t) = pred else { return true };
+        for _ in 0..self.next.len() {
+            let Some(nx) = self.next.get_mut(t as usize) else {
+                return false;
+            };
+            if *nx == id {
+                *nx = after;
+                return true;
+            }
+            if *nx == NIL {
+                return false;
             }
             t = *nx;
         }
@@ -364,6 +441,32 @@ impl<R: Real> NearestIndex<R> for Grid<'_, R> {
         } else {
             self.broken = true;
         }
+    }
+
+    fn swap_remove(&mut self, id: NodeId, nodes: &[Node<R>]) -> bool {
+        let Some(last) = self.len.checked_sub(1) else {
+            return false;
+        };
+        if id > last || nodes.len() != self.len as usize {
+            return false;
+        }
+        self.len = last;
+        let Some(layout) = self.layout.filter(|_| !self.broken) else {
+            // the queries scan `nodes[..len]`: nothing else to follow
+            return true;
+        };
+        let cell = |n: Option<&Node<R>>| n.map(|n| layout.cell_of(n.pose().translation));
+        let (Some(gone), Some(moved)) =
+            (cell(nodes.get(id as usize)), cell(nodes.get(last as usize)))
+        else {
+            self.broken = true;
+            return true;
+        };
+        let ok = self.unlink(&layout, gone, id)
+            && (id == last || (self.unlink(&layout, moved, last) && self.link(&layout, moved, id)));
+        // a list that is not as it should be: scan until the next reset
+        self.broken |= !ok;
+        true
     }
 
     fn grow(&mut self, nodes: &[Node<R>]) {
@@ -733,6 +836,80 @@ mod tests {
                 let d = g.dims().unwrap_or_default();
                 assert!(d[0] > SEGMENT, "{d:?}: rows of several segments");
             }
+        }
+    }
+
+    /// Removal with relabelling ([`NearestIndex::swap_remove`]) mixed with
+    /// inserts and re-layouts: every run of cells of every row walks
+    /// exactly the live nodes of its cells, in cell order, each once, and
+    /// the lists stay intact (no fallback to the scan); the removed and the
+    /// old last id are gone from the lists.
+    #[test]
+    fn removal_keeps_each_run_exactly_its_cells_live_nodes() {
+        for (planar, heads_len, hi) in [
+            (false, 4096, Vec3::new(100.0, 100.0, 100.0)),
+            (true, 4096, Vec3::new(100.0, 100.0, 0.0)),
+            (false, 7, Vec3::new(100.0, 100.0, 100.0)),
+            (false, 4096, Vec3::new(1000.0, 10.0, 10.0)),
+        ] {
+            let b = Bounds::new(Vec3::new(0.0, 0.0, 0.0), hi);
+            let pool = cloud(900, &b, 37, planar);
+            let mut nodes: Vec<Node<f64>> = Vec::new();
+            let mut heads = vec![0u32; heads_len];
+            let mut next = vec![0u32; 600];
+            let mut g = Grid::new(REACH, &mut heads, &mut next);
+            assert_eq!(g.reset(&b, &metric(), 600), Ok(()));
+            let mut rng = Rng::new(5);
+            let mut fresh = pool.iter();
+            let mut removed = 0;
+            for step in 0..1400 {
+                let r: f64 = rng.unit();
+                // more inserts than removals early, the other way round late
+                let insert_p = if step < 700 { 0.75 } else { 0.35 };
+                if (r < insert_p || nodes.len() < 2) && nodes.len() < 600 {
+                    let Some(n) = fresh.next() else { break };
+                    g.insert(nodes.len() as NodeId, n.pose());
+                    nodes.push(*n);
+                    g.grow(&nodes);
+                } else if nodes.len() > 1 {
+                    let id =
+                        ((rng.unit::<f64>() * nodes.len() as f64) as usize).min(nodes.len() - 1);
+                    assert!(g.swap_remove(id as NodeId, &nodes));
+                    nodes.swap_remove(id);
+                    removed += 1;
+                }
+                assert!(!g.broken, "step {step}");
+                if step % 97 != 0 && step != 1399 {
+                    continue;
+                }
+                let Some(l) = g.layout else {
+                    panic!("no layout")
+                };
+                let cell = |id: NodeId| l.cell_of(nodes[id as usize].pose().translation);
+                let d0 = l.dims[0];
+                for row in (0..l.cells).step_by(d0 as usize) {
+                    for a in 0..d0 {
+                        for z in (a..d0).step_by(3) {
+                            let mut seen = Seen(Vec::new());
+                            g.scan_run(&l, &nodes, row, a, z, &mut seen);
+                            let cells: Vec<usize> = seen.0.iter().map(|&id| cell(id)).collect();
+                            assert!(cells.windows(2).all(|w| w[0] <= w[1]), "cell order");
+                            let mut got = seen.0.clone();
+                            got.sort_unstable();
+                            let want: Vec<NodeId> = (0..nodes.len() as NodeId)
+                                .filter(|&id| {
+                                    (row + a as usize..=row + z as usize).contains(&cell(id))
+                                })
+                                .collect();
+                            assert_eq!(got, want, "step {step}, row {row}, cells {a}..={z}");
+                        }
+                    }
+                }
+            }
+            assert!(removed > 300, "{removed} removals");
+            // and the queries, against the scan
+            let radii = [(20.0, 64usize), (8.0, 5), (60.0, 64), (0.0, 3)];
+            assert_agrees(&g, &nodes, &b, 78, 200, &radii);
         }
     }
 
