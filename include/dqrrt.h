@@ -1076,6 +1076,41 @@ dqrrt_status dqrrt_planner_last_error_field_f32(const struct dqrrt_planner_f32 *
 /// As `dqrrt_planner_deinit`.
 dqrrt_status dqrrt_planner_deinit_f32(struct dqrrt_planner_f32 *p);
 
+/// Turns pruning on or off (on from init): once a path exists, each
+/// iteration removes a few nodes that cannot lie on a cheaper path
+/// (cost-to-come plus the lower bound to the goal region at least the best
+/// cost), freeing their slots for new nodes, so a full arena keeps
+/// improving. Off, the tree only grows. Any state after init; it applies to
+/// the current planner and to every one the block builds later. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`. Work: O(1).
+///
+/// # Safety
+/// `p` is NULL or a handle from `dqrrt_planner_init` that no other call
+/// uses at the same time.
+dqrrt_status dqrrt_planner_set_pruning(struct dqrrt_planner *p, bool on);
+
+/// Turns reclaiming on or off (on from init): while no path exists and the
+/// arena is full, each iteration removes one leaf (the least promising of a
+/// few, never one of the path) before it extends, so that the tree keeps
+/// exploring instead of only rewiring. As `dqrrt_planner_set_pruning`
+/// otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_pruning`.
+dqrrt_status dqrrt_planner_set_reclaim(struct dqrrt_planner *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_pruning`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_pruning`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_pruning_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_reclaim`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_reclaim`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_reclaim_f32(struct dqrrt_planner_f32 *p, bool on);
+
 /// Writes the rate limits a scenario without a `limits` block gets:
 /// `v_max` 0.1 m/s, `w_max` 0.02 rad/s (1.15 deg/s), `a_max` 0.01 m/s^2,
 /// `alpha_max` 0.002 rad/s^2 — the order of a proximity approach flown on

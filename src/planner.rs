@@ -21,7 +21,8 @@
 //! 6. once solved, shorten the best path by one step (see below).
 //!
 //! When the arena is full, step 3 and 4 run on the existing node nearest the
-//! sample instead of a new node ("rewire only"), so the tree still improves.
+//! sample instead of a new node ("rewire only"), so the tree still improves;
+//! before that, pruning and reclaiming may free a slot (see "Memory" below).
 //! Once a node is in the goal region, step 1 stops sampling the goal: a goal
 //! sample would only add a copy of an existing pose (OMPL's RRT* does the
 //! same).
@@ -41,6 +42,52 @@
 //! docs/performance.md has the figures).
 //! [`Planner::set_path_shortcut`] turns it off (plain RRT*).
 //!
+//! # Memory: pruning and reclaiming
+//! Each iteration begins by freeing slots of the arena (`planner/reclaim.rs`);
+//! both parts remove leaves only, never the root or the best node, so never
+//! a node of the best path (each of its nodes has a child on it), and the
+//! arena stays dense: the last node moves into the freed slot and takes its
+//! id ([`Tree`](crate::Tree), "Removal keeps the arena dense"), the index
+//! follows ([`NearestIndex::swap_remove`]; the grid stays exact), and so do
+//! the best node and the shortcut's cursor. Node ids are therefore valid
+//! until the next step, and [`nodes`](Planner::nodes) is always the live
+//! tree.
+//! - **Pruning** ([`set_pruning`](Planner::set_pruning), on by default), once
+//!   a path of cost `c_best` exists: a cursor looks at 8 slots per
+//!   iteration; a node with `cost(x) + h(x) >= c_best`, `h` the metric's
+//!   lower bound to the goal region (the tolerances subtracted), cannot lie
+//!   on a cheaper path with its current cost-to-come, nor can its
+//!   descendants (`h` is consistent: `h(x) <= d(x, y) + h(y)`); its
+//!   subtree is removed one leaf per look, the cursor staying on it until
+//!   it is gone. A full solved arena so gets free slots again and keeps
+//!   adding nodes where a better path can be. (Like OMPL's RRT* pruning with
+//!   the current cost-to-come rather than a lower bound of it: a node whose
+//!   cost could still fall by rewiring may go; its region is sampled again.)
+//! - **Reclaiming** ([`set_reclaim`](Planner::set_reclaim), on by default),
+//!   while no path exists and the arena is full: the leaf of highest
+//!   `cost + h` (ties: the first) among 16 slots from a cursor is removed,
+//!   and the iteration then extends as usual (RRT*-FN, Adiyatov & Varol
+//!   2013, with a deterministic choice instead of a random leaf). Without
+//!   it a full unsolved arena only rewires, and no new pose is ever tried.
+//!
+//! What reclaiming guarantees, precisely: it is not a completeness proof.
+//! An arena of `N` nodes holds trees of `N` nodes, so a problem whose every
+//! solution needs a longer chain of `max_step` edges than that cannot be
+//! solved at all. What holds is that a full unsolved arena never stops
+//! exploring: an iteration frees a slot whenever one of the 16 slots it
+//! looks at holds a leaf (in practice nearly always: about half the nodes
+//! of a tree are leaves), and at least once per pass of the cursor over the
+//! arena (`n / 16` iterations), since every tree of two or more nodes has a
+//! leaf; the iteration then runs the ordinary extension, which adds the
+//! steered pose when it and its edge are free; the goal is still sampled
+//! with probability `goal_bias`. The tree between the start and the frontier
+//! is kept (only leaves go), and the leaves given up first are those
+//! farthest from reaching the goal cheaply, so the frontier moves toward
+//! the goal. On clutter-300 with 1,000, 1,200 and 1,500 nodes every seed of
+//! 1-20 is solved within 20,000 iterations, both steerings
+//! (tests/planner_memory.rs; docs/performance.md has the table), where
+//! without reclaiming seed 5 never is.
+//!
 //! # Worst-case work of one iteration
 //! With `n` nodes, `K = max_neighbours`, `Z` keep-out zones, `E` checked poses
 //! per edge (at most `ceil(pi/2 * r / (w_t * edge_resolution))` for an edge of
@@ -54,7 +101,13 @@
 //! distances for deferred neighbours, in at most `2K + 3` choose-parent
 //! rounds of `O(K)` each; the shortcut adds one
 //! edge check (its chord is at most the bounds' diagonal) and one more
-//! propagation of at most `n` nodes. Most of that bound is never spent:
+//! propagation of at most `n` nodes. Freeing slots adds, per iteration,
+//! at most 8 looks of pruning, each an evaluation of `h` (one square root,
+//! one `atan2`), a walk down to a leaf (O(depth) <= n) and one removal, and
+//! at most 16 evaluations of `h` and one removal for reclaiming; a removal
+//! costs O(siblings of two parents + children of the moved node) <= 3n in
+//! the tree and, in the grid, two unlinks and one link of at most 64 empty
+//! cells plus the nodes of two cells each (O(n) at worst). Most of that bound is never spent:
 //! see the sphere world's broad phase ([`world`](crate::world)).
 //! Nothing else loops; nothing allocates; nothing recurses.
 //!
@@ -169,7 +222,8 @@ pub struct Progress<R> {
     pub best_cost: R,
     /// `true` once a node reached the goal region.
     pub solved: bool,
-    /// `true` when the arena is full (iterations then only rewire).
+    /// `true` when the arena is full (iterations then only rewire, unless
+    /// pruning or reclaiming frees a slot: module docs, "Memory").
     pub full: bool,
 }
 
@@ -435,12 +489,16 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.first_solution_iteration
     }
 
-    /// The tree's live nodes (read-only; for checking and drawing).
+    /// The tree's live nodes (read-only; for checking and drawing): slots
+    /// `0..len`, never a removed one. An id (an index here) is valid until
+    /// the next step, since pruning and reclaiming move the last node into
+    /// a freed slot (module docs, "Memory").
     pub fn nodes(&self) -> &[Node<R>] {
         self.tree.nodes()
     }
 
-    /// The node in the goal region with the lowest cost.
+    /// The node in the goal region with the lowest cost (an id valid until
+    /// the next step: see [`nodes`](Self::nodes)).
     pub fn best_node(&self) -> Option<NodeId> {
         self.best
     }

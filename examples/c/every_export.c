@@ -303,6 +303,13 @@ static void double_api(void) {
     }
     expect("reset", dqrrt_planner_reset(p), DQRRT_STATUS_OK);
     expect("path after reset", dqrrt_planner_path(p, path64, 256, &n), DQRRT_STATUS_NO_SOLUTION);
+    /* the slot-reuse switches: off, on again, and NULL */
+    expect("set_pruning off", dqrrt_planner_set_pruning(p, false), DQRRT_STATUS_OK);
+    expect("set_reclaim off", dqrrt_planner_set_reclaim(p, false), DQRRT_STATUS_OK);
+    expect("run without slot reuse", dqrrt_planner_run(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    expect("set_pruning on", dqrrt_planner_set_pruning(p, true), DQRRT_STATUS_OK);
+    expect("set_reclaim on", dqrrt_planner_set_reclaim(p, true), DQRRT_STATUS_OK);
+    expect("set_pruning NULL", dqrrt_planner_set_pruning(NULL, true), DQRRT_STATUS_NULL_POINTER);
     /* a point block has no room for body spheres or ellipsoids */
     expect("add_body_spheres on a point block", dqrrt_planner_add_body_spheres(p, BODY, 1),
            DQRRT_STATUS_CAPACITY_REACHED);
@@ -420,8 +427,11 @@ static void float_body_api(const dqrrt_sphere_f32 *zones, const dqrrt_pose_f32 *
     expect("add_keep_out_ellipsoids_f32 over capacity", dqrrt_planner_add_keep_out_ellipsoids_f32(p, &e, 1),
            DQRRT_STATUS_CAPACITY_REACHED);
     expect("set_start_goal_f32", dqrrt_planner_set_start_goal_f32(p, start, goal, tol), DQRRT_STATUS_OK);
+    expect("set_pruning_f32 off", dqrrt_planner_set_pruning_f32(p, false), DQRRT_STATUS_OK);
+    expect("set_reclaim_f32 off", dqrrt_planner_set_reclaim_f32(p, false), DQRRT_STATUS_OK);
     expect("run_f32 body", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
     check("float body iterations counted", pr.iterations == CHUNK);
+    expect("set_reclaim_f32 NULL", dqrrt_planner_set_reclaim_f32(NULL, true), DQRRT_STATUS_NULL_POINTER);
     expect("deinit_f32", dqrrt_planner_deinit_f32(p), DQRRT_STATUS_OK);
     free(block32);
 }

@@ -422,6 +422,11 @@ pub(crate) struct Inner<P: Precision, K: Kind<P>> {
     pub ends: Option<Ends<P::R>>,
     /// The shape regions of a body block (nothing in a point block).
     pub kind: K,
+    /// Pruning and reclaiming of the planner (`api_reclaim.rs`; both on
+    /// from init, as in the library), applied to every planner the block
+    /// builds.
+    pub prune: bool,
+    pub reclaim: bool,
     /// The planner (`Option<Planner>` in a point block, as before bodies).
     pub planner: K::Slot,
 }
@@ -476,6 +481,8 @@ pub(crate) unsafe fn create<P: Precision, K: Kind<P>>(
         ptr::addr_of_mut!((*inner).settings).write(settings);
         ptr::addr_of_mut!((*inner).ends).write(None);
         ptr::addr_of_mut!((*inner).kind).write(K::from_rooms(rooms));
+        ptr::addr_of_mut!((*inner).prune).write(true);
+        ptr::addr_of_mut!((*inner).reclaim).write(true);
         ptr::addr_of_mut!((*inner).planner).write(K::EMPTY);
     }
 }

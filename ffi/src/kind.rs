@@ -85,6 +85,12 @@ impl<P: Precision> LiveMut<'_, P> {
     pub fn reset(&mut self) {
         on_live!(self, LiveMut, p => p.reset())
     }
+    pub fn set_memory(&mut self, prune: bool, reclaim: bool) {
+        on_live!(self, LiveMut, p => {
+            p.set_pruning(prune);
+            p.set_reclaim(reclaim);
+        })
+    }
     pub fn as_ref(&self) -> LiveRef<'_, P> {
         match self {
             LiveMut::Point(p) => LiveRef::Point(p),

@@ -31,7 +31,8 @@
 //! chaser among spheres, or a body world), `block` (the memory block's two
 //! kinds, layout, header and regions), `handle` (pointer and handle checks), `state` (each export's
 //! work as a state machine), `api` (double-precision and shared exports),
-//! `api_f32` (float exports); `panic` (the optional handler) stands apart.
+//! `api_f32` (float exports), `api_reclaim` (the slot-reuse switches, both
+//! precisions); `panic` (the optional handler) stands apart.
 //! The unsafe code is in `block`, `handle` and `state`, plus the thin
 //! forwarding in the API files.
 
@@ -53,6 +54,7 @@ extern crate std;
 
 pub mod api;
 pub mod api_f32;
+pub mod api_reclaim;
 pub mod api_trajectory;
 mod block;
 mod handle;
@@ -68,6 +70,7 @@ pub mod types_trajectory;
 
 pub use api::*;
 pub use api_f32::*;
+pub use api_reclaim::*;
 pub use api_trajectory::*;
 pub use types::*;
 pub use types_trajectory::*;

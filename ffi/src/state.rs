@@ -208,6 +208,9 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
     );
     match built {
         Ok(()) => {
+            if let Some(mut p) = K::live_mut(&mut inner.planner) {
+                p.set_memory(inner.prune, inner.reclaim);
+            }
             inner.ends = Some(ends);
             inner.set_counts(counts);
             inner.state = READY;
