@@ -47,7 +47,7 @@
 //! both parts remove leaves only, never the root or the best node, so never
 //! a node of the best path (each of its nodes has a child on it), and the
 //! arena stays dense: the last node moves into the freed slot and takes its
-//! id ([`Tree`](crate::Tree), "Removal keeps the arena dense"), the index
+//! id ([`Tree`], "Removal keeps the arena dense"), the index
 //! follows ([`NearestIndex::swap_remove`]; the grid stays exact), and so do
 //! the best node and the shortcut's cursor. Node ids are therefore valid
 //! until the next step, and [`nodes`](Planner::nodes) is always the live

@@ -13,7 +13,7 @@
 //! The live nodes are always the slots `0..len`, so [`Tree::nodes`] (and the
 //! planner's node export, the indices' scans, the plots) never see a dead
 //! slot. Only a leaf other than the root is removed
-//! ([`Tree::remove_leaf`]): the last node moves into its slot (swap-remove)
+//! (`Tree::remove_leaf`): the last node moves into its slot (swap-remove)
 //! and takes its id, so its parent's child list, its children's parent
 //! links and every id the caller keeps must be relabelled from `len - 1` to
 //! the freed id; nothing else moves. A subtree goes leaf by leaf: the

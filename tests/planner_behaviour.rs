@@ -308,8 +308,9 @@ fn watch<R: Real>(
                 if prev.solved && removed_now.1 == prev_removed.1 {
                     let old = &prev_tree[k];
                     let promise = old.cost().to_f64() + to_goal(spec, &p64(old.pose()));
+                    // (the planner's bound is computed in R: its rounding)
                     assert!(
-                        promise >= prev.best_cost.to_f64() * (1.0 - 1e-9),
+                        promise >= prev.best_cost.to_f64() * (1.0 - tol),
                         "{at}: pruned old node {k} of promise {promise} < best {}",
                         prev.best_cost
                     );

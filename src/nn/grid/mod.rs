@@ -4,7 +4,7 @@
 //! Two caller-provided `u32` arrays and nothing else: one head per cell and
 //! one "next" link per node. Each row of cells is one linked list, its
 //! cells in order along the row and each cell's nodes in decreasing id
-//! order; a cell's head is the row's first node at or after that cell. So
+//! order (until a removal relinks a node: "Removal" below); a cell's head is the row's first node at or after that cell. So
 //! the cells `a..=b` of a row are one walk, from the head of `a` to the
 //! head of `b + 1`: the list's length, which no branch predictor can guess,
 //! ends one loop per row instead of one per cell (a list per cell made that
