@@ -74,6 +74,7 @@ pub struct ReadmeDoctests;
 
 pub mod error;
 pub mod informed;
+mod heuristic;
 pub mod math;
 pub mod metrics;
 pub mod nn;
