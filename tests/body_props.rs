@@ -58,6 +58,10 @@ struct Case {
     decoupled: bool,
     capacity: usize,
     iterations: u32,
+    /// The anytime steps off (informed sampling, goal edge, ancestor
+    /// shortcut): plain RRT* with the best-path shortcut, whose trees grow
+    /// larger and fill their arenas more often.
+    plain: bool,
 }
 
 fn unit3() -> impl Strategy<Value = [f64; 3]> {
@@ -86,13 +90,14 @@ prop_compose! {
         decoupled in any::<bool>(),
         capacity in 4usize..=64,
         iterations in 0u32..=150,
+        plain in any::<bool>(),
     ) -> Case {
         Case {
             planar,
             origin: [origin.0, origin.1, origin.2],
             extent: [extent.0, extent.1, extent.2],
             start, goal, body, zones, ellipsoids, tol, max_step, goal_bias, w_t, w_r,
-            resolution, rewire, max_neighbours, seed, decoupled, capacity, iterations,
+            resolution, rewire, max_neighbours, seed, decoupled, capacity, iterations, plain,
         }
     }
 }
@@ -113,6 +118,7 @@ fn rotation(u: [f64; 3], planar: bool) -> [f64; 4] {
 
 /// The problem's parts in precision `R`.
 struct Built<R> {
+    plain: bool,
     bounds: Bounds<R>,
     start: Pose<R>,
     goal: Pose<R>,
@@ -216,6 +222,7 @@ fn build<R: Real>(c: &Case) -> Built<R> {
     let lo = c.origin;
     let hi = [0, 1, 2].map(|i| c.origin[i] + ext[i]);
     Built {
+        plain: c.plain,
         bounds: Bounds::new(v3(lo), v3(hi)),
         start,
         goal,
@@ -266,7 +273,14 @@ impl<R: Real> Built<R> {
     fn planner<'a>(&'a self, nodes: &'a mut [Node<R>]) -> P<'a, R> {
         let world = BodyWorld::new(&self.body, &self.zones, &self.ellipsoids);
         match P::with_world(self.problem(&[]), self.config, nodes, Linear, world) {
-            Ok(p) => p,
+            Ok(mut p) => {
+                if self.plain {
+                    p.set_informed_sampling(false);
+                    p.set_goal_edge(false);
+                    p.set_ancestor_shortcut(false);
+                }
+                p
+            }
             Err(e) => panic!("a generated problem was rejected: {e:?}"),
         }
     }
@@ -348,25 +362,35 @@ fn the_random_body_cases_exercise_the_property() {
         let b = build::<f64>(&c);
         let mut nodes = vec![Node::<f64>::EMPTY; c.capacity];
         let mut p = b.planner(&mut nodes);
-        let pr = p.run(c.iterations);
+        // poses the point could take but the body cannot: sampled around
+        // the tree's nodes with fresh rotations, in the tree as it stands
+        // when first solved (pruning then starts removing nodes) or at the end
+        let point = BodyWorld::new(&[], &b.zones, &b.ellipsoids);
+        let body = BodyWorld::new(&b.body, &b.zones, &b.ellipsoids);
+        let mut rng = dqrrt::Rng::new(c.seed);
+        let mut bound = None;
+        for _ in 0..c.iterations {
+            if p.step().solved {
+                break;
+            }
+        }
+        bound.get_or_insert_with(|| {
+            p.nodes().iter().any(|n| {
+                use dqrrt::World;
+                let q = Pose {
+                    translation: n.pose().translation,
+                    rotation: rng.rotation(),
+                };
+                point.is_valid(&q) && !body.is_valid(&q)
+            })
+        });
+        let left = c.iterations.saturating_sub(p.progress().iterations);
+        let pr = p.run(left);
         solved += usize::from(pr.solved);
         long_path += usize::from(p.path_len().is_some_and(|n| n >= 3));
         spheres += usize::from(!b.zones.is_empty());
         ells += usize::from(!b.ellipsoids.is_empty());
-        // poses the point could take but the body cannot: sampled around
-        // the tree's nodes with fresh rotations
-        let point = BodyWorld::new(&[], &b.zones, &b.ellipsoids);
-        let body = BodyWorld::new(&b.body, &b.zones, &b.ellipsoids);
-        let mut rng = dqrrt::Rng::new(c.seed);
-        let bound = p.nodes().iter().any(|n| {
-            use dqrrt::World;
-            let q = Pose {
-                translation: n.pose().translation,
-                rotation: rng.rotation(),
-            };
-            point.is_valid(&q) && !body.is_valid(&q)
-        });
-        binds += usize::from(bound);
+        binds += usize::from(bound == Some(true));
     }
     eprintln!(
         "of 100: solved {solved}, path >= 3 poses {long_path}, with spheres {spheres}, with ellipsoids {ells}, body binds {binds}"

@@ -292,7 +292,10 @@ fn watch<R: Real>(
                     None => added += 1,
                 }
             }
-            assert!(added <= 1, "{at}: {added} nodes added");
+            assert!(
+                added <= dqrrt::planner::MAX_NODES_PER_STEP as usize,
+                "{at}: {added} nodes added"
+            );
             let removed: Vec<usize> = by_pose.into_values().flatten().collect();
             assert_eq!(removed.len() as u32, gone, "{at}: removed nodes");
             for &k in &removed {

@@ -85,6 +85,8 @@ fn until_solved<R: Real, I: NearestIndex<R>>(p: &mut Planner<'_, R, I>, budget: 
 /// (stuck for good). On (the default), each iteration of the full
 /// unsolved arena removes a leaf and extends: nodes keep changing, and the
 /// goal is reached within 20,000 iterations, on a path the checker passes.
+/// The goal edge is off in both runs: clutter-300's start-goal line is free,
+/// so with it the planner solves in its first iteration and never fills.
 #[test]
 fn a_full_arena_without_a_path_keeps_exploring_and_solves_clutter_seed_5() {
     let sc = load("clutter-300");
@@ -101,6 +103,7 @@ fn a_full_arena_without_a_path_keeps_exploring_and_solves_clutter_seed_5() {
     let mut nodes = vec![Node::<f64>::EMPTY; cap];
     let mut p: Planner<'_, f64, Grid<'_, f64>> =
         Planner::new(problem, config, &mut nodes, grid).unwrap_or_else(|e| panic!("{e}"));
+    p.set_goal_edge(false);
     let mut full_at = None;
     while !p.progress().solved && p.progress().iterations < 20_000 {
         let now = p.step();
@@ -136,6 +139,7 @@ fn a_full_arena_without_a_path_keeps_exploring_and_solves_clutter_seed_5() {
     let mut q: Planner<'_, f64, Grid<'_, f64>> =
         Planner::new(problem, config, &mut nodes, grid).unwrap_or_else(|e| panic!("{e}"));
     q.set_reclaim(false);
+    q.set_goal_edge(false);
     q.run(full_at);
     assert!(q.progress().full && !q.progress().solved, "{tag}");
     let poses: Vec<Pose<f64>> = q.nodes().iter().map(|n| *n.pose()).collect();
@@ -283,7 +287,14 @@ fn clutter_300_solves_twenty_seeds_of_twenty_at_1000_1200_1500_nodes() {
     let problem = problem_of(&sc, &zones);
     let mut failed = Vec::new();
     for cap in [1000, 1200, 1500] {
-        for steering in [Steering::Screw, Steering::Decoupled] {
+        for (steering, goal_edge) in [
+            (Steering::Screw, true),
+            (Steering::Decoupled, true),
+            // the goal edge finds the free start-goal line at once; without
+            // it the arena fills first on some seeds, and reclaiming decides
+            (Steering::Screw, false),
+            (Steering::Decoupled, false),
+        ] {
             for seed in 1..=20 {
                 let config = sc.config::<f64>(steering, seed);
                 let mut words = grid_words(&sc, steering, cap);
@@ -293,8 +304,9 @@ fn clutter_300_solves_twenty_seeds_of_twenty_at_1000_1200_1500_nodes() {
                 let mut p: Planner<'_, f64, Grid<'_, f64>> =
                     Planner::new(problem, config, &mut nodes, grid)
                         .unwrap_or_else(|e| panic!("{e}"));
+                p.set_goal_edge(goal_edge);
                 let it = until_solved(&mut p, 20_000);
-                let tag = format!("{cap} nodes {steering:?} seed {seed}");
+                let tag = format!("{cap} nodes {steering:?} goal edge {goal_edge} seed {seed}");
                 if p.progress().solved {
                     check_solution(&p, &problem, &config, &tag);
                     eprintln!("{tag}: solved at {it}, {:?} removed", p.removed_nodes());

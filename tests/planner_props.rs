@@ -49,6 +49,10 @@ struct Case {
     decoupled: bool,
     capacity: usize,
     iterations: u32,
+    /// The anytime steps off (informed sampling, goal edge, ancestor
+    /// shortcut): plain RRT* with the best-path shortcut, whose trees grow
+    /// larger and fill their arenas more often.
+    plain: bool,
 }
 
 fn unit3() -> impl Strategy<Value = [f64; 3]> {
@@ -75,13 +79,14 @@ prop_compose! {
         decoupled in any::<bool>(),
         capacity in 4usize..=96,
         iterations in 0u32..=250,
+        plain in any::<bool>(),
     ) -> Case {
         Case {
             planar,
             origin: [origin.0, origin.1, origin.2],
             extent: [extent.0, extent.1, extent.2],
             start, goal, zones, tol, max_step, goal_bias, w_t, w_r, resolution, rewire,
-            max_neighbours, seed, decoupled, capacity, iterations,
+            max_neighbours, seed, decoupled, capacity, iterations, plain,
         }
     }
 }
@@ -102,6 +107,7 @@ fn rotation(u: [f64; 3], planar: bool) -> [f64; 4] {
 
 /// The problem's parts in precision `R`.
 struct Built<R> {
+    plain: bool,
     bounds: Bounds<R>,
     start: Pose<R>,
     goal: Pose<R>,
@@ -153,6 +159,7 @@ fn build<R: Real>(c: &Case) -> Built<R> {
     let lo = c.origin;
     let hi = [0, 1, 2].map(|i| c.origin[i] + ext[i]);
     Built {
+        plain: c.plain,
         bounds: Bounds::new(
             Vec3::new(f(lo[0]), f(lo[1]), f(lo[2])),
             Vec3::new(f(hi[0]), f(hi[1]), f(hi[2])),
@@ -201,7 +208,14 @@ impl<R: Real> Built<R> {
 
     fn planner<'a>(&'a self, nodes: &'a mut [Node<R>]) -> P<'a, R> {
         match P::new(self.problem(), self.config, nodes, Linear) {
-            Ok(p) => p,
+            Ok(mut p) => {
+                if self.plain {
+                    p.set_informed_sampling(false);
+                    p.set_goal_edge(false);
+                    p.set_ancestor_shortcut(false);
+                }
+                p
+            }
             Err(e) => panic!("a generated problem was rejected: {e:?}"),
         }
     }
@@ -351,6 +365,11 @@ fn grid_agrees<R: Real>(c: &Case) -> Result<(), TestCaseError> {
         .map_err(|e| TestCaseError::fail(format!("grid storage: {e:?}")))?;
     let mut p2 = Planner::<R, Grid<'_, R>, K>::new(b.problem(), b.config, &mut n2, grid)
         .map_err(|e| TestCaseError::fail(format!("rejected with the grid: {e:?}")))?;
+    if b.plain {
+        p2.set_informed_sampling(false);
+        p2.set_goal_edge(false);
+        p2.set_ancestor_shortcut(false);
+    }
     for i in 0..c.iterations {
         let (r1, r2) = (p1.step(), p2.step());
         prop_assert_eq!(
@@ -412,7 +431,7 @@ proptest! {
 /// from the same strategy (deterministic runner) and checks that enough of
 /// them exercise what the properties talk about: solved with a path of at
 /// least 3 poses (an edge was re-checked through an intermediate node), a
-/// full arena (rewire-only iterations), keep-out zones present, a best cost
+/// full arena at some step (rewire-only iterations), keep-out zones present, a best cost
 /// that improved after the first solution.
 #[test]
 fn the_random_cases_exercise_the_properties() {
@@ -429,16 +448,20 @@ fn the_random_cases_exercise_the_properties() {
         let mut nodes = vec![Node::<f64>::EMPTY; c.capacity];
         let mut p = b.planner(&mut nodes);
         let mut first = None;
+        let mut was_full = false;
         for _ in 0..c.iterations {
             let pr = p.step();
             if pr.solved && first.is_none() {
                 first = Some(pr.best_cost);
             }
+            // pruning may free slots of a full arena again: count the cases
+            // that were full at some step
+            was_full |= pr.full;
         }
         let pr = p.progress();
         solved += usize::from(pr.solved);
         long_path += usize::from(p.path_len().is_some_and(|n| n >= 3));
-        full += usize::from(pr.full);
+        full += usize::from(was_full);
         zoned += usize::from(!b.zones.is_empty());
         improved += usize::from(first.is_some_and(|f| pr.best_cost < f));
     }
