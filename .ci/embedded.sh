@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Bare-metal builds and emulated runs of the default scenario and the body
-# scenario (docs/embedded.md).
+# Bare-metal builds and emulated runs of the default scenario, the body
+# scenario and the docking scenario (docs/embedded.md).
 #
 #   bash .ci/embedded.sh            # check
 #   bash .ci/embedded.sh --bless    # also rewrite .ci/expected/embedded-*.txt
@@ -10,8 +10,9 @@
 #     binutils-arm-none-eabi, binutils-sparc64-linux-gnu, gcc, python3), the
 #     stable thumbv7em-none-eabihf target, nightly with rust-src; all
 #     idempotent (nothing is installed that is already there);
-#  2. host: the kernel's tests, then the host's dqrrt-hash lines (f32, f64)
-#     and dqrrt-hash-body lines (the body scenario, f32, f64);
+#  2. host: the kernel's tests, then the host's dqrrt-hash lines (f32, f64),
+#     dqrrt-hash-body lines (the body scenario, f32, f64) and
+#     dqrrt-hash-docking lines (the docking scenario, f32, f64);
 #  3. Cortex-M4F (stable): firmware with and without the library's `defmt`
 #     feature, size probes at opt-level 3 and "s"; runs on QEMU mps2-an386
 #     (M4, with the instruction counter) and mps2-an500 (M7);
@@ -21,8 +22,10 @@
 #  5. Cortex-M4F stack: a nightly -Z emit-stack-sizes build, bound and
 #     painted high-water mark;
 #  6. every target's hash line must equal the host's for the same precision,
-#     and so must its body-scenario line (dqrrt-hash-body), and its square
-#     root libm's on a million inputs per precision;
+#     and so must its body-scenario line (dqrrt-hash-body) and its
+#     docking-scenario line (dqrrt-hash-docking); a target that ran but lacks
+#     a line fails; its square root must equal libm's on a million inputs
+#     per precision;
 #     the size, instruction and stack figures must equal the committed ones
 #     (on the recorded toolchains growth over 1 % fails and any other
 #     difference is a loud WARN; on other toolchains within 5 %).
@@ -124,7 +127,8 @@ qemu_run() {
 # window K of a run's plugin log
 window() { awk -v k="$2" '$1=="insnwin:" && $2=="window" && $3==k {print $5}' "$OUT/$1.log"; }
 # record the instruction figures of a run: insns NAME TARGET PREC WINDOW [KIND]
-# (KIND: `run`, the default scenario, or `body`, the body scenario)
+# (KIND: `run`, the default scenario, `body`, the body scenario, or
+# `docking`, the docking scenario)
 insns() {
     [ -n "$PLUGIN" ] || return 0
     local cal run
@@ -133,7 +137,8 @@ insns() {
     fig insns "insns.$2.$3.${5:-run}" $(( run - cal ))
 }
 # painted NAME PREC [TAG]: the painted stack figure of a run's dqrrt-stack line
-# (TAG dqrrt-stack-body for the body scenario's)
+# (TAG dqrrt-stack-body for the body scenario's, dqrrt-stack-docking for the
+# docking scenario's)
 painted() { awk -v p="$2" -v t="${3:-dqrrt-stack}" '$1==t && $2==p {sub("painted=","",$3); print $3}' "$OUT/$1.out"; }
 
 # ---------------------------------------------------------------------------
@@ -192,7 +197,7 @@ if [ $HAVE_THUMB = 1 ]; then
     if [ $HAVE_ARM_QEMU = 1 ]; then
         stage "Cortex-M4F / M7: runs under QEMU"
         if qemu_run m4 1 arm-none-eabi-nm "$OUT/m4.elf" "${QM4[@]}" "$OUT/m4.elf"; then
-            insns m4 m4 f32 1; insns m4 m4 f32 2 body
+            insns m4 m4 f32 1; insns m4 m4 f32 2 body; insns m4 m4 f32 3 docking
             awk '$1=="dqrrt-size"{for(i=2;i<=NF;i++){split($i,kv,"="); print "size.m4.sizeof." kv[1], kv[2]}}' "$OUT/m4.out" >>"$OUT/size.txt"
         fi
         qemu_run m4-defmt 0 arm-none-eabi-nm "$OUT/m4-defmt.elf" "${QM4[@]}" "$OUT/m4-defmt.elf" \
@@ -207,9 +212,9 @@ else
 fi
 
 # ---------------------------------------------------------------------------
-# stack bound: stack TARGET PREC PREFIX ELF ROOT_STEP ROOT_PLAN RUN_NAME [body]
+# stack bound: stack TARGET PREC PREFIX ELF ROOT_STEP ROOT_PLAN RUN_NAME [body|docking]
 # (with `body`: the body scenario's roots, keys stack.TARGET.PREC.body.*, and
-# the painted figure of its dqrrt-stack-body line)
+# the painted figure of its dqrrt-stack-body line; `docking` likewise)
 # compiler-builtins' ARM `__aeabi_uidivmod` is assembly (no .stack_sizes
 # entry): `push {lr}; sub sp, sp, #4; bl __udivmodsi4; ...`, 8 bytes of its
 # own (the callee is followed as usual); the grid index's cell arithmetic
@@ -218,7 +223,7 @@ STACK_EXCL=(--exclude core::panicking:: --exclude __rustc::rust_begin_unwind --a
 stack() {
     [ $HAVE_PY = 1 ] || return 0
     local key="$1.$2" tag=dqrrt-stack
-    [ "${8:-}" = body ] && { key="$1.$2.body"; tag=dqrrt-stack-body; }
+    [ -n "${8:-}" ] && { key="$1.$2.$8"; tag=dqrrt-stack-$8; }
     local log="$OUT/stack-$key.log"
     if python3 "$ROOT/tools/stack/worst_stack.py" --prefix "$3" --chain "${STACK_EXCL[@]}" "$4" "$5" "$6" >"$log"; then
         fig stack "stack.$key.step" "$(awk -v r="$5" '$1=="stack" && $2==r {print $3}' "$log")"
@@ -247,6 +252,7 @@ if [ $HAVE_NIGHTLY = 1 ]; then
                 -device "loader,file=$OUT/r5.bin,addr=0x0,force-raw=on,cpu-num=0"; then
                 grep -q '^dqrrt-target r5 .* big-endian$' "$OUT/r5.out" || fail "r5 did not run big-endian"
                 insns r5 r5 f32 1; insns r5 r5 f64 2; insns r5 r5 f32 3 body; insns r5 r5 f64 4 body
+                insns r5 r5 f32 5 docking; insns r5 r5 f64 6 docking
             fi
         else
             skip "R5F run (no qemu-system-arm or arm binutils)"
@@ -256,6 +262,8 @@ if [ $HAVE_NIGHTLY = 1 ]; then
             stack r5 f64 arm-none-eabi- "$R5" dqrrt_kernel::run_f64 dqrrt_r5::plan64 r5
             stack r5 f32 arm-none-eabi- "$R5" dqrrt_kernel::run_body_f32 dqrrt_r5::plan32_body r5 body
             stack r5 f64 arm-none-eabi- "$R5" dqrrt_kernel::run_body_f64 dqrrt_r5::plan64_body r5 body
+            stack r5 f32 arm-none-eabi- "$R5" dqrrt_kernel::run_docking_f32 dqrrt_r5::plan32_docking r5 docking
+            stack r5 f64 arm-none-eabi- "$R5" dqrrt_kernel::run_docking_f64 dqrrt_r5::plan64_docking r5 docking
         fi
     else
         fail "r5 build"
@@ -271,6 +279,7 @@ if [ $HAVE_NIGHTLY = 1 ]; then
                 if qemu_run leon3 1 sparc64-linux-gnu-nm "$LEON3" qemu-system-sparc -M leon3_generic -nographic -kernel "$LEON3"; then
                     insns leon3 leon3 f32 1; insns leon3 leon3 f64 2
                     insns leon3 leon3 f32 3 body; insns leon3 leon3 f64 4 body
+                    insns leon3 leon3 f32 5 docking; insns leon3 leon3 f64 6 docking
                 fi
             else
                 skip "LEON3 run (no qemu-system-sparc)"
@@ -279,6 +288,8 @@ if [ $HAVE_NIGHTLY = 1 ]; then
             stack leon3 f64 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_f64 dqrrt_leon3::plan64 leon3
             stack leon3 f32 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_body_f32 dqrrt_leon3::plan32_body leon3 body
             stack leon3 f64 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_body_f64 dqrrt_leon3::plan64_body leon3 body
+            stack leon3 f32 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_docking_f32 dqrrt_leon3::plan32_docking leon3 docking
+            stack leon3 f64 sparc64-linux-gnu- "$LEON3" dqrrt_kernel::run_docking_f64 dqrrt_leon3::plan64_docking leon3 docking
         else
             fail "leon3 build"
         fi
@@ -295,6 +306,7 @@ if [ $HAVE_NIGHTLY = 1 ]; then
             [ $HAVE_ARM_QEMU = 1 ] && qemu_run m4-stack 0 arm-none-eabi-nm "$M4S" "${QM4[@]}" "$M4S"
             stack m4 f32 arm-none-eabi- "$M4S" dqrrt_kernel::run_f32 dqrrt_m4::plan32 m4-stack
             stack m4 f32 arm-none-eabi- "$M4S" dqrrt_kernel::run_body_f32 dqrrt_m4::plan32_body m4-stack body
+            stack m4 f32 arm-none-eabi- "$M4S" dqrrt_kernel::run_docking_f32 dqrrt_m4::plan32_docking m4-stack docking
         else
             fail "m4 stack-size build"
         fi
@@ -305,9 +317,10 @@ fi
 
 # ---------------------------------------------------------------------------
 stage "hashes: every target against the host"
-# line RUN PREC [TAG]: a run's hash line (TAG dqrrt-hash-body: the body scenario's)
+# line RUN PREC [TAG]: a run's hash line (TAG dqrrt-hash-body: the body
+# scenario's, dqrrt-hash-docking: the docking scenario's)
 line() { grep -E "^${3:-dqrrt-hash} $2 " "$OUT/$1.out" 2>/dev/null; }
-for tag in dqrrt-hash dqrrt-hash-body; do
+for tag in dqrrt-hash dqrrt-hash-body dqrrt-hash-docking; do
     for prec in f32 f64; do
         want=$(line host $prec $tag)
         [ -n "$want" ] || { fail "no host $tag line for $prec"; continue; }
@@ -316,10 +329,14 @@ for tag in dqrrt-hash dqrrt-hash-body; do
             [ -f "$OUT/$run.out" ] || continue
             case "$run-$prec" in m4*-f64 | m7-f64) continue ;; esac
             got=$(line $run $prec $tag)
-            if [ "$got" = "$want" ]; then
+            if [ -z "$got" ]; then
+                fail "$run printed no $tag $prec line (see $OUT/$run.out)"
+            elif [ "$(printf '%s\n' "$got" | wc -l)" != 1 ]; then
+                fail "$run printed more than one $tag $prec line"
+            elif [ "$got" = "$want" ]; then
                 printf '   %-9s same\n' "$run"
             else
-                fail "$run $prec $tag differs from the host: ${got:-<no line>}"
+                fail "$run $prec $tag differs from the host: $got"
             fi
         done
     done

@@ -1,12 +1,13 @@
-//! Prints the `dqrrt-hash` lines of the default scenario and the
-//! `dqrrt-hash-body` lines of the body scenario on the host, for
+//! Prints the `dqrrt-hash` lines of the default scenario, the
+//! `dqrrt-hash-body` lines of the body scenario and the
+//! `dqrrt-hash-docking` lines of the docking scenario on the host, for
 //! `.ci/embedded.sh` to compare with each firmware's.
 //!
 //! ```text
 //! dqrrt-host [--iterations N] [--seed S] [--precision f32|f64|both]
 //! ```
 //! Defaults: each scenario's own budget and seed, both precisions (a
-//! `--iterations` or `--seed` given applies to both scenarios).
+//! `--iterations` or `--seed` given applies to every scenario).
 //!
 //! The targets plan with the grid index; the host also plans with the
 //! linear scan and fails unless both give the same line (the same path and
@@ -14,8 +15,9 @@
 
 use dqrrt::{Linear, Node};
 use dqrrt_kernel::{
-    GridWords, NoProbe, Precision, Scenario, body_spheres, build_body_with, build_with, keep_out,
-    outcome, outcome_of, plan, plan_body, scenario,
+    DockingScene, GridWords, NoProbe, Precision, Scenario, body_spheres, build_body_with,
+    build_docking_with, build_with, keep_out, outcome, outcome_of, plan, plan_body, plan_docking,
+    scenario,
 };
 use std::process::ExitCode;
 
@@ -60,6 +62,28 @@ fn body_line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String>
     Ok(o.to_string())
 }
 
+/// The docking scenario's line, with the grid, checked against the linear
+/// scan.
+fn docking_line<R: Precision>(seed: u64, iterations: u32) -> Result<String, String> {
+    use scenario::docking::planner;
+    let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
+    let mut grid = Box::new(GridWords::new());
+    let o = plan_docking::<R, _>(&mut nodes, &mut grid, seed, iterations, &mut NoProbe)
+        .map_err(|e| format!("invalid docking problem: {e}"))?;
+    let scene = DockingScene::<R>::new();
+    let mut nodes = vec![Node::<R>::EMPTY; planner::MAX_NODES];
+    let mut linear = build_docking_with(&mut nodes, Linear, &scene, seed)
+        .map_err(|e| format!("invalid docking problem (linear): {e}"))?;
+    let _ = linear.run(iterations);
+    let l = outcome_of(&linear, seed, Scenario::Docking);
+    if l != o {
+        return Err(format!(
+            "the grid and the linear index disagree on the docking scenario:\n  grid   {o}\n  linear {l}"
+        ));
+    }
+    Ok(o.to_string())
+}
+
 fn main() -> ExitCode {
     let (mut iterations, mut seed): (Option<u32>, Option<u64>) = (None, None);
     let mut precision = String::from("both");
@@ -85,9 +109,10 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     }
-    let (dp, bp) = (
+    let (dp, bp, kp) = (
         scenario::planner::MAX_ITERATIONS,
         scenario::body::planner::MAX_ITERATIONS,
+        scenario::docking::planner::MAX_ITERATIONS,
     );
     let (d, b) = (
         (
@@ -98,6 +123,10 @@ fn main() -> ExitCode {
             seed.unwrap_or(scenario::body::planner::SEED),
             iterations.unwrap_or(bp),
         ),
+    );
+    let k = (
+        seed.unwrap_or(scenario::docking::planner::SEED),
+        iterations.unwrap_or(kp),
     );
     let mut lines = Vec::new();
     if precision != "f64" {
@@ -111,6 +140,12 @@ fn main() -> ExitCode {
     }
     if precision != "f32" {
         lines.push(body_line::<f64>(b.0, b.1));
+    }
+    if precision != "f64" {
+        lines.push(docking_line::<f32>(k.0, k.1));
+    }
+    if precision != "f32" {
+        lines.push(docking_line::<f64>(k.0, k.1));
     }
     for l in lines {
         match l {

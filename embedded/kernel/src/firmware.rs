@@ -1,13 +1,16 @@
 //! What every firmware (`embedded/m4`, `embedded/leon3`, `embedded/r5`)
 //! shares: the instruction-count window markers, the planning runs between
-//! them (the default scenario, then the body scenario in the same storage),
+//! them (the default scenario, then the body scenario and the docking
+//! scenario in the same storage),
 //! the stack painting around each, and the lines printed afterwards.
 //!
 //! A firmware keeps only what is its target's own: the console, the exit,
 //! how to read the stack pointer and where free RAM starts (the two
 //! arguments of [`stack_use_fn!`](crate::stack_use_fn)).
 
-use crate::{GridWords, Outcome, Precision, Probe, Scenario, plan, plan_body, scenario};
+use crate::{
+    GridWords, Outcome, Precision, Probe, Scenario, plan, plan_body, plan_docking, scenario,
+};
 use core::fmt::Write;
 pub use dqrrt::Arena;
 use dqrrt::Node;
@@ -83,17 +86,35 @@ pub fn plan_body_default<R: Precision>(
     .ok()
 }
 
+/// Plans the docking scenario (its seed and iteration budget) over `nodes`
+/// and `grid` inside the window; `None` when the problem is rejected.
+pub fn plan_docking_default<R: Precision>(
+    nodes: &mut [Node<R>],
+    grid: &mut GridWords,
+) -> Option<Outcome<R>> {
+    plan_docking::<R, _>(
+        nodes,
+        grid,
+        scenario::docking::planner::SEED,
+        scenario::docking::planner::MAX_ITERATIONS,
+        &mut Markers,
+    )
+    .ok()
+}
+
 /// Defines a `static mut` node arena `$arena` and grid storage `$grid` for
 /// the default scenario in precision `$r`, `fn $name() ->
 /// Option<Outcome<$r>>`, which plans the default scenario over them
-/// ([`plan_default`]), and `fn $body() -> Option<Outcome<$r>>`, which plans
-/// the body scenario over the same two ([`plan_body_default`]): the arena
-/// and the grid are reused, not doubled. Both never inlined: the stack
-/// analysis reports each function's bound next to its painted figure. Call
-/// each once, one after the other (they are the statics' only users).
+/// ([`plan_default`]), `fn $body() -> Option<Outcome<$r>>`, which plans
+/// the body scenario over the same two ([`plan_body_default`]), and `fn
+/// $docking() -> Option<Outcome<$r>>`, which plans the docking scenario
+/// over them ([`plan_docking_default`]): the arena and the grid are reused,
+/// not tripled. All never inlined: the stack analysis reports each
+/// function's bound next to its painted figure. Call each once, one after
+/// the other (they are the statics' only users).
 #[macro_export]
 macro_rules! plan_fn {
-    ($name:ident, $body:ident, $arena:ident, $grid:ident, $r:ty) => {
+    ($name:ident, $body:ident, $docking:ident, $arena:ident, $grid:ident, $r:ty) => {
         /// Node storage: only the planning functions next to it touch it,
         /// one after the other, with no interrupt enabled.
         static mut $arena: $crate::firmware::Arena<$r, { $crate::scenario::planner::MAX_NODES }> =
@@ -122,6 +143,18 @@ macro_rules! plan_fn {
             // SAFETY: as above: the default run's references ended when it
             // returned.
             $crate::firmware::plan_body_default(unsafe { (*arena).as_mut_slice() }, unsafe {
+                &mut *grid
+            })
+        }
+
+        /// The docking scenario over the same static arena and grid.
+        #[inline(never)]
+        fn $docking() -> Option<$crate::Outcome<$r>> {
+            let arena = &raw mut $arena;
+            let grid = &raw mut $grid;
+            // SAFETY: as above: the earlier runs' references ended when
+            // they returned.
+            $crate::firmware::plan_docking_default(unsafe { (*arena).as_mut_slice() }, unsafe {
                 &mut *grid
             })
         }
@@ -217,7 +250,8 @@ pub fn report_sqrt(out: &mut impl Write, checks: u32, f64_too: bool) {
 
 /// Prints one run's lines: the kernel's `dqrrt-hash` line and `dqrrt-stack
 /// <precision> painted=N` (`dqrrt-hash-body` and `dqrrt-stack-body` for the
-/// body scenario). On a rejected problem or a stack figure that is only a
+/// body scenario, `dqrrt-hash-docking` and `dqrrt-stack-docking` for the
+/// docking one). On a rejected problem or a stack figure that is only a
 /// lower bound it prints `dqrrt-error <precision> <scenario line> ...`
 /// instead and returns `false` (the firmware then exits failing).
 pub fn report<R: Precision>(

@@ -1,13 +1,17 @@
-//! The default scenario and the body scenario, planned the same way
-//! everywhere, with a portable hash of the result.
+//! The default scenario, the body scenario and the docking scenario,
+//! planned the same way everywhere, with a portable hash of the result.
 //!
 //! The host program (`embedded/host`) and every firmware (`embedded/m4`,
 //! `embedded/leon3`, `embedded/r5`) call [`plan`] (the default scenario,
 //! `scenarios/multi-obstacle-3d.json`: a point chaser among keep-out
-//! spheres) and [`plan_body`] (`scenarios/body-multi-obstacle-3d.json`: the
-//! same scene with a 7-sphere chaser, in a [`BodyWorld`]) with the same
-//! seed, iteration budget and precision and print [`Outcome`]'s one-line
-//! `Display` (`dqrrt-hash ...` and `dqrrt-hash-body ...`). Equal lines mean
+//! spheres), [`plan_body`] (`scenarios/body-multi-obstacle-3d.json`: the
+//! same scene with a 7-sphere chaser, in a [`BodyWorld`]) and
+//! [`plan_docking`] (`scenarios/docking-approach.json`: the 7-sphere chaser
+//! on a final approach to a docking port, in a [`ConstrainedWorld`] around
+//! a [`BodyWorld`]: corridor, alignment, keep-in and keep-out cones) with
+//! the same seed, iteration budget and precision and print [`Outcome`]'s
+//! one-line `Display` (`dqrrt-hash ...`, `dqrrt-hash-body ...` and
+//! `dqrrt-hash-docking ...`). Equal lines mean
 //! bit-identical planning: the hashes cover every bit of the path's poses
 //! and of the whole tree (poses, costs and parent links).
 //!
@@ -26,8 +30,9 @@
 //! # Storage
 //! Nothing here allocates: the caller passes the node slots (a `static`
 //! [`Arena`](dqrrt::Arena) on the targets) and the keep-out zones live on
-//! the stack of [`plan`] (and the body spheres on that of [`plan_body`]).
-//! The two scenarios can share one arena and one grid storage, one after
+//! the stack of [`plan`] (the body spheres on that of [`plan_body`], the
+//! docking scene's zones, body and cones on that of [`plan_docking`]).
+//! The three scenarios can share one arena and one grid storage, one after
 //! the other: a planner starts its tree and its index afresh over whatever
 //! the storage held. The path is hashed by walking parent links, with no
 //! buffer.
@@ -42,8 +47,9 @@ pub mod scenario;
 
 use core::fmt;
 use dqrrt::{
-    BodyWorld, Bounds, Config, ConfigError, GoalTolerance, Grid, GridStorage, NearestIndex, Node,
-    NodeId, Planner, Pose, Problem, Progress, Quat, Real, Rewire, Sphere, Steering, Vec3, World,
+    Alignment, Approach, BodyWorld, Bounds, Config, ConfigError, ConstrainedWorld, Constraints,
+    GoalTolerance, Grid, GridStorage, KeepIn, KeepOutCone, NearestIndex, Node, NodeId, Planner,
+    Pose, Problem, Progress, Quat, Real, Rewire, Sphere, Steering, Vec3, World,
 };
 
 /// The grid index's storage for the default scenario: one cell head per two
@@ -60,6 +66,14 @@ pub type GridPlanner<'a, R> = Planner<'a, R, Grid<'a, R>>;
 /// the default planner, and the chaser's body among the keep-out spheres.
 pub type BodyGridPlanner<'a, R> = Planner<'a, R, Grid<'a, R>, 64, BodyWorld<'a, R>>;
 
+/// The docking scenario's world: the rendezvous constraints around the
+/// chaser's body among the target's keep-out spheres.
+pub type DockingWorld<'a, R> = ConstrainedWorld<'a, R, BodyWorld<'a, R>>;
+
+/// The docking scenario's planner: the grid index, the neighbour scratch of
+/// the default planner, and the [`DockingWorld`].
+pub type DockingGridPlanner<'a, R> = Planner<'a, R, Grid<'a, R>, 64, DockingWorld<'a, R>>;
+
 /// Which scenario a run planned: it names the lines printed for it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Scenario {
@@ -67,22 +81,29 @@ pub enum Scenario {
     Default,
     /// `body-multi-obstacle-3d`: the same scene with a 7-sphere chaser.
     Body,
+    /// `docking-approach`: the 7-sphere chaser's final approach to a port,
+    /// with a corridor, an alignment, a keep-in and a keep-out cone.
+    Docking,
 }
 
 impl Scenario {
-    /// The hash line's first word: `dqrrt-hash` or `dqrrt-hash-body`.
+    /// The hash line's first word: `dqrrt-hash`, `dqrrt-hash-body` or
+    /// `dqrrt-hash-docking`.
     pub const fn hash_tag(self) -> &'static str {
         match self {
             Scenario::Default => "dqrrt-hash",
             Scenario::Body => "dqrrt-hash-body",
+            Scenario::Docking => "dqrrt-hash-docking",
         }
     }
 
-    /// The stack line's first word: `dqrrt-stack` or `dqrrt-stack-body`.
+    /// The stack line's first word: `dqrrt-stack`, `dqrrt-stack-body` or
+    /// `dqrrt-stack-docking`.
     pub const fn stack_tag(self) -> &'static str {
         match self {
             Scenario::Default => "dqrrt-stack",
             Scenario::Body => "dqrrt-stack-body",
+            Scenario::Docking => "dqrrt-stack-docking",
         }
     }
 }
@@ -242,6 +263,141 @@ pub fn body_config<R: Real>(seed: u64) -> Config<R> {
     }
 }
 
+/// The docking scenario's keep-out spheres (the target) in precision `R`.
+pub fn docking_keep_out<R: Real>() -> [Sphere<R>; 7] {
+    scenario::docking::KEEP_OUT.map(|(c, r)| Sphere {
+        center: v3(c),
+        radius: R::from_f64(r),
+    })
+}
+
+/// The docking scenario's body spheres (body frame) in precision `R`.
+pub fn docking_body<R: Real>() -> [Sphere<R>; 7] {
+    scenario::docking::BODY_SPHERES.map(|(c, r)| Sphere {
+        center: v3(c),
+        radius: R::from_f64(r),
+    })
+}
+
+/// The docking scenario's keep-in cones (the camera on the target).
+pub fn docking_keep_in<R: Real>() -> [KeepIn<R>; 1] {
+    scenario::docking::KEEP_IN.map(|(b, t, h)| KeepIn {
+        body_axis: v3(b),
+        target: v3(t),
+        half_angle: R::from_f64(h),
+    })
+}
+
+/// The docking scenario's keep-out cones (the star tracker and the Sun).
+pub fn docking_keep_out_cones<R: Real>() -> [KeepOutCone<R>; 1] {
+    scenario::docking::KEEP_OUT_CONES.map(|(b, d, h)| KeepOutCone {
+        body_axis: v3(b),
+        direction: v3(d),
+        half_angle: R::from_f64(h),
+    })
+}
+
+/// The docking scenario's corridor and alignment (its `approach` block;
+/// axes as written, the library normalises them).
+pub fn docking_approach<R: Real>() -> Approach<R> {
+    use scenario::docking::approach::*;
+    Approach {
+        port: v3(PORT),
+        axis: v3(AXIS),
+        half_angle: R::from_f64(HALF_ANGLE),
+        radius: R::from_f64(RADIUS),
+        body_point: v3(BODY_POINT),
+        alignment: Some(Alignment {
+            body_axis: v3(BODY_AXIS),
+            half_angle: R::from_f64(ALIGNMENT_HALF_ANGLE),
+        }),
+    }
+}
+
+/// The docking scenario's problem: its bounds, start, goal and goal
+/// region; its own keep-out list empty (the world holds the zones).
+pub fn docking_problem<R: Real>() -> Problem<'static, R> {
+    use scenario::docking::*;
+    Problem {
+        bounds: Bounds::new(v3(BOUNDS_MIN), v3(BOUNDS_MAX)),
+        start: Pose {
+            translation: v3(START_POSITION),
+            rotation: quat(START_ORIENTATION),
+        },
+        goal: Pose {
+            translation: v3(GOAL_POSITION),
+            rotation: quat(GOAL_ORIENTATION),
+        },
+        goal_tolerance: GoalTolerance {
+            translation: R::from_f64(GOAL_TOL_TRANSLATION),
+            rotation: R::from_f64(GOAL_TOL_ROTATION),
+        },
+        keep_out: &[],
+    }
+}
+
+/// The docking scenario's planner settings (its file's `planner` block),
+/// with screw steering and `seed`.
+pub fn docking_config<R: Real>(seed: u64) -> Config<R> {
+    use scenario::docking::planner::*;
+    Config {
+        max_step: R::from_f64(MAX_STEP),
+        goal_bias: R::from_f64(GOAL_BIAS),
+        w_t: R::from_f64(W_T),
+        w_r: R::from_f64(W_R),
+        edge_resolution: R::from_f64(EDGE_RESOLUTION),
+        rewire: Rewire::Fixed(R::from_f64(REWIRE_RADIUS)),
+        max_neighbours: MAX_NEIGHBOURS,
+        seed,
+        steering: Steering::Screw,
+    }
+}
+
+/// The docking scenario's parts in precision `R`, in one place on the
+/// caller's stack: the world borrows them.
+#[derive(Clone, Copy, Debug)]
+pub struct DockingScene<R> {
+    /// The target's keep-out spheres ([`docking_keep_out`]).
+    pub zones: [Sphere<R>; 7],
+    /// The chaser's body spheres ([`docking_body`]).
+    pub body: [Sphere<R>; 7],
+    /// The keep-in cones ([`docking_keep_in`]).
+    pub keep_in: [KeepIn<R>; 1],
+    /// The keep-out cones ([`docking_keep_out_cones`]).
+    pub keep_out: [KeepOutCone<R>; 1],
+}
+
+impl<R: Real> DockingScene<R> {
+    /// The file's scene in precision `R`.
+    pub fn new() -> Self {
+        Self {
+            zones: docking_keep_out(),
+            body: docking_body(),
+            keep_in: docking_keep_in(),
+            keep_out: docking_keep_out_cones(),
+        }
+    }
+
+    /// The world over this scene: the constraints around the body world
+    /// (no ellipsoids).
+    pub fn world(&self) -> DockingWorld<'_, R> {
+        ConstrainedWorld::new(
+            BodyWorld::new(&self.body, &self.zones, &[]),
+            Constraints {
+                approach: Some(docking_approach()),
+                keep_in: &self.keep_in,
+                keep_out: &self.keep_out,
+            },
+        )
+    }
+}
+
+impl<R: Real> Default for DockingScene<R> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// The planner settings of the file, with screw steering and `seed`.
 pub fn config<R: Real>(seed: u64) -> Config<R> {
     use scenario::planner::*;
@@ -288,6 +444,9 @@ pub trait Precision: Real {
     /// The body planner's `run(n)`, through [`run_body_f32`] or
     /// [`run_body_f64`].
     fn run_body(p: &mut BodyGridPlanner<'_, Self>, n: u32) -> Progress<Self>;
+    /// The docking planner's `run(n)`, through [`run_docking_f32`] or
+    /// [`run_docking_f64`].
+    fn run_docking(p: &mut DockingGridPlanner<'_, Self>, n: u32) -> Progress<Self>;
 }
 
 impl Precision for f32 {
@@ -298,6 +457,9 @@ impl Precision for f32 {
     fn run_body(p: &mut BodyGridPlanner<'_, Self>, n: u32) -> Progress<Self> {
         run_body_f32(p, n)
     }
+    fn run_docking(p: &mut DockingGridPlanner<'_, Self>, n: u32) -> Progress<Self> {
+        run_docking_f32(p, n)
+    }
 }
 
 impl Precision for f64 {
@@ -307,6 +469,9 @@ impl Precision for f64 {
     }
     fn run_body(p: &mut BodyGridPlanner<'_, Self>, n: u32) -> Progress<Self> {
         run_body_f64(p, n)
+    }
+    fn run_docking(p: &mut DockingGridPlanner<'_, Self>, n: u32) -> Progress<Self> {
+        run_docking_f64(p, n)
     }
 }
 
@@ -333,6 +498,19 @@ pub fn run_body_f32(p: &mut BodyGridPlanner<'_, f32>, n: u32) -> Progress<f32> {
 /// The body planner's `p.run(n)` in `f64` (see [`run_body_f32`]).
 #[inline(never)]
 pub fn run_body_f64(p: &mut BodyGridPlanner<'_, f64>, n: u32) -> Progress<f64> {
+    p.run(n)
+}
+
+/// The docking planner's `p.run(n)` in `f32`: one planning step of the
+/// docking scenario for the stack analysis (see [`run_f32`]).
+#[inline(never)]
+pub fn run_docking_f32(p: &mut DockingGridPlanner<'_, f32>, n: u32) -> Progress<f32> {
+    p.run(n)
+}
+
+/// The docking planner's `p.run(n)` in `f64` (see [`run_docking_f32`]).
+#[inline(never)]
+pub fn run_docking_f64(p: &mut DockingGridPlanner<'_, f64>, n: u32) -> Progress<f64> {
     p.run(n)
 }
 
@@ -365,7 +543,7 @@ pub struct Outcome<R> {
 impl<R: Real> fmt::Display for Outcome<R> {
     /// `dqrrt-hash f32 seed=1 iterations=4000 solved=true nodes=.. poses=..
     /// cost=.. cost_bits=.. path=.. tree=..` (`dqrrt-hash-body ...` for the
-    /// body scenario): one line, identical on every target when planning
+    /// body scenario, `dqrrt-hash-docking ...` for the docking one): one line, identical on every target when planning
     /// was bit-identical.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let width = 2 * R::BYTES;
@@ -444,6 +622,39 @@ pub fn build_body_with<'a, R: Real, I: NearestIndex<R>>(
         nodes,
         index,
         BodyWorld::new(body, keep_out, &[]),
+    )
+}
+
+/// The docking scenario's planner over `nodes` (at most its file's
+/// `max_nodes` of them are used), `grid` and `scene` (from
+/// [`DockingScene::new`]), with the grid index.
+pub fn build_docking<'a, R: Real>(
+    nodes: &'a mut [Node<R>],
+    grid: &'a mut GridWords,
+    scene: &'a DockingScene<R>,
+    seed: u64,
+) -> Result<DockingGridPlanner<'a, R>, ConfigError> {
+    let index = grid.grid(docking_config::<R>(seed).neighbour_reach());
+    build_docking_with(nodes, index, scene, seed)
+}
+
+/// [`build_docking`] with any index (the host checks the grid against
+/// `Linear`).
+pub fn build_docking_with<'a, R: Real, I: NearestIndex<R>>(
+    nodes: &'a mut [Node<R>],
+    index: I,
+    scene: &'a DockingScene<R>,
+    seed: u64,
+) -> Result<Planner<'a, R, I, 64, DockingWorld<'a, R>>, ConfigError> {
+    let n = nodes.len().min(scenario::docking::planner::MAX_NODES);
+    // never `None` (`n <= len`); an empty arena would be refused
+    let nodes = nodes.get_mut(..n).unwrap_or_default();
+    Planner::with_world(
+        docking_problem(),
+        docking_config(seed),
+        nodes,
+        index,
+        scene.world(),
     )
 }
 
@@ -533,6 +744,25 @@ pub fn plan_body<R: Precision, P: Probe>(
     let _ = R::run_body(&mut planner, iterations);
     probe.after_run();
     Ok(outcome_of(&planner, seed, Scenario::Body))
+}
+
+/// Plans the docking scenario with `iterations` iterations over `nodes`
+/// and `grid` (which may be the ones [`plan`] and [`plan_body`] used
+/// before), calling the probe around the planner's `run(iterations)` (and
+/// nothing else in between), and reports.
+pub fn plan_docking<R: Precision, P: Probe>(
+    nodes: &mut [Node<R>],
+    grid: &mut GridWords,
+    seed: u64,
+    iterations: u32,
+    probe: &mut P,
+) -> Result<Outcome<R>, ConfigError> {
+    let scene = DockingScene::<R>::new();
+    let mut planner = build_docking(nodes, grid, &scene, seed)?;
+    probe.before_run();
+    let _ = R::run_docking(&mut planner, iterations);
+    probe.after_run();
+    Ok(outcome_of(&planner, seed, Scenario::Docking))
 }
 
 // ---------------------------------------------------------------------------

@@ -3,6 +3,7 @@ use serde_json::Value;
 
 const FILE: &str = include_str!("../../../scenarios/multi-obstacle-3d.json");
 const BODY_FILE: &str = include_str!("../../../scenarios/body-multi-obstacle-3d.json");
+const DOCKING_FILE: &str = include_str!("../../../scenarios/docking-approach.json");
 
 fn fnv(b: &[u8]) -> u64 {
     let mut h = Fnv1a::new();
@@ -215,6 +216,206 @@ fn body_constants_equal_the_body_scenario_file() {
             "a planner key the kernel does not know: {k}"
         );
     }
+}
+
+/// The keys of a JSON object (none when it is not one).
+fn keys(v: &Value) -> Vec<&str> {
+    v.as_object()
+        .map(|o| o.keys().map(String::as_str).collect())
+        .unwrap_or_default()
+}
+
+/// The docking scenario's file: every number of the bounds, start, goal,
+/// goal region, keep-out spheres, body, approach, keep-in and keep-out
+/// cones and planner block equals the kernel's constant, and the file has
+/// no key (at any level the kernel reads) that the constants would miss.
+#[test]
+fn docking_constants_equal_the_docking_scenario_file() {
+    use scenario::docking as d;
+    let v: Value = serde_json::from_str(DOCKING_FILE).unwrap_or(Value::Null);
+    assert_eq!(v["name"], d::NAME);
+    assert_eq!(nums::<3>(&v["bounds"]["min"]), d::BOUNDS_MIN);
+    assert_eq!(nums::<3>(&v["bounds"]["max"]), d::BOUNDS_MAX);
+    assert_eq!(nums::<3>(&v["start"]["position"]), d::START_POSITION);
+    assert_eq!(nums::<4>(&v["start"]["orientation"]), d::START_ORIENTATION);
+    assert_eq!(nums::<3>(&v["goal"]["position"]), d::GOAL_POSITION);
+    assert_eq!(nums::<4>(&v["goal"]["orientation"]), d::GOAL_ORIENTATION);
+    assert_eq!(
+        v["goal_tolerance"]["translation"].as_f64(),
+        Some(d::GOAL_TOL_TRANSLATION)
+    );
+    assert_eq!(
+        v["goal_tolerance"]["rotation"].as_f64(),
+        Some(d::GOAL_TOL_ROTATION)
+    );
+    let zones = v["keep_out"].as_array().map(Vec::as_slice).unwrap_or(&[]);
+    assert_eq!(zones.len(), d::KEEP_OUT.len());
+    for (z, (c, r)) in zones.iter().zip(d::KEEP_OUT) {
+        assert_eq!(nums::<3>(&z["center"]), c);
+        assert_eq!(z["radius"].as_f64(), Some(r));
+    }
+    let body = v["body"]["spheres"]
+        .as_array()
+        .map(Vec::as_slice)
+        .unwrap_or(&[]);
+    assert_eq!(body.len(), d::BODY_SPHERES.len());
+    for (s, (c, r)) in body.iter().zip(d::BODY_SPHERES) {
+        assert_eq!(nums::<3>(&s["center"]), c);
+        assert_eq!(s["radius"].as_f64(), Some(r));
+    }
+    let a = &v["approach"];
+    assert_eq!(nums::<3>(&a["port"]), d::approach::PORT);
+    assert_eq!(nums::<3>(&a["axis"]), d::approach::AXIS);
+    assert_eq!(a["half_angle"].as_f64(), Some(d::approach::HALF_ANGLE));
+    assert_eq!(a["radius"].as_f64(), Some(d::approach::RADIUS));
+    assert_eq!(nums::<3>(&a["body_point"]), d::approach::BODY_POINT);
+    assert_eq!(nums::<3>(&a["body_axis"]), d::approach::BODY_AXIS);
+    assert_eq!(
+        a["alignment_half_angle"].as_f64(),
+        Some(d::approach::ALIGNMENT_HALF_ANGLE)
+    );
+    let keep_in = v["attitude"]["keep_in"]
+        .as_array()
+        .map(Vec::as_slice)
+        .unwrap_or(&[]);
+    assert_eq!(keep_in.len(), d::KEEP_IN.len());
+    for (k, (b, t, h)) in keep_in.iter().zip(d::KEEP_IN) {
+        assert_eq!(nums::<3>(&k["body_axis"]), b);
+        assert_eq!(nums::<3>(&k["target"]), t);
+        assert_eq!(k["half_angle"].as_f64(), Some(h));
+        assert_eq!(keys(k).len(), 3, "attitude.keep_in: {k}");
+    }
+    let cones = v["attitude"]["keep_out"]
+        .as_array()
+        .map(Vec::as_slice)
+        .unwrap_or(&[]);
+    assert_eq!(cones.len(), d::KEEP_OUT_CONES.len());
+    for (k, (b, dir, h)) in cones.iter().zip(d::KEEP_OUT_CONES) {
+        assert_eq!(nums::<3>(&k["body_axis"]), b);
+        assert_eq!(nums::<3>(&k["direction"]), dir);
+        assert_eq!(k["half_angle"].as_f64(), Some(h));
+        assert_eq!(keys(k).len(), 3, "attitude.keep_out: {k}");
+    }
+    // nothing else in the file that the constants would miss
+    let known: [(&Value, &[&str]); 4] = [
+        (
+            &v,
+            &[
+                "name",
+                "description",
+                "bounds",
+                "start",
+                "goal",
+                "goal_tolerance",
+                "keep_out",
+                "planner",
+                "body",
+                "approach",
+                "attitude",
+            ],
+        ),
+        (
+            a,
+            &[
+                "port",
+                "axis",
+                "half_angle",
+                "radius",
+                "body_point",
+                "body_axis",
+                "alignment_half_angle",
+            ],
+        ),
+        (&v["attitude"], &["keep_in", "keep_out"]),
+        (&v["body"], &["spheres"]),
+    ];
+    for (obj, names) in known {
+        for k in keys(obj) {
+            assert!(names.contains(&k), "a key the kernel does not know: {k}");
+        }
+    }
+    let p = &v["planner"];
+    use d::planner::*;
+    assert_eq!(p["max_nodes"].as_u64(), Some(MAX_NODES as u64));
+    assert_eq!(
+        p["max_iterations"].as_u64(),
+        Some(u64::from(MAX_ITERATIONS))
+    );
+    assert_eq!(p["seed"].as_u64(), Some(SEED));
+    for (k, want) in [
+        ("max_step", MAX_STEP),
+        ("goal_bias", GOAL_BIAS),
+        ("w_t", W_T),
+        ("w_r", W_R),
+        ("edge_resolution", EDGE_RESOLUTION),
+        ("rewire_radius", REWIRE_RADIUS),
+    ] {
+        assert_eq!(p[k].as_f64(), Some(want), "planner.{k}");
+    }
+    assert_eq!(keys(p).len(), 9, "a planner key the kernel does not know");
+}
+
+/// The kernel's docking world holds the constants it was built from, and
+/// the constraints bite: a pose the file's cones forbid is refused by the
+/// world the planner uses, the start and goal are accepted.
+#[test]
+fn the_docking_world_holds_the_scene_and_its_constraints_bite() {
+    fn check<R: Precision>() {
+        let scene = DockingScene::<R>::new();
+        let world = scene.world();
+        let c = world.constraints();
+        assert_eq!(c.approach, Some(docking_approach()));
+        assert_eq!(c.keep_in.len(), 1);
+        assert_eq!(c.keep_out.len(), 1);
+        assert!(world.validate_constraints().is_ok());
+        let p = docking_problem::<R>();
+        assert!(world.is_valid(&p.start), "{} start", R::NAME);
+        assert!(world.is_valid(&p.goal), "{} goal", R::NAME);
+        // the goal pose with its attitude turned half a turn about z: the docking axis
+        // (and the camera) point away from the port and the target
+        let mut away = p.goal;
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        away.rotation = quat([h, 0.0, 0.0, -h]);
+        assert!(!world.is_valid(&away), "{} a pose facing away", R::NAME);
+        // inside a target sphere: refused by the inner body world
+        let mut inside = p.goal;
+        inside.translation = v3([0.0, 0.0, 0.0]);
+        assert!(!world.is_valid(&inside), "{} a pose in the core", R::NAME);
+    }
+    check::<f32>();
+    check::<f64>();
+}
+
+/// The firmware plans the docking scenario in the arena and grid storage
+/// the default and body runs used (and an arena larger than the file's
+/// `max_nodes`): the same line as in fresh storage of the file's size.
+#[test]
+fn the_docking_run_in_reused_storage_gives_the_line_of_fresh_storage() {
+    let iterations = 300;
+    let fresh = {
+        let mut nodes = vec![Node::<f32>::EMPTY; scenario::docking::planner::MAX_NODES];
+        let mut grid = Box::new(GridWords::new());
+        plan_docking::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let mut nodes = vec![Node::<f32>::EMPTY; scenario::planner::MAX_NODES];
+    let mut grid = Box::new(GridWords::new());
+    let d = plan::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let b = plan_body::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(b.nodes > 100, "the body run left little behind: {b}");
+    let reused = plan_docking::<f32, _>(&mut nodes, &mut grid, 1, iterations, &mut NoProbe)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(reused, fresh);
+    assert_eq!(reused.to_string(), fresh.to_string());
+    let s = fresh.to_string();
+    assert!(
+        s.starts_with("dqrrt-hash-docking f32 seed=1 iterations=300 "),
+        "{s}"
+    );
+    assert_ne!(fresh.tree_hash, d.tree_hash);
+    assert_ne!(fresh.tree_hash, b.tree_hash);
 }
 
 /// The firmware plans the body scenario in the arena and grid storage the

@@ -1,10 +1,11 @@
-//! The default scenario and the body scenario on an emulated LEON3 (SPARC
+//! The default, body and docking scenarios on an emulated LEON3 (SPARC
 //! V8, big-endian; QEMU `leon3_generic`), in f32 and f64 (both in the FPU),
-//! with statically allocated node storage that the two scenarios share.
+//! with statically allocated node storage that the three scenarios share.
 //!
 //! Prints on the APBUART: `dqrrt-target`, then for each precision the
 //! kernel's `dqrrt-hash` line and `dqrrt-stack <p> painted=N`, then the
-//! body scenario's `dqrrt-hash-body` and `dqrrt-stack-body` lines. Exits
+//! body scenario's `dqrrt-hash-body` and `dqrrt-stack-body` lines and the
+//! docking scenario's `dqrrt-hash-docking` and `dqrrt-stack-docking` lines. Exits
 //! QEMU with status 0, or 134 (error mode) on any error or panic.
 //! The kernel's `bench_start` / `bench_stop` bracket each `planner.run(n)`
 //! (after one empty calibration window) for the instruction-counting plugin;
@@ -59,8 +60,22 @@ fn panic(i: &core::panic::PanicInfo) -> ! {
 
 dqrrt_kernel::stack_use_fn!("mov %sp, {}", &raw const __bss_end as usize);
 
-dqrrt_kernel::plan_fn!(plan32, plan32_body, ARENA_F32, GRID_F32, f32);
-dqrrt_kernel::plan_fn!(plan64, plan64_body, ARENA_F64, GRID_F64, f64);
+dqrrt_kernel::plan_fn!(
+    plan32,
+    plan32_body,
+    plan32_docking,
+    ARENA_F32,
+    GRID_F32,
+    f32
+);
+dqrrt_kernel::plan_fn!(
+    plan64,
+    plan64_body,
+    plan64_docking,
+    ARENA_F64,
+    GRID_F64,
+    f64
+);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn rust_main() -> ! {
@@ -70,11 +85,13 @@ pub extern "C" fn rust_main() -> ! {
     firmware::report_sqrt(&mut Uart, SQRT_CHECKS, true);
     firmware::calibration_window();
     // windows 1 and 2: the default scenario; 3 and 4: the body scenario in
-    // the same storage
+    // the same storage; 5 and 6: the docking scenario there
     let ok = firmware::report(&mut Uart, Scenario::Default, stack_use(plan32));
     let ok = firmware::report(&mut Uart, Scenario::Default, stack_use(plan64)) && ok;
     let ok = firmware::report(&mut Uart, Scenario::Body, stack_use(plan32_body)) && ok;
     let ok = firmware::report(&mut Uart, Scenario::Body, stack_use(plan64_body)) && ok;
+    let ok = firmware::report(&mut Uart, Scenario::Docking, stack_use(plan32_docking)) && ok;
+    let ok = firmware::report(&mut Uart, Scenario::Docking, stack_use(plan64_docking)) && ok;
     if !ok {
         // SAFETY: start.S's exit, which never returns.
         unsafe { qemu_exit_fail() }

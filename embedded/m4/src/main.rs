@@ -1,6 +1,6 @@
-//! The default scenario and the body scenario on an emulated Cortex-M4F
+//! The default, body and docking scenarios on an emulated Cortex-M4F
 //! (QEMU `mps2-an386`) or Cortex-M7 (`mps2-an500`), with statically
-//! allocated node storage that the two runs share.
+//! allocated node storage that the runs share.
 //!
 //! Prints over semihosting, then exits QEMU (status 0; 1 on any error or
 //! panic):
@@ -12,13 +12,14 @@
 //!   (stack painting), to compare with the static bound;
 //! - then `dqrrt-hash-body f32 ...` and `dqrrt-stack-body f32 painted=N`
 //!   (and `f64`): the same for the body scenario, planned after the default
-//!   one in the same arena and grid storage;
+//!   one in the same arena and grid storage, and `dqrrt-hash-docking` and
+//!   `dqrrt-stack-docking` for the docking scenario, planned after it there;
 //! - with the `defmt` feature, `dqrrt-defmt bytes=N`: the library's types
 //!   were formatted through defmt (a logger that counts the encoded bytes).
 //!
 //! The kernel's `bench_start` / `bench_stop` bracket each `planner.run(n)`
 //! (after an empty window for calibration: window 0, then the default
-//! run(s), then the body run(s)) for the instruction-counting QEMU plugin; everything but the console, the exit and the stack pointer is
+//! run(s), then the body run(s), then the docking run(s)) for the instruction-counting QEMU plugin; everything but the console, the exit and the stack pointer is
 //! shared with the other firmwares (`dqrrt_kernel::firmware`).
 
 #![no_std]
@@ -29,7 +30,9 @@ use cortex_m as _; // its critical-section implementation
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprint, hprintln};
 use dqrrt::{Arena, Node};
-use dqrrt_kernel::{BodyGridPlanner, GridPlanner, GridWords, Scenario, firmware};
+use dqrrt_kernel::{
+    BodyGridPlanner, DockingGridPlanner, GridPlanner, GridWords, Scenario, firmware,
+};
 
 /// Random inputs of the square-root check (vsqrt against libm).
 const SQRT_CHECKS: u32 = 1_000_000;
@@ -47,9 +50,23 @@ unsafe extern "C" {
     static __sheap: u32;
 }
 
-dqrrt_kernel::plan_fn!(plan32, plan32_body, ARENA_F32, GRID_F32, f32);
+dqrrt_kernel::plan_fn!(
+    plan32,
+    plan32_body,
+    plan32_docking,
+    ARENA_F32,
+    GRID_F32,
+    f32
+);
 #[cfg(feature = "f64")]
-dqrrt_kernel::plan_fn!(plan64, plan64_body, ARENA_F64, GRID_F64, f64);
+dqrrt_kernel::plan_fn!(
+    plan64,
+    plan64_body,
+    plan64_docking,
+    ARENA_F64,
+    GRID_F64,
+    f64
+);
 
 /// The semihosting console as a `Write` (the kernel's report functions
 /// print through it).
@@ -81,10 +98,11 @@ fn main() -> ! {
         cfg!(feature = "micromath")
     );
     hprintln!(
-        "dqrrt-size node_f32={} planner_f32={} planner_body_f32={} arena_f32_4096={} grid_4096={} total_f32_4096={}",
+        "dqrrt-size node_f32={} planner_f32={} planner_body_f32={} planner_docking_f32={} arena_f32_4096={} grid_4096={} total_f32_4096={}",
         size_of::<Node<f32>>(),
         size_of::<GridPlanner<'static, f32>>(),
         size_of::<BodyGridPlanner<'static, f32>>(),
+        size_of::<DockingGridPlanner<'static, f32>>(),
         size_of::<Arena<f32, 4096>>(),
         size_of::<GridWords>(),
         size_of::<GridPlanner<'static, f32>>()
@@ -101,6 +119,9 @@ fn main() -> ! {
     let ok = firmware::report(&mut Console, Scenario::Body, stack_use(plan32_body)) && ok;
     #[cfg(feature = "f64")]
     let ok = firmware::report(&mut Console, Scenario::Body, stack_use(plan64_body)) && ok;
+    let ok = firmware::report(&mut Console, Scenario::Docking, stack_use(plan32_docking)) && ok;
+    #[cfg(feature = "f64")]
+    let ok = firmware::report(&mut Console, Scenario::Docking, stack_use(plan64_docking)) && ok;
     exit(ok)
 }
 

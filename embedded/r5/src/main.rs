@@ -1,13 +1,14 @@
-//! The default scenario and the body scenario on an emulated big-endian
+//! The default, body and docking scenarios on an emulated big-endian
 //! Cortex-R5F (QEMU `-M none -cpu cortex-r5f`, raw binary at 0), in f32 and
 //! f64 (both in the VFPv3-D16 FPU), with statically allocated node storage
-//! that the two scenarios share.
+//! that the three scenarios share.
 //!
 //! Prints over semihosting: `dqrrt-target` (with the byte order seen in
 //! memory), then for each precision the kernel's `dqrrt-hash` line and
 //! `dqrrt-stack <p> painted=N`, then the body scenario's `dqrrt-hash-body`
-//! and `dqrrt-stack-body` lines. Exits QEMU with status 0, or 1 on any
-//! error or panic.
+//! and `dqrrt-stack-body` lines, then the docking scenario's
+//! `dqrrt-hash-docking` and `dqrrt-stack-docking` lines. Exits QEMU with
+//! status 0, or 1 on any error or panic.
 //! The kernel's `bench_start` / `bench_stop` bracket each `planner.run(n)`
 //! (after one empty calibration window) for the instruction-counting plugin;
 //! everything but the console, the exit and the stack pointer is shared with
@@ -89,8 +90,22 @@ fn panic(i: &core::panic::PanicInfo) -> ! {
 
 dqrrt_kernel::stack_use_fn!("mov {}, sp", &raw const __bss_end as usize);
 
-dqrrt_kernel::plan_fn!(plan32, plan32_body, ARENA_F32, GRID_F32, f32);
-dqrrt_kernel::plan_fn!(plan64, plan64_body, ARENA_F64, GRID_F64, f64);
+dqrrt_kernel::plan_fn!(
+    plan32,
+    plan32_body,
+    plan32_docking,
+    ARENA_F32,
+    GRID_F32,
+    f32
+);
+dqrrt_kernel::plan_fn!(
+    plan64,
+    plan64_body,
+    plan64_docking,
+    ARENA_F64,
+    GRID_F64,
+    f64
+);
 
 #[unsafe(no_mangle)]
 pub extern "C" fn rust_main() -> ! {
@@ -106,10 +121,12 @@ pub extern "C" fn rust_main() -> ! {
     firmware::report_sqrt(&mut Console, SQRT_CHECKS, true);
     firmware::calibration_window();
     // windows 1 and 2: the default scenario; 3 and 4: the body scenario in
-    // the same storage
+    // the same storage; 5 and 6: the docking scenario there
     let ok = firmware::report(&mut Console, Scenario::Default, stack_use(plan32));
     let ok = firmware::report(&mut Console, Scenario::Default, stack_use(plan64)) && ok;
     let ok = firmware::report(&mut Console, Scenario::Body, stack_use(plan32_body)) && ok;
     let ok = firmware::report(&mut Console, Scenario::Body, stack_use(plan64_body)) && ok;
+    let ok = firmware::report(&mut Console, Scenario::Docking, stack_use(plan32_docking)) && ok;
+    let ok = firmware::report(&mut Console, Scenario::Docking, stack_use(plan64_docking)) && ok;
     exit(ok)
 }
