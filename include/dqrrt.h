@@ -29,6 +29,10 @@
 /// planner's neighbour scratch list).
 #define DQRRT_MAX_NEIGHBOURS 64
 
+/// The most keep-in cones, and the most keep-out cones, one planner holds
+/// (`dqrrt::MAX_CONES`; room for them is in every block).
+#define DQRRT_MAX_CONES 16
+
 /// The most samples `dqrrt_trajectory_sample` writes in one call (`2^24`,
 /// so that every time-grid index is exact in `float`); a finer `dt` gives
 /// `DQRRT_STATUS_TOO_MANY_SAMPLES`.
@@ -342,6 +346,58 @@ typedef struct dqrrt_ellipsoid {
   double orientation[4];
 } dqrrt_ellipsoid;
 
+/// A docking corridor with an optional alignment cone (double), for
+/// `dqrrt_planner_set_approach`. While the chaser's docking point
+/// `p = t + R(q) body_point` is within `radius` of `port`, the angle
+/// between `p - port` and `axis` is at most `half_angle`, and (when
+/// `alignment_half_angle` is not 0) the angle between `R(q) body_axis` and
+/// `-axis` is at most `alignment_half_angle`.
+typedef struct dqrrt_approach {
+  /// The docking port point `x, y, z` (m, world frame).
+  double port[3];
+  /// The port's outward axis (world frame; normalised by the library,
+  /// must not be zero).
+  double axis[3];
+  /// The corridor cone's half-angle (rad), apex at the port, in `(0, pi)`.
+  double half_angle;
+  /// The corridor and alignment apply within this distance (m) of the
+  /// port; positive and finite.
+  double radius;
+  /// The chaser's docking point `x, y, z` (m, body frame).
+  double body_point[3];
+  /// The chaser's docking axis (body frame; normalised by the library).
+  /// Read only when `alignment_half_angle` is not 0.
+  double body_axis[3];
+  /// The alignment cone's half-angle (rad) in `(0, pi)`; exactly 0 (or
+  /// -0) means no alignment cone.
+  double alignment_half_angle;
+} dqrrt_approach;
+
+/// A keep-in cone (double), for `dqrrt_planner_add_keep_in_cones`: the
+/// angle between `R(q) body_axis` and `target - t` is at most `half_angle`
+/// (a camera kept on a point).
+typedef struct dqrrt_keep_in {
+  /// The body axis (body frame; normalised by the library, not zero).
+  double body_axis[3];
+  /// The point it must see `x, y, z` (m, world frame).
+  double target[3];
+  /// Half-angle (rad) in `(0, pi)`.
+  double half_angle;
+} dqrrt_keep_in;
+
+/// A keep-out cone (double), for `dqrrt_planner_add_keep_out_cones`: the
+/// angle between `R(q) body_axis` and the fixed `direction` is at least
+/// `half_angle` (a star tracker kept away from the Sun).
+typedef struct dqrrt_keep_out_cone {
+  /// The body axis (body frame; normalised by the library, not zero).
+  double body_axis[3];
+  /// The direction to stay away from (world frame; normalised by the
+  /// library, not zero).
+  double direction[3];
+  /// Half-angle (rad) in `(0, pi)`.
+  double half_angle;
+} dqrrt_keep_out_cone;
+
 /// A rigid pose (double): position, then attitude as a unit quaternion.
 typedef struct dqrrt_pose {
   /// Position of the body origin in the world frame, `x, y, z` (m).
@@ -438,6 +494,44 @@ typedef struct dqrrt_ellipsoid_f32 {
   /// `w, x, y, z` (scalar first).
   float orientation[4];
 } dqrrt_ellipsoid_f32;
+
+/// A docking corridor (float): as `dqrrt_approach`.
+typedef struct dqrrt_approach_f32 {
+  /// The docking port point (m, world frame).
+  float port[3];
+  /// The port's outward axis (world frame).
+  float axis[3];
+  /// The corridor cone's half-angle (rad), in `(0, pi)`.
+  float half_angle;
+  /// The radius (m) within which the corridor and alignment apply.
+  float radius;
+  /// The chaser's docking point (m, body frame).
+  float body_point[3];
+  /// The chaser's docking axis (body frame).
+  float body_axis[3];
+  /// The alignment cone's half-angle (rad); 0: no alignment cone.
+  float alignment_half_angle;
+} dqrrt_approach_f32;
+
+/// A keep-in cone (float): as `dqrrt_keep_in`.
+typedef struct dqrrt_keep_in_f32 {
+  /// The body axis (body frame).
+  float body_axis[3];
+  /// The point it must see (m, world frame).
+  float target[3];
+  /// Half-angle (rad) in `(0, pi)`.
+  float half_angle;
+} dqrrt_keep_in_f32;
+
+/// A keep-out cone (float): as `dqrrt_keep_out_cone`.
+typedef struct dqrrt_keep_out_cone_f32 {
+  /// The body axis (body frame).
+  float body_axis[3];
+  /// The direction to stay away from (world frame).
+  float direction[3];
+  /// Half-angle (rad) in `(0, pi)`.
+  float half_angle;
+} dqrrt_keep_out_cone_f32;
 
 /// A rigid pose (float): as `dqrrt_pose`.
 typedef struct dqrrt_pose_f32 {
@@ -851,6 +945,83 @@ dqrrt_status dqrrt_planner_add_keep_out_ellipsoids(struct dqrrt_planner *p,
                                                    const struct dqrrt_ellipsoid *ellipsoids,
                                                    size_t n);
 
+/// Sets the docking corridor (and its alignment cone unless
+/// `approach->alignment_half_angle` is 0), replacing any set before. Within
+/// `radius` of `port` the chaser's docking point `t + R(q) body_point`
+/// stays within `half_angle` of `axis` (apex at the port), and `R(q)
+/// body_axis` within `alignment_half_angle` of `-axis`; checked along the
+/// continuous motion of every edge (the library's `ConstrainedWorld`).
+///
+/// Errors: `NULL_POINTER` / `BAD_ALIGNMENT` for `approach`;
+/// `INVALID_CONFIG`, field `APPROACH_INVALID` for a non-finite port or
+/// docking point, an axis that cannot be normalised, a half-angle outside
+/// `(0, pi)` or a radius that is not positive and finite, field
+/// `ALIGNMENT_INVALID` for a body axis that cannot be normalised or an
+/// alignment half-angle outside `(0, pi)` (other than 0). In READY the
+/// planner is rebuilt (the tree restarts from the seed), so also
+/// `INVALID_CONFIG` with field `START` / `GOAL` when the start or goal
+/// breaks the corridor or the alignment. On any error the approach and the
+/// planner are as they were.
+///
+/// Work: O(1), plus a re-validation (O(zones + body x shapes + cones))
+/// when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `approach` is NULL or points to
+/// a readable `dqrrt_approach`.
+dqrrt_status dqrrt_planner_set_approach(struct dqrrt_planner *p,
+                                        const struct dqrrt_approach *approach);
+
+/// Removes the docking corridor (nothing happens without one but the
+/// rebuild in READY). Errors: those of the handle; in READY a rebuild that
+/// cannot fail for a problem that was valid with the corridor.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`.
+dqrrt_status dqrrt_planner_clear_approach(struct dqrrt_planner *p);
+
+/// Copies `n` keep-in cones into the planner (after those added before):
+/// the angle between `R(q) body_axis` and `target - t` stays at most
+/// `half_angle` along every edge. `cones` may be NULL when `n` is 0 (then
+/// nothing happens). Room for `DQRRT_MAX_CONES` (16) is in every block.
+///
+/// Errors: `INVALID_CONFIG`, field `KEEP_IN_INVALID`, for a cone with an
+/// axis that cannot be normalised, a non-finite target or a half-angle
+/// outside `(0, pi)`, or when more than 16 would be stored; in READY the
+/// planner is rebuilt, so also `INVALID_CONFIG` with field `START` /
+/// `GOAL` when the start or goal breaks a cone. On any error no cone is
+/// added and the planner is as it was.
+///
+/// Work: O(n), plus a re-validation when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `cones` is NULL or points to `n`
+/// readable `dqrrt_keep_in`.
+dqrrt_status dqrrt_planner_add_keep_in_cones(struct dqrrt_planner *p,
+                                             const struct dqrrt_keep_in *cones,
+                                             size_t n);
+
+/// Copies `n` keep-out cones into the planner (after those added before):
+/// the angle between `R(q) body_axis` and the fixed `direction` stays at
+/// least `half_angle` along every edge (decided in closed form). `cones`
+/// may be NULL when `n` is 0. Room for `DQRRT_MAX_CONES` (16) is in every
+/// block.
+///
+/// Errors: `INVALID_CONFIG`, field `KEEP_OUT_CONE_INVALID`, for a cone with
+/// an axis or direction that cannot be normalised or a half-angle outside
+/// `(0, pi)`, or when more than 16 would be stored; in READY as for
+/// `dqrrt_planner_add_keep_in_cones`. On any error no cone is added and the
+/// planner is as it was.
+///
+/// Work: O(n), plus a re-validation when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `cones` is NULL or points to `n`
+/// readable `dqrrt_keep_out_cone`.
+dqrrt_status dqrrt_planner_add_keep_out_cones(struct dqrrt_planner *p,
+                                              const struct dqrrt_keep_out_cone *cones,
+                                              size_t n);
+
 /// Sets the start, goal and goal region, and (re)starts the tree from the
 /// start with the seed: the planner becomes ready to run. May be called
 /// again to plan a new problem with the same zones.
@@ -1027,6 +1198,36 @@ dqrrt_status dqrrt_planner_add_body_spheres_f32(struct dqrrt_planner_f32 *p,
 dqrrt_status dqrrt_planner_add_keep_out_ellipsoids_f32(struct dqrrt_planner_f32 *p,
                                                        const struct dqrrt_ellipsoid_f32 *ellipsoids,
                                                        size_t n);
+
+/// Float twin of `dqrrt_planner_set_approach`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_approach`, with a `dqrrt_approach_f32`.
+dqrrt_status dqrrt_planner_set_approach_f32(struct dqrrt_planner_f32 *p,
+                                            const struct dqrrt_approach_f32 *approach);
+
+/// Float twin of `dqrrt_planner_clear_approach`.
+///
+/// # Safety
+/// As `dqrrt_planner_clear_approach`.
+dqrrt_status dqrrt_planner_clear_approach_f32(struct dqrrt_planner_f32 *p);
+
+/// Float twin of `dqrrt_planner_add_keep_in_cones`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_in_cones`, with `dqrrt_keep_in_f32` cones.
+dqrrt_status dqrrt_planner_add_keep_in_cones_f32(struct dqrrt_planner_f32 *p,
+                                                 const struct dqrrt_keep_in_f32 *cones,
+                                                 size_t n);
+
+/// Float twin of `dqrrt_planner_add_keep_out_cones`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_out_cones`, with `dqrrt_keep_out_cone_f32`
+/// cones.
+dqrrt_status dqrrt_planner_add_keep_out_cones_f32(struct dqrrt_planner_f32 *p,
+                                                  const struct dqrrt_keep_out_cone_f32 *cones,
+                                                  size_t n);
 
 /// Float twin of `dqrrt_planner_set_start_goal`.
 ///

@@ -340,6 +340,105 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out_ellipsoids(
     unsafe { state::add_keep_out_ellipsoids::<F64>(p.cast(), ellipsoids, n) }
 }
 
+/// Sets the docking corridor (and its alignment cone unless
+/// `approach->alignment_half_angle` is 0), replacing any set before. Within
+/// `radius` of `port` the chaser's docking point `t + R(q) body_point`
+/// stays within `half_angle` of `axis` (apex at the port), and `R(q)
+/// body_axis` within `alignment_half_angle` of `-axis`; checked along the
+/// continuous motion of every edge (the library's `ConstrainedWorld`).
+///
+/// Errors: `NULL_POINTER` / `BAD_ALIGNMENT` for `approach`;
+/// `INVALID_CONFIG`, field `APPROACH_INVALID` for a non-finite port or
+/// docking point, an axis that cannot be normalised, a half-angle outside
+/// `(0, pi)` or a radius that is not positive and finite, field
+/// `ALIGNMENT_INVALID` for a body axis that cannot be normalised or an
+/// alignment half-angle outside `(0, pi)` (other than 0). In READY the
+/// planner is rebuilt (the tree restarts from the seed), so also
+/// `INVALID_CONFIG` with field `START` / `GOAL` when the start or goal
+/// breaks the corridor or the alignment. On any error the approach and the
+/// planner are as they were.
+///
+/// Work: O(1), plus a re-validation (O(zones + body x shapes + cones))
+/// when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `approach` is NULL or points to
+/// a readable `dqrrt_approach`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_approach(
+    p: *mut dqrrt_planner,
+    approach: *const dqrrt_approach,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::set_approach::<F64>(p.cast(), Some(approach)) }
+}
+
+/// Removes the docking corridor (nothing happens without one but the
+/// rebuild in READY). Errors: those of the handle; in READY a rebuild that
+/// cannot fail for a problem that was valid with the corridor.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_clear_approach(p: *mut dqrrt_planner) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::set_approach::<F64>(p.cast(), None) }
+}
+
+/// Copies `n` keep-in cones into the planner (after those added before):
+/// the angle between `R(q) body_axis` and `target - t` stays at most
+/// `half_angle` along every edge. `cones` may be NULL when `n` is 0 (then
+/// nothing happens). Room for `DQRRT_MAX_CONES` (16) is in every block.
+///
+/// Errors: `INVALID_CONFIG`, field `KEEP_IN_INVALID`, for a cone with an
+/// axis that cannot be normalised, a non-finite target or a half-angle
+/// outside `(0, pi)`, or when more than 16 would be stored; in READY the
+/// planner is rebuilt, so also `INVALID_CONFIG` with field `START` /
+/// `GOAL` when the start or goal breaks a cone. On any error no cone is
+/// added and the planner is as it was.
+///
+/// Work: O(n), plus a re-validation when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `cones` is NULL or points to `n`
+/// readable `dqrrt_keep_in`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_in_cones(
+    p: *mut dqrrt_planner,
+    cones: *const dqrrt_keep_in,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_keep_in_cones::<F64>(p.cast(), cones, n) }
+}
+
+/// Copies `n` keep-out cones into the planner (after those added before):
+/// the angle between `R(q) body_axis` and the fixed `direction` stays at
+/// least `half_angle` along every edge (decided in closed form). `cones`
+/// may be NULL when `n` is 0. Room for `DQRRT_MAX_CONES` (16) is in every
+/// block.
+///
+/// Errors: `INVALID_CONFIG`, field `KEEP_OUT_CONE_INVALID`, for a cone with
+/// an axis or direction that cannot be normalised or a half-angle outside
+/// `(0, pi)`, or when more than 16 would be stored; in READY as for
+/// `dqrrt_planner_add_keep_in_cones`. On any error no cone is added and the
+/// planner is as it was.
+///
+/// Work: O(n), plus a re-validation when rebuilding.
+///
+/// # Safety
+/// `p` as in `dqrrt_planner_add_keep_out`; `cones` is NULL or points to `n`
+/// readable `dqrrt_keep_out_cone`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_out_cones(
+    p: *mut dqrrt_planner,
+    cones: *const dqrrt_keep_out_cone,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_keep_out_cones::<F64>(p.cast(), cones, n) }
+}
+
 /// Sets the start, goal and goal region, and (re)starts the tree from the
 /// start with the seed: the planner becomes ready to run. May be called
 /// again to plan a new problem with the same zones.

@@ -123,6 +123,60 @@ pub unsafe extern "C" fn dqrrt_planner_add_keep_out_ellipsoids_f32(
     unsafe { state::add_keep_out_ellipsoids::<F32>(p.cast(), ellipsoids, n) }
 }
 
+/// Float twin of `dqrrt_planner_set_approach`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_approach`, with a `dqrrt_approach_f32`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_approach_f32(
+    p: *mut dqrrt_planner_f32,
+    approach: *const dqrrt_approach_f32,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::set_approach::<F32>(p.cast(), Some(approach)) }
+}
+
+/// Float twin of `dqrrt_planner_clear_approach`.
+///
+/// # Safety
+/// As `dqrrt_planner_clear_approach`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_clear_approach_f32(
+    p: *mut dqrrt_planner_f32,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::set_approach::<F32>(p.cast(), None) }
+}
+
+/// Float twin of `dqrrt_planner_add_keep_in_cones`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_in_cones`, with `dqrrt_keep_in_f32` cones.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_in_cones_f32(
+    p: *mut dqrrt_planner_f32,
+    cones: *const dqrrt_keep_in_f32,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_keep_in_cones::<F32>(p.cast(), cones, n) }
+}
+
+/// Float twin of `dqrrt_planner_add_keep_out_cones`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_out_cones`, with `dqrrt_keep_out_cone_f32`
+/// cones.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_add_keep_out_cones_f32(
+    p: *mut dqrrt_planner_f32,
+    cones: *const dqrrt_keep_out_cone_f32,
+    n: usize,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { state::add_keep_out_cones::<F32>(p.cast(), cones, n) }
+}
+
 /// Float twin of `dqrrt_planner_set_start_goal`.
 ///
 /// # Safety

@@ -16,6 +16,8 @@
 //! # Layout
 //! ```text
 //! offset 0          Inner<P, _>    magic, state, settings, the Planner value
+//! layout.keep_in    MAX_CONES        x KeepIn<R>     (keep-in cones)
+//! layout.keep_out_cones MAX_CONES    x KeepOutCone<R> (keep-out cones)
 //! layout.nodes      max_nodes        x Node<R>       (the tree arena)
 //! layout.zones      max_keep_out     x Sphere<R>     (keep-out zones)
 //! layout.index      index_words      x u32           (NN index storage: the grid's links and heads)
@@ -24,13 +26,18 @@
 //! body.at           max_body_spheres x Sphere<R>     (body spheres, body frame)
 //! ellipsoids.at     max_ellipsoids   x Ellipsoid<R>  (keep-out ellipsoids)
 //! ```
+//! The cone regions are fixed (`MAX_CONES` = 16 of each, the library's
+//! bound) because the C config cannot grow a capacity field without
+//! changing its layout; they cost `2 * 16 * 7 * sizeof(real)` bytes, 1792
+//! in double and 896 in float, in every block. The approach (one value) is
+//! kept in the header.
 //! The `Planner` inside `Inner` borrows the arena, the zones, the body
-//! spheres and the ellipsoids of the same block. Rust cannot name that
+//! spheres, the ellipsoids and the cones of the same block. Rust cannot name that
 //! lifetime, so it is erased to `'static`; this is sound because (a) the
 //! slices are made only from the block's own pointer, (b) the planner is
 //! dropped (its slot emptied) before any slice is made again
 //! ([`Inner::take_regions`]), and the shapes it borrows (zones, body
-//! spheres, ellipsoids) are only ever borrowed shared and written only in
+//! spheres, ellipsoids, cones) are only ever borrowed shared and written only in
 //! slots past the stored count, which no slice covers, (c) every call first
 //! checks that the handle is still the address init was given (a moved
 //! block is refused with `MemoryMoved`, in `handle.rs`), and (d) the C
@@ -44,7 +51,11 @@ use crate::settings::{Ends, RawConfig, Settings};
 use crate::types::dqrrt_config_field as Field;
 use core::mem::{align_of, size_of};
 use core::ptr;
-use dqrrt::{ConfigError, Ellipsoid, Node, Sphere, validate_capacity};
+use dqrrt::world::MAX_CONES;
+use dqrrt::{
+    Approach, ConfigError, Constraints, Ellipsoid, KeepIn, KeepOutCone, Node, Sphere,
+    validate_capacity,
+};
 
 /// The capacities that size a block.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,6 +92,10 @@ pub(crate) enum Shape {
     Body,
     /// Keep-out ellipsoids (`add_keep_out_ellipsoids`).
     Ellipsoid,
+    /// Keep-in cones (`add_keep_in_cones`).
+    KeepIn,
+    /// Keep-out cones (`add_keep_out_cones`).
+    KeepOutCone,
 }
 
 /// How many shapes of each region a planner sees.
@@ -89,6 +104,8 @@ pub(crate) struct Counts {
     pub zones: u32,
     pub body: u32,
     pub ellipsoids: u32,
+    pub keep_in: u32,
+    pub keep_out_cones: u32,
 }
 
 impl Counts {
@@ -98,6 +115,8 @@ impl Counts {
             Shape::Zone => self.zones,
             Shape::Body => self.body,
             Shape::Ellipsoid => self.ellipsoids,
+            Shape::KeepIn => self.keep_in,
+            Shape::KeepOutCone => self.keep_out_cones,
         }) as usize
     }
 
@@ -112,6 +131,11 @@ impl Counts {
                 ellipsoids: n,
                 ..self
             },
+            Shape::KeepIn => Self { keep_in: n, ..self },
+            Shape::KeepOutCone => Self {
+                keep_out_cones: n,
+                ..self
+            },
         }
     }
 }
@@ -123,6 +147,10 @@ pub(crate) enum Item<R> {
     Sphere(Sphere<R>),
     /// A keep-out ellipsoid.
     Ellipsoid(Ellipsoid<R>),
+    /// A keep-in cone.
+    KeepIn(KeepIn<R>),
+    /// A keep-out cone.
+    KeepOutCone(KeepOutCone<R>),
 }
 
 /// One region of a body block: where it starts, its capacity, and how many
@@ -186,6 +214,7 @@ pub(crate) trait Kind<P: Precision>: Copy + 'static {
         s: &Settings<P::R>,
         zones: &'static [Sphere<P::R>],
         shapes: &Shapes<P::R>,
+        cons: Constraints<'static, P::R>,
         ends: &Ends<P::R>,
         storage: Storage<P>,
     ) -> Result<(), ConfigError>;
@@ -216,10 +245,11 @@ impl<P: Precision> Kind<P> for PointKind {
         s: &Settings<P::R>,
         zones: &'static [Sphere<P::R>],
         _: &Shapes<P::R>,
+        cons: Constraints<'static, P::R>,
         ends: &Ends<P::R>,
         storage: Storage<P>,
     ) -> Result<(), ConfigError> {
-        kind::point_into(slot, s, zones, ends, storage)
+        kind::point_into(slot, s, zones, cons, ends, storage)
     }
 }
 
@@ -260,13 +290,14 @@ impl<P: Precision> Kind<P> for BodyKind {
         s: &Settings<P::R>,
         zones: &'static [Sphere<P::R>],
         shapes: &Shapes<P::R>,
+        cons: Constraints<'static, P::R>,
         ends: &Ends<P::R>,
         storage: Storage<P>,
     ) -> Result<(), ConfigError> {
         if shapes.is_empty() {
-            kind::point_into(&mut slot.point, s, zones, ends, storage)
+            kind::point_into(&mut slot.point, s, zones, cons, ends, storage)
         } else {
-            kind::body_into(&mut slot.body, s, zones, shapes, ends, storage)
+            kind::body_into(&mut slot.body, s, zones, shapes, cons, ends, storage)
         }
     }
 }
@@ -280,6 +311,10 @@ pub(crate) struct Layout {
     pub index_words: usize,
     /// The zone order: `max_keep_out` `u16`s.
     pub order: usize,
+    /// `MAX_CONES` keep-in cones.
+    pub keep_in: usize,
+    /// `MAX_CONES` keep-out cones.
+    pub keep_out_cones: usize,
     pub total: usize,
 }
 
@@ -295,8 +330,11 @@ const fn align_up(x: usize, a: usize) -> Option<usize> {
 /// shape regions with their counts at 0; none for a point block), or the
 /// field whose size overflows `usize`.
 pub(crate) fn layout<P: Precision, K: Kind<P>>(c: Caps) -> Result<(Layout, BodyKind), Field> {
-    let nodes =
-        align_up(size_of::<Inner<P, K>>(), align_of::<Node<P::R>>()).ok_or(Field::MaxNodes)?;
+    // the fixed cone regions first, so that the per-shape sizes of the
+    // regions after them keep their exact increments (no tail padding)
+    let (keep_in, keep_out_cones, cones_end) =
+        cones_after::<P::R>(size_of::<Inner<P, K>>()).ok_or(Field::MaxNodes)?;
+    let nodes = align_up(cones_end, align_of::<Node<P::R>>()).ok_or(Field::MaxNodes)?;
     let nodes_end = (c.nodes as usize)
         .checked_mul(size_of::<Node<P::R>>())
         .and_then(|b| b.checked_add(nodes))
@@ -324,6 +362,8 @@ pub(crate) fn layout<P: Precision, K: Kind<P>>(c: Caps) -> Result<(Layout, BodyK
             index,
             index_words,
             order,
+            keep_in,
+            keep_out_cones,
             total: order_end,
         };
         return Ok((lay, BodyKind::NONE));
@@ -345,6 +385,8 @@ pub(crate) fn layout<P: Precision, K: Kind<P>>(c: Caps) -> Result<(Layout, BodyK
         index,
         index_words,
         order,
+        keep_in,
+        keep_out_cones,
         total,
     };
     let rooms = BodyKind {
@@ -360,6 +402,16 @@ pub(crate) fn layout<P: Precision, K: Kind<P>>(c: Caps) -> Result<(Layout, BodyK
         },
     };
     Ok((lay, rooms))
+}
+
+/// The two fixed cone regions after offset `end` (the header): where the keep-in and
+/// keep-out cones start, and where they end; `None` on overflow.
+fn cones_after<R>(end: usize) -> Option<(usize, usize, usize)> {
+    let keep_in = align_up(end, align_of::<KeepIn<R>>())?;
+    let keep_in_end = keep_in.checked_add(MAX_CONES * size_of::<KeepIn<R>>())?;
+    let keep_out = align_up(keep_in_end, align_of::<KeepOutCone<R>>())?;
+    let total = keep_out.checked_add(MAX_CONES * size_of::<KeepOutCone<R>>())?;
+    Some((keep_in, keep_out, total))
 }
 
 /// The layout of the block these capacities make (a point block or a body
@@ -387,6 +439,12 @@ pub(crate) const fn block_align<P: Precision>() -> usize {
     if align_of::<Ellipsoid<P::R>>() > a {
         a = align_of::<Ellipsoid<P::R>>();
     }
+    if align_of::<KeepIn<P::R>>() > a {
+        a = align_of::<KeepIn<P::R>>();
+    }
+    if align_of::<KeepOutCone<P::R>>() > a {
+        a = align_of::<KeepOutCone<P::R>>();
+    }
     if align_of::<u32>() > a {
         a = align_of::<u32>();
     }
@@ -401,9 +459,8 @@ pub(crate) fn block_size<P: Precision>(c: Caps) -> usize {
     layout_of::<P>(c).map_or(0, |l| l.total)
 }
 
-/// The header at offset 0 of the caller's block. With `K = PointKind` (a
-/// zero-sized field) it is the header of the blocks before bodies existed,
-/// byte for byte.
+/// The header at offset 0 of the caller's block (the same fields in both
+/// kinds up to `kind`; `K = PointKind` is zero-sized).
 #[repr(C)]
 pub(crate) struct Inner<P: Precision, K: Kind<P>> {
     /// `K::MAGIC` while live; first, so it can be read before anything else.
@@ -420,6 +477,12 @@ pub(crate) struct Inner<P: Precision, K: Kind<P>> {
     pub settings: Settings<P::R>,
     /// The start, goal and tolerance of the planner, once set.
     pub ends: Option<Ends<P::R>>,
+    /// The docking corridor the planner sees, if any.
+    pub approach: Option<Approach<P::R>>,
+    /// Keep-in cones stored (the first slots of their region).
+    pub keep_in_count: u32,
+    /// Keep-out cones stored.
+    pub keep_out_cone_count: u32,
     /// The shape regions of a body block (nothing in a point block).
     pub kind: K,
     /// The planner (`Option<Planner>` in a point block, as before bodies).
@@ -475,6 +538,9 @@ pub(crate) unsafe fn create<P: Precision, K: Kind<P>>(
         ptr::addr_of_mut!((*inner).layout).write(lay);
         ptr::addr_of_mut!((*inner).settings).write(settings);
         ptr::addr_of_mut!((*inner).ends).write(None);
+        ptr::addr_of_mut!((*inner).approach).write(None);
+        ptr::addr_of_mut!((*inner).keep_in_count).write(0);
+        ptr::addr_of_mut!((*inner).keep_out_cone_count).write(0);
         ptr::addr_of_mut!((*inner).kind).write(K::from_rooms(rooms));
         ptr::addr_of_mut!((*inner).planner).write(K::EMPTY);
     }
@@ -488,6 +554,8 @@ impl<P: Precision, K: Kind<P>> Inner<P, K> {
             zones: self.zone_count,
             body: r.body.count,
             ellipsoids: r.ellipsoids.count,
+            keep_in: self.keep_in_count,
+            keep_out_cones: self.keep_out_cone_count,
         }
     }
 
@@ -498,12 +566,15 @@ impl<P: Precision, K: Kind<P>> Inner<P, K> {
             Shape::Zone => self.settings.max_keep_out,
             Shape::Body => r.body.max,
             Shape::Ellipsoid => r.ellipsoids.max,
+            Shape::KeepIn | Shape::KeepOutCone => MAX_CONES as u32,
         }) as usize
     }
 
     /// Records the counts of a planner just built.
     pub fn set_counts(&mut self, c: Counts) {
         self.zone_count = c.zones;
+        self.keep_in_count = c.keep_in;
+        self.keep_out_cone_count = c.keep_out_cones;
         self.kind.set_counts(c.body, c.ellipsoids);
     }
 
@@ -556,6 +627,40 @@ impl<P: Precision, K: Kind<P>> Inner<P, K> {
         }
     }
 
+    /// The constraints of `approach` and the first `c.keep_in` and
+    /// `c.keep_out_cones` cones, as slices of the block.
+    ///
+    /// # Safety
+    /// `base` is this header's block pointer, and those slots have been
+    /// written.
+    pub unsafe fn constraints(
+        &self,
+        base: *mut u8,
+        c: Counts,
+        approach: Option<Approach<P::R>>,
+    ) -> Constraints<'static, P::R> {
+        let (ni, no) = (
+            (c.keep_in as usize).min(MAX_CONES),
+            (c.keep_out_cones as usize).min(MAX_CONES),
+        );
+        // SAFETY: both regions lie inside every block (`layout`) and hold
+        // `MAX_CONES >= n` slots, the first `n` written; only shared slices
+        // of them exist.
+        unsafe {
+            Constraints {
+                approach,
+                keep_in: core::slice::from_raw_parts(
+                    base.add(self.layout.keep_in) as *const KeepIn<P::R>,
+                    ni,
+                ),
+                keep_out: core::slice::from_raw_parts(
+                    base.add(self.layout.keep_out_cones) as *const KeepOutCone<P::R>,
+                    no,
+                ),
+            }
+        }
+    }
+
     /// Writes `item` to slot `slot` of region `s`, which no slice covers.
     /// `false`, writing nothing, when the slot is not past the region's
     /// count and below its capacity, or the item is not the region's type.
@@ -583,6 +688,14 @@ impl<P: Precision, K: Kind<P>> Inner<P, K> {
                     as *mut Ellipsoid<P::R>)
                     .add(slot)
                     .write(e),
+                (Shape::KeepIn, Item::KeepIn(k)) => (base.add(self.layout.keep_in)
+                    as *mut KeepIn<P::R>)
+                    .add(slot)
+                    .write(k),
+                (Shape::KeepOutCone, Item::KeepOutCone(k)) => (base.add(self.layout.keep_out_cones)
+                    as *mut KeepOutCone<P::R>)
+                    .add(slot)
+                    .write(k),
                 _ => return false,
             }
         }
@@ -620,3 +733,6 @@ impl<P: Precision, K: Kind<P>> Inner<P, K> {
         }
     }
 }
+
+// The C constant is the library's bound.
+const _: () = assert!(crate::types::DQRRT_MAX_CONES as usize == MAX_CONES);

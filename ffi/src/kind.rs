@@ -13,25 +13,42 @@
 //! in the world and none in the problem) once one has. The body world with
 //! an empty body is also a point chaser, but its checks are not the sphere
 //! world's, so its plans are not today's bits; the point planner keeps them.
+//!
+//! # Constraints
+//! Both planners' worlds are wrapped in a [`ConstrainedWorld`] holding the
+//! block's approach and cones (`dqrrt_planner_set_approach`,
+//! `..._add_keep_in_cones`, `..._add_keep_out_cones`). With none of them
+//! the wrapper answers every question with its inner world's answer (its
+//! own docs: `is_empty`), so the plans are the bits of the unwrapped
+//! world's; `ffi/tests/parity.rs` and `parity_body.rs` compare them with
+//! the Rust API's `Planner::new` and `Planner::with_world(BodyWorld)`.
 
 use crate::precision::Precision;
 use crate::settings::{Ends, Settings};
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use dqrrt::{
-    BodyWorld, ConfigError, Ellipsoid, Node, PathError, Planner, Pose, Progress, Real, Sphere,
+    BodyWorld, ConfigError, ConstrainedWorld, Constraints, Ellipsoid, Node, PathError, Planner,
+    Pose, Progress, Real, Sphere, SphereWorld,
 };
 
-/// Today's planner: a point chaser among keep-out spheres.
-pub(crate) type PointPlanner<P> = Planner<'static, <P as Precision>::R, <P as Precision>::Index, K>;
+/// Today's planner: a point chaser among keep-out spheres (under the
+/// block's constraints, none by default).
+pub(crate) type PointPlanner<P> = Planner<
+    'static,
+    <P as Precision>::R,
+    <P as Precision>::Index,
+    K,
+    ConstrainedWorld<'static, <P as Precision>::R, SphereWorld<'static, <P as Precision>::R>>,
+>;
 
 /// A planner whose world is a chaser body among keep-out spheres and
-/// ellipsoids.
+/// ellipsoids (under the block's constraints).
 pub(crate) type BodyPlanner<P> = Planner<
     'static,
     <P as Precision>::R,
     <P as Precision>::Index,
     K,
-    BodyWorld<'static, <P as Precision>::R>,
+    ConstrainedWorld<'static, <P as Precision>::R, BodyWorld<'static, <P as Precision>::R>>,
 >;
 
 /// A block's live planner, shared: either world.
@@ -131,12 +148,14 @@ pub(crate) fn check<R: Real>(
     s: &Settings<R>,
     zones: &[Sphere<R>],
     shapes: &Shapes<R>,
+    cons: Constraints<'_, R>,
     ends: &Ends<R>,
 ) -> Result<(), (Status, Field)> {
     if shapes.is_empty() {
-        s.check(zones, ends)
+        s.check_in(ends, &ConstrainedWorld::new(SphereWorld::new(zones), cons))
     } else {
-        s.check_body(zones, shapes.body, shapes.ellipsoids, ends)
+        let body = BodyWorld::new(shapes.body, zones, shapes.ellipsoids);
+        s.check_in(ends, &ConstrainedWorld::new(body, cons))
     }
 }
 
@@ -149,23 +168,30 @@ pub(crate) fn check<R: Real>(
 
 /// Today's planner into `slot`, with the zone order kept in
 /// `storage.order` (the same plan; many zones then cost less per
-/// iteration). On error `slot` is left as it was.
+/// iteration), its sphere world under `cons`: the world
+/// [`Planner::new`] makes, ordered as its `order_zones` orders it, so with
+/// no constraint the same bits. On error `slot` is left as it was.
 #[inline(never)]
 pub(crate) fn point_into<P: Precision>(
     slot: &mut Option<PointPlanner<P>>,
     s: &Settings<P::R>,
     zones: &'static [Sphere<P::R>],
+    cons: Constraints<'static, P::R>,
     ends: &Ends<P::R>,
     storage: Storage<P>,
 ) -> Result<(), ConfigError> {
-    match Planner::new(
-        s.problem(zones, ends),
+    let mut spheres = SphereWorld::new(zones);
+    // `false` (too few or too many zones) leaves the world unordered, as
+    // `Planner::order_zones` does
+    spheres.order_zones(storage.order);
+    match Planner::with_world(
+        s.problem(&[], ends),
         s.config,
         storage.nodes,
         storage.index,
+        ConstrainedWorld::new(spheres, cons),
     ) {
-        Ok(mut p) => {
-            p.order_zones(storage.order);
+        Ok(p) => {
             *slot = Some(p);
             Ok(())
         }
@@ -181,6 +207,7 @@ pub(crate) fn body_into<P: Precision>(
     s: &Settings<P::R>,
     zones: &'static [Sphere<P::R>],
     shapes: &Shapes<P::R>,
+    cons: Constraints<'static, P::R>,
     ends: &Ends<P::R>,
     storage: Storage<P>,
 ) -> Result<(), ConfigError> {
@@ -189,7 +216,7 @@ pub(crate) fn body_into<P: Precision>(
         s.config,
         storage.nodes,
         storage.index,
-        BodyWorld::new(shapes.body, zones, shapes.ellipsoids),
+        ConstrainedWorld::new(BodyWorld::new(shapes.body, zones, shapes.ellipsoids), cons),
     ) {
         Ok(p) => {
             *slot = Some(p);

@@ -4,7 +4,10 @@
 use crate::index::FfiIndex;
 use crate::settings::RawConfig;
 use crate::types::*;
-use dqrrt::{Bounds, Ellipsoid, GoalTolerance, Grid, Pose, Progress, Quat, Real, Sphere, Vec3};
+use dqrrt::{
+    Alignment, Approach, Bounds, Ellipsoid, GoalTolerance, Grid, KeepIn, KeepOutCone, Pose,
+    Progress, Quat, Real, Sphere, Vec3,
+};
 
 /// The C types of one precision and their conversions.
 pub(crate) trait Precision: 'static {
@@ -18,6 +21,12 @@ pub(crate) trait Precision: 'static {
     type Ellipsoid: Copy;
     /// `dqrrt_goal_tolerance[_f32]`.
     type Tol: Copy;
+    /// `dqrrt_approach[_f32]`.
+    type Approach: Copy;
+    /// `dqrrt_keep_in[_f32]`.
+    type KeepIn: Copy;
+    /// `dqrrt_keep_out_cone[_f32]`.
+    type KeepOutCone: Copy;
     /// `dqrrt_config[_f32]`.
     type Config: Copy;
     /// `dqrrt_progress[_f32]`.
@@ -37,6 +46,13 @@ pub(crate) trait Precision: 'static {
     fn ellipsoid_in(c: &Self::Ellipsoid) -> Ellipsoid<Self::R>;
     /// C tolerance to Rust tolerance.
     fn tol_in(c: &Self::Tol) -> GoalTolerance<Self::R>;
+    /// C approach to Rust approach (an alignment half-angle of exactly 0:
+    /// no alignment cone).
+    fn approach_in(c: &Self::Approach) -> Approach<Self::R>;
+    /// C keep-in cone to Rust keep-in cone.
+    fn keep_in_in(c: &Self::KeepIn) -> KeepIn<Self::R>;
+    /// C keep-out cone to Rust keep-out cone.
+    fn keep_out_cone_in(c: &Self::KeepOutCone) -> KeepOutCone<Self::R>;
     /// C config to its raw parts.
     fn config_in(c: &Self::Config) -> RawConfig<Self::R>;
     /// The defaults as a C config.
@@ -52,13 +68,16 @@ pub(crate) struct F32;
 
 macro_rules! precision {
     ($p:ident, $r:ty, $magic:expr, $magic_body:expr, $pose:ty, $sphere:ty, $ellipsoid:ty, $tol:ty,
-     $cfg:ty, $bounds:ident, $progress:ty) => {
+     $cfg:ty, $bounds:ident, $progress:ty, $approach:ty, $keep_in:ty, $keep_out_cone:ty) => {
         impl Precision for $p {
             type R = $r;
             type Pose = $pose;
             type Sphere = $sphere;
             type Ellipsoid = $ellipsoid;
             type Tol = $tol;
+            type Approach = $approach;
+            type KeepIn = $keep_in;
+            type KeepOutCone = $keep_out_cone;
             type Config = $cfg;
             type Progress = $progress;
             type Index = Grid<'static, $r>;
@@ -94,6 +113,41 @@ macro_rules! precision {
                 GoalTolerance {
                     translation: c.translation,
                     rotation: c.rotation,
+                }
+            }
+
+            fn approach_in(c: &$approach) -> Approach<$r> {
+                Approach {
+                    port: Vec3::from_array(c.port),
+                    axis: Vec3::from_array(c.axis),
+                    half_angle: c.half_angle,
+                    radius: c.radius,
+                    body_point: Vec3::from_array(c.body_point),
+                    // exactly zero (either sign) is the documented "none"
+                    alignment: if c.alignment_half_angle == 0.0 {
+                        None
+                    } else {
+                        Some(Alignment {
+                            body_axis: Vec3::from_array(c.body_axis),
+                            half_angle: c.alignment_half_angle,
+                        })
+                    },
+                }
+            }
+
+            fn keep_in_in(c: &$keep_in) -> KeepIn<$r> {
+                KeepIn {
+                    body_axis: Vec3::from_array(c.body_axis),
+                    target: Vec3::from_array(c.target),
+                    half_angle: c.half_angle,
+                }
+            }
+
+            fn keep_out_cone_in(c: &$keep_out_cone) -> KeepOutCone<$r> {
+                KeepOutCone {
+                    body_axis: Vec3::from_array(c.body_axis),
+                    direction: Vec3::from_array(c.direction),
+                    half_angle: c.half_angle,
                 }
             }
 
@@ -182,7 +236,10 @@ precision!(
     dqrrt_goal_tolerance,
     dqrrt_config,
     dqrrt_bounds,
-    dqrrt_progress
+    dqrrt_progress,
+    dqrrt_approach,
+    dqrrt_keep_in,
+    dqrrt_keep_out_cone
 );
 precision!(
     F32,
@@ -195,5 +252,8 @@ precision!(
     dqrrt_goal_tolerance_f32,
     dqrrt_config_f32,
     dqrrt_bounds_f32,
-    dqrrt_progress_f32
+    dqrrt_progress_f32,
+    dqrrt_approach_f32,
+    dqrrt_keep_in_f32,
+    dqrrt_keep_out_cone_f32
 );

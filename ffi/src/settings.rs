@@ -7,8 +7,8 @@
 use crate::types::{K, dqrrt_config_field as Field, dqrrt_status as Status};
 use dqrrt::error::ConfigInput;
 use dqrrt::{
-    BodyWorld, Bounds, Config, ConfigError, Ellipsoid, GoalTolerance, Pose, Problem, Real, Rewire,
-    Sphere, Steering, validate_capacity,
+    Bounds, Config, ConfigError, GoalTolerance, Pose, Problem, Real, Rewire, Sphere, Steering,
+    World, validate_capacity,
 };
 
 /// A C config with its enumerations still raw.
@@ -195,28 +195,19 @@ impl<R: Real> Settings<R> {
         }
     }
 
-    /// Validates the problem with the library's checks
-    /// ([`Problem::validate`]), building nothing.
-    pub fn check(&self, zones: &[Sphere<R>], e: &Ends<R>) -> Result<(), (Status, Field)> {
-        self.problem(zones, e)
-            .validate(&self.config, K)
+    /// Validates the problem with the library's checks in the world the
+    /// planner will have ([`Problem::validate_in`]; the problem itself
+    /// holds no zone), building nothing.
+    pub fn check_in<W: World<R>>(&self, e: &Ends<R>, world: &W) -> Result<(), (Status, Field)> {
+        self.problem(&[], e)
+            .validate_in(&self.config, K, world)
             .map_err(|err| self.name(err, e))
     }
 
-    /// [`check`](Self::check) for a chaser with `body` spheres among the
-    /// zones and `ellipsoids`: [`Problem::validate_in`] with the
-    /// [`BodyWorld`] the planner will have (the problem itself holds no
-    /// zone), building nothing.
-    pub fn check_body(
-        &self,
-        zones: &[Sphere<R>],
-        body: &[Sphere<R>],
-        ellipsoids: &[Ellipsoid<R>],
-        e: &Ends<R>,
-    ) -> Result<(), (Status, Field)> {
-        self.problem(&[], e)
-            .validate_in(&self.config, K, &BodyWorld::new(body, zones, ellipsoids))
-            .map_err(|err| self.name(err, e))
+    /// The field of a library error about a value that is neither the
+    /// start nor the goal (an approach, a cone).
+    pub fn value_field(&self, err: ConfigError) -> Field {
+        classify(err, &self.config.rewire, || Field::Start).1
     }
 
     /// A library error about a problem of these settings, as a C status and

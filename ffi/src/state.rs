@@ -3,9 +3,10 @@
 //! `CONFIGURED` and `READY` and the calls allowed in each.
 //!
 //! # States
-//! `CONFIGURED` (after init: zones, body spheres and ellipsoids may be
-//! added, start/goal may be set) and `READY` (start and goal set: run, read,
-//! reset). Adding shapes or setting start/goal in `READY` rebuilds the
+//! `CONFIGURED` (after init: zones, body spheres, ellipsoids and cones may
+//! be added, the approach set or cleared, start/goal set) and `READY`
+//! (start and goal set: run, read, reset). Adding shapes or cones, setting
+//! or clearing the approach, or setting start/goal in `READY` rebuilds the
 //! planner (the tree restarts from the seed). Every failing call changes
 //! nothing but the last-error field.
 //!
@@ -21,7 +22,7 @@ use crate::settings::{Ends, RawConfig, Settings, settings};
 use crate::types::{dqrrt_config_field as Field, dqrrt_status as Status};
 use core::mem::{align_of, size_of};
 use core::ptr;
-use dqrrt::{BodyWorld, Ellipsoid, PathError, Pose, Sphere, World};
+use dqrrt::{Approach, BodyWorld, ConstrainedWorld, Ellipsoid, PathError, Pose, Sphere, World};
 
 /// State: after init.
 const CONFIGURED: u32 = 1;
@@ -167,7 +168,8 @@ unsafe fn init_kind<P: Precision, K: Kind<P>>(
 }
 
 /// Validates then (re)builds the planner over the block, seeing `counts`
-/// shapes of each region; on success the counts are the block's.
+/// shapes of each region and `approach`; on success the counts and the
+/// approach are the block's.
 ///
 /// # Safety
 /// `base` is the block pointer of `inner` (checked by `handle::header`),
@@ -177,16 +179,18 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
     inner: &mut Inner<P, K>,
     base: *mut u8,
     counts: Counts,
+    approach: Option<Approach<P::R>>,
     ends: Ends<P::R>,
 ) -> Result<(), Status> {
     // SAFETY: forwarded.
-    let (zones, shapes) = unsafe {
+    let (zones, shapes, cons) = unsafe {
         (
             inner.zones(base, counts.get(Shape::Zone)),
             inner.shapes(base, counts),
+            inner.constraints(base, counts, approach),
         )
     };
-    if let Err((st, f)) = kind::check(&inner.settings, zones, &shapes, &ends) {
+    if let Err((st, f)) = kind::check(&inner.settings, zones, &shapes, cons, &ends) {
         inner.last_field = f;
         return Err(st);
     }
@@ -203,12 +207,13 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
                 order: regions.order,
             };
             // into the block's slot (`None` since `take_regions`)
-            K::build_into(slot, s, zones, &shapes, &ends, storage)
+            K::build_into(slot, s, zones, &shapes, cons, &ends, storage)
         },
     );
     match built {
         Ok(()) => {
             inner.ends = Some(ends);
+            inner.approach = approach;
             inner.set_counts(counts);
             inner.state = READY;
             inner.last_field = Field::None;
@@ -230,7 +235,9 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
 
 /// Whether the shapes of region `shape` from slot `from` up to `counts`
 /// are valid, by the library's value checks: each zone and each ellipsoid,
-/// and the whole body (its spheres and its extent, `BodyWorld::validate`).
+/// the whole body (its spheres and its extent, `BodyWorld::validate`), and
+/// all cones (`ConstrainedWorld::validate_constraints`, which also bounds
+/// their number).
 ///
 /// # Safety
 /// As [`rebuild`].
@@ -263,6 +270,25 @@ unsafe fn new_shapes_valid<P: Precision, K: Kind<P>>(
             .ellipsoids
             .get(from..)
             .is_some_and(|e| e.iter().all(Ellipsoid::is_valid)),
+        Shape::KeepIn | Shape::KeepOutCone => {
+            // SAFETY: forwarded; without the approach (checked when set),
+            // so that only the cones are judged
+            let cons = unsafe { inner.constraints(base, counts, None) };
+            ConstrainedWorld::new(dqrrt::SphereWorld::new(&[]), cons)
+                .validate_constraints()
+                .is_ok()
+        }
+    }
+}
+
+/// The field that names a bad shape of region `shape`.
+fn field_of_shape(shape: Shape) -> Field {
+    match shape {
+        Shape::Zone => Field::KeepOut,
+        Shape::Body => Field::Body,
+        Shape::Ellipsoid => Field::Ellipsoid,
+        Shape::KeepIn => Field::KeepInInvalid,
+        Shape::KeepOutCone => Field::KeepOutConeInvalid,
     }
 }
 
@@ -290,7 +316,15 @@ unsafe fn add<P: Precision, K: Kind<P>, C: Copy>(
     let old = inner.counts();
     let count = old.get(shape);
     if count.saturating_add(n) > inner.capacity(shape) {
-        return Status::CapacityReached;
+        return match shape {
+            // the library's own bound (`MAX_CONES`), not a capacity the
+            // caller chose: its field names it
+            Shape::KeepIn | Shape::KeepOutCone => {
+                inner.last_field = field_of_shape(shape);
+                Status::InvalidConfig
+            }
+            Shape::Zone | Shape::Body | Shape::Ellipsoid => Status::CapacityReached,
+        };
     }
     // Copy the new shapes behind the stored ones: slots the planner does not
     // see (it borrows only the first `count`), so nothing changes until the
@@ -308,17 +342,14 @@ unsafe fn add<P: Precision, K: Kind<P>, C: Copy>(
     let counts = old.with(shape, count + n);
     // SAFETY: `h` is the block pointer; the first `counts` slots are written.
     if !unsafe { new_shapes_valid(inner, h, shape, count, counts) } {
-        inner.last_field = match shape {
-            Shape::Zone => Field::KeepOut,
-            Shape::Body => Field::Body,
-            Shape::Ellipsoid => Field::Ellipsoid,
-        };
+        inner.last_field = field_of_shape(shape);
         return Status::InvalidConfig;
     }
     match inner.ends {
         Some(ends) => {
+            let approach = inner.approach;
             // SAFETY: `h` is the block pointer; the first `counts` written.
-            status(unsafe { rebuild(inner, h, counts, ends) })
+            status(unsafe { rebuild(inner, h, counts, approach, ends) })
         }
         None => {
             inner.set_counts(counts);
@@ -416,10 +447,116 @@ pub(crate) unsafe fn set_start_goal<P: Precision>(
     // SAFETY: `h` is the block pointer; the stored counts are written.
     status(unsafe {
         match block {
-            Block::Point(i) => rebuild(i, h, i.counts(), ends),
-            Block::Body(i) => rebuild(i, h, i.counts(), ends),
+            Block::Point(i) => rebuild(i, h, i.counts(), i.approach, ends),
+            Block::Body(i) => rebuild(i, h, i.counts(), i.approach, ends),
         }
     })
+}
+
+/// `dqrrt_planner_add_keep_in_cones`.
+///
+/// # Safety
+/// See the exported function.
+pub(crate) unsafe fn add_keep_in_cones<P: Precision>(
+    h: *mut u8,
+    cones: *const P::KeepIn,
+    n: usize,
+) -> Status {
+    let convert = |c: &P::KeepIn| Item::KeepIn(P::keep_in_in(c));
+    // SAFETY: forwarded contract; `h` is the header's block pointer.
+    unsafe {
+        match header::<P>(h) {
+            Ok(Block::Point(i)) => add(i, h, cones, n, Shape::KeepIn, convert),
+            Ok(Block::Body(i)) => add(i, h, cones, n, Shape::KeepIn, convert),
+            Err(s) => s,
+        }
+    }
+}
+
+/// `dqrrt_planner_add_keep_out_cones`.
+///
+/// # Safety
+/// See the exported function.
+pub(crate) unsafe fn add_keep_out_cones<P: Precision>(
+    h: *mut u8,
+    cones: *const P::KeepOutCone,
+    n: usize,
+) -> Status {
+    let convert = |c: &P::KeepOutCone| Item::KeepOutCone(P::keep_out_cone_in(c));
+    // SAFETY: forwarded contract; `h` is the header's block pointer.
+    unsafe {
+        match header::<P>(h) {
+            Ok(Block::Point(i)) => add(i, h, cones, n, Shape::KeepOutCone, convert),
+            Ok(Block::Body(i)) => add(i, h, cones, n, Shape::KeepOutCone, convert),
+            Err(s) => s,
+        }
+    }
+}
+
+/// `dqrrt_planner_set_approach` (`Some`, read from `approach`) and
+/// `dqrrt_planner_clear_approach` (`None`).
+///
+/// # Safety
+/// See the exported functions; `approach` is read only for `set`.
+pub(crate) unsafe fn set_approach<P: Precision>(
+    h: *mut u8,
+    approach: Option<*const P::Approach>,
+) -> Status {
+    // SAFETY: forwarded contract.
+    let block = match unsafe { header::<P>(h) } {
+        Ok(b) => b,
+        Err(s) => return s,
+    };
+    let new = match approach {
+        None => None,
+        // SAFETY: forwarded contract.
+        Some(a) => match unsafe { read_in(a) } {
+            Ok(a) => Some(P::approach_in(&a)),
+            Err(s) => return s,
+        },
+    };
+    // SAFETY: `h` is the block pointer.
+    unsafe {
+        match block {
+            Block::Point(i) => approach_on(i, h, new),
+            Block::Body(i) => approach_on(i, h, new),
+        }
+    }
+}
+
+/// `set_approach` on a block of kind `K`: the approach's own check (no
+/// cone judged), then a rebuild in `READY`.
+///
+/// # Safety
+/// `h` is the block pointer of `inner`.
+unsafe fn approach_on<P: Precision, K: Kind<P>>(
+    inner: &mut Inner<P, K>,
+    h: *mut u8,
+    new: Option<Approach<P::R>>,
+) -> Status {
+    let alone = dqrrt::Constraints {
+        approach: new,
+        keep_in: &[],
+        keep_out: &[],
+    };
+    if let Err(e) =
+        ConstrainedWorld::new(dqrrt::SphereWorld::new(&[]), alone).validate_constraints()
+    {
+        inner.last_field = inner.settings.value_field(e);
+        return Status::InvalidConfig;
+    }
+    match inner.ends {
+        Some(ends) => {
+            let counts = inner.counts();
+            // SAFETY: `h` is the block pointer; the stored counts are written.
+            status(unsafe { rebuild(inner, h, counts, new, ends) })
+        }
+        None => {
+            inner.approach = new;
+            inner.last_field = Field::None;
+            Status::Ok
+        }
+    }
 }
 
 /// The planner, or `WrongState` before start/goal.

@@ -461,3 +461,109 @@ pub struct dqrrt_progress_f32 {
     /// The tree is at `max_nodes`.
     pub full: bool,
 }
+
+/// A docking corridor with an optional alignment cone (double), for
+/// `dqrrt_planner_set_approach`. While the chaser's docking point
+/// `p = t + R(q) body_point` is within `radius` of `port`, the angle
+/// between `p - port` and `axis` is at most `half_angle`, and (when
+/// `alignment_half_angle` is not 0) the angle between `R(q) body_axis` and
+/// `-axis` is at most `alignment_half_angle`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_approach {
+    /// The docking port point `x, y, z` (m, world frame).
+    pub port: [f64; 3],
+    /// The port's outward axis (world frame; normalised by the library,
+    /// must not be zero).
+    pub axis: [f64; 3],
+    /// The corridor cone's half-angle (rad), apex at the port, in `(0, pi)`.
+    pub half_angle: f64,
+    /// The corridor and alignment apply within this distance (m) of the
+    /// port; positive and finite.
+    pub radius: f64,
+    /// The chaser's docking point `x, y, z` (m, body frame).
+    pub body_point: [f64; 3],
+    /// The chaser's docking axis (body frame; normalised by the library).
+    /// Read only when `alignment_half_angle` is not 0.
+    pub body_axis: [f64; 3],
+    /// The alignment cone's half-angle (rad) in `(0, pi)`; exactly 0 (or
+    /// -0) means no alignment cone.
+    pub alignment_half_angle: f64,
+}
+
+/// A docking corridor (float): as `dqrrt_approach`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_approach_f32 {
+    /// The docking port point (m, world frame).
+    pub port: [f32; 3],
+    /// The port's outward axis (world frame).
+    pub axis: [f32; 3],
+    /// The corridor cone's half-angle (rad), in `(0, pi)`.
+    pub half_angle: f32,
+    /// The radius (m) within which the corridor and alignment apply.
+    pub radius: f32,
+    /// The chaser's docking point (m, body frame).
+    pub body_point: [f32; 3],
+    /// The chaser's docking axis (body frame).
+    pub body_axis: [f32; 3],
+    /// The alignment cone's half-angle (rad); 0: no alignment cone.
+    pub alignment_half_angle: f32,
+}
+
+/// A keep-in cone (double), for `dqrrt_planner_add_keep_in_cones`: the
+/// angle between `R(q) body_axis` and `target - t` is at most `half_angle`
+/// (a camera kept on a point).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_keep_in {
+    /// The body axis (body frame; normalised by the library, not zero).
+    pub body_axis: [f64; 3],
+    /// The point it must see `x, y, z` (m, world frame).
+    pub target: [f64; 3],
+    /// Half-angle (rad) in `(0, pi)`.
+    pub half_angle: f64,
+}
+
+/// A keep-in cone (float): as `dqrrt_keep_in`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_keep_in_f32 {
+    /// The body axis (body frame).
+    pub body_axis: [f32; 3],
+    /// The point it must see (m, world frame).
+    pub target: [f32; 3],
+    /// Half-angle (rad) in `(0, pi)`.
+    pub half_angle: f32,
+}
+
+/// A keep-out cone (double), for `dqrrt_planner_add_keep_out_cones`: the
+/// angle between `R(q) body_axis` and the fixed `direction` is at least
+/// `half_angle` (a star tracker kept away from the Sun).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_keep_out_cone {
+    /// The body axis (body frame; normalised by the library, not zero).
+    pub body_axis: [f64; 3],
+    /// The direction to stay away from (world frame; normalised by the
+    /// library, not zero).
+    pub direction: [f64; 3],
+    /// Half-angle (rad) in `(0, pi)`.
+    pub half_angle: f64,
+}
+
+/// A keep-out cone (float): as `dqrrt_keep_out_cone`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct dqrrt_keep_out_cone_f32 {
+    /// The body axis (body frame).
+    pub body_axis: [f32; 3],
+    /// The direction to stay away from (world frame).
+    pub direction: [f32; 3],
+    /// Half-angle (rad) in `(0, pi)`.
+    pub half_angle: f32,
+}
+
+/// The most keep-in cones, and the most keep-out cones, one planner holds
+/// (`dqrrt::MAX_CONES`; room for them is in every block).
+pub const DQRRT_MAX_CONES: u32 = 16;

@@ -129,7 +129,7 @@ fn exports_of(file: &str) -> Vec<String> {
 }
 
 /// Per-precision exports the C-API fuzz target does not bind yet: the body
-/// and ellipsoid calls of issue 22, added in this crate while `fuzz/` is
+/// and ellipsoid calls of issue 22 and the constraint calls of issue 23, added in this crate while `fuzz/` is
 /// extended to bodies and ellipsoids separately. Each entry must still be
 /// missing from the target (the test fails once the target binds it), so
 /// the list can only shrink; the harness must bind them all.
@@ -140,6 +140,15 @@ const NOT_YET_IN_THE_FUZZ_TARGET: &[&str] = &[
     "dqrrt_planner_add_body_spheres_f32",
     "dqrrt_planner_add_keep_out_ellipsoids",
     "dqrrt_planner_add_keep_out_ellipsoids_f32",
+    // the constraint calls of issue 23
+    "dqrrt_planner_set_approach",
+    "dqrrt_planner_set_approach_f32",
+    "dqrrt_planner_clear_approach",
+    "dqrrt_planner_clear_approach_f32",
+    "dqrrt_planner_add_keep_in_cones",
+    "dqrrt_planner_add_keep_in_cones_f32",
+    "dqrrt_planner_add_keep_out_cones",
+    "dqrrt_planner_add_keep_out_cones_f32",
 ];
 
 /// The shared test harness (`tests/common`) and the C-API fuzz target bind
@@ -234,6 +243,9 @@ fn float_structs_have_the_double_structs_fields() {
         "dqrrt_config",
         "dqrrt_sphere",
         "dqrrt_ellipsoid",
+        "dqrrt_approach",
+        "dqrrt_keep_in",
+        "dqrrt_keep_out_cone",
         "dqrrt_pose",
         "dqrrt_goal_tolerance",
         "dqrrt_progress",

@@ -481,3 +481,113 @@ pub fn dense_path<A: Api>(p: *const A::Planner, spacing: f64) -> Vec<A::Pose> {
     assert_eq!(m, n);
     buf
 }
+
+/// The constraint calls of one precision (issue 23): C values are built in
+/// double and rounded with `as f32` as [`Api`] rounds.
+pub trait ConsApi: Api {
+    /// C approach.
+    type Approach: Copy;
+    /// C keep-in cone.
+    type KeepIn: Copy;
+    /// C keep-out cone.
+    type KeepOutCone: Copy;
+    fn approach(a: &dqrrt_approach) -> Self::Approach;
+    fn keep_in(k: &dqrrt_keep_in) -> Self::KeepIn;
+    fn keep_out_cone(k: &dqrrt_keep_out_cone) -> Self::KeepOutCone;
+    unsafe fn set_approach(p: *mut Self::Planner, a: *const Self::Approach) -> dqrrt_status;
+    unsafe fn clear_approach(p: *mut Self::Planner) -> dqrrt_status;
+    unsafe fn add_keep_in_cones(
+        p: *mut Self::Planner,
+        c: *const Self::KeepIn,
+        n: usize,
+    ) -> dqrrt_status;
+    unsafe fn add_keep_out_cones(
+        p: *mut Self::Planner,
+        c: *const Self::KeepOutCone,
+        n: usize,
+    ) -> dqrrt_status;
+}
+
+macro_rules! cons_api {
+    ($name:ident, $r:ty, $planner:ident, $approach:ident, $keep_in:ident, $keep_out:ident,
+     $set:ident, $clear:ident, $add_in:ident, $add_out:ident) => {
+        impl ConsApi for $name {
+            type Approach = $approach;
+            type KeepIn = $keep_in;
+            type KeepOutCone = $keep_out;
+            fn approach(a: &dqrrt_approach) -> $approach {
+                let v = |x: [f64; 3]| [x[0] as $r, x[1] as $r, x[2] as $r];
+                $approach {
+                    port: v(a.port),
+                    axis: v(a.axis),
+                    half_angle: a.half_angle as $r,
+                    radius: a.radius as $r,
+                    body_point: v(a.body_point),
+                    body_axis: v(a.body_axis),
+                    alignment_half_angle: a.alignment_half_angle as $r,
+                }
+            }
+            fn keep_in(k: &dqrrt_keep_in) -> $keep_in {
+                let v = |x: [f64; 3]| [x[0] as $r, x[1] as $r, x[2] as $r];
+                $keep_in {
+                    body_axis: v(k.body_axis),
+                    target: v(k.target),
+                    half_angle: k.half_angle as $r,
+                }
+            }
+            fn keep_out_cone(k: &dqrrt_keep_out_cone) -> $keep_out {
+                let v = |x: [f64; 3]| [x[0] as $r, x[1] as $r, x[2] as $r];
+                $keep_out {
+                    body_axis: v(k.body_axis),
+                    direction: v(k.direction),
+                    half_angle: k.half_angle as $r,
+                }
+            }
+            unsafe fn set_approach(p: *mut $planner, a: *const $approach) -> dqrrt_status {
+                unsafe { $set(p, a) }
+            }
+            unsafe fn clear_approach(p: *mut $planner) -> dqrrt_status {
+                unsafe { $clear(p) }
+            }
+            unsafe fn add_keep_in_cones(
+                p: *mut $planner,
+                c: *const $keep_in,
+                n: usize,
+            ) -> dqrrt_status {
+                unsafe { $add_in(p, c, n) }
+            }
+            unsafe fn add_keep_out_cones(
+                p: *mut $planner,
+                c: *const $keep_out,
+                n: usize,
+            ) -> dqrrt_status {
+                unsafe { $add_out(p, c, n) }
+            }
+        }
+    };
+}
+
+cons_api!(
+    F64,
+    f64,
+    dqrrt_planner,
+    dqrrt_approach,
+    dqrrt_keep_in,
+    dqrrt_keep_out_cone,
+    dqrrt_planner_set_approach,
+    dqrrt_planner_clear_approach,
+    dqrrt_planner_add_keep_in_cones,
+    dqrrt_planner_add_keep_out_cones
+);
+cons_api!(
+    F32,
+    f32,
+    dqrrt_planner_f32,
+    dqrrt_approach_f32,
+    dqrrt_keep_in_f32,
+    dqrrt_keep_out_cone_f32,
+    dqrrt_planner_set_approach_f32,
+    dqrrt_planner_clear_approach_f32,
+    dqrrt_planner_add_keep_in_cones_f32,
+    dqrrt_planner_add_keep_out_cones_f32
+);
