@@ -1,7 +1,7 @@
 /*
  * Calls every function of the dqrrt C API, in both precisions, and checks
  * the statuses of a short plan, of a plan with a chaser body and a keep-out
- * ellipsoid, and of a few misuses. Its main job is the link-time no-panic
+ * ellipsoid, of a plan under a corridor and cones, and of a few misuses. Its main job is the link-time no-panic
  * proof (.ci/capi.sh): linked with --gc-sections against a library built
  * with the `no-panic-proof` feature, it only links if no exported function
  * can reach the panic handler. Exit status 0 when every check holds.
@@ -426,6 +426,127 @@ static void float_body_api(const dqrrt_sphere_f32 *zones, const dqrrt_pose_f32 *
     free(block32);
 }
 
+/* The constraint calls (issue 23) on a point block of the default scene:
+ * a corridor far from the path, a loose keep-in cone on the cube's centre
+ * and a keep-out cone the attitude (a turn about z) never nears; bad
+ * inputs first, each naming its field. */
+static const dqrrt_approach APPROACH = {{0.0, 0.0, 100.0}, {0.0, 0.0, 1.0}, 0.5, 1.0,
+                                        {0.0, 0.0, 0.0}, {0.0, 0.0, -1.0}, 0.5};
+static const dqrrt_keep_in KEEP_IN = {{1.0, 0.0, 0.0}, {50.0, 50.0, 50.0}, 3.0};
+static const dqrrt_keep_out_cone KEEP_OUT_CONE = {{0.0, 0.0, 1.0}, {0.0, 0.0, -1.0}, 0.5};
+
+static void double_constraints_api(void) {
+    dqrrt_config cfg;
+    dqrrt_config_field field = DQRRT_CONFIG_FIELD_OTHER;
+    dqrrt_planner *p = NULL;
+    dqrrt_progress pr;
+    dqrrt_approach bad = APPROACH;
+    dqrrt_keep_in bad_in = KEEP_IN;
+    dqrrt_keep_out_cone bad_out = KEEP_OUT_CONE;
+
+    expect("config_default", dqrrt_config_default(&cfg), DQRRT_STATUS_OK);
+    cfg.max_nodes = NODES;
+    cfg.max_keep_out = SCENARIO_KEEP_OUT_COUNT;
+    expect("init constrained", dqrrt_planner_init(block64, sizeof block64, &cfg, &p), DQRRT_STATUS_OK);
+    expect("add_keep_out", dqrrt_planner_add_keep_out(p, SCENARIO_KEEP_OUT, SCENARIO_KEEP_OUT_COUNT),
+           DQRRT_STATUS_OK);
+    bad.axis[2] = 0.0;
+    expect("set_approach zero axis", dqrrt_planner_set_approach(p, &bad), DQRRT_STATUS_INVALID_CONFIG);
+    expect("last_error_field", dqrrt_planner_last_error_field(p, &field), DQRRT_STATUS_OK);
+    check("field is APPROACH_INVALID", field == DQRRT_CONFIG_FIELD_APPROACH_INVALID);
+    bad = APPROACH;
+    bad.alignment_half_angle = 4.0;
+    expect("set_approach alignment angle", dqrrt_planner_set_approach(p, &bad), DQRRT_STATUS_INVALID_CONFIG);
+    expect("last_error_field", dqrrt_planner_last_error_field(p, &field), DQRRT_STATUS_OK);
+    check("field is ALIGNMENT_INVALID", field == DQRRT_CONFIG_FIELD_ALIGNMENT_INVALID);
+    expect("set_approach NULL", dqrrt_planner_set_approach(p, NULL), DQRRT_STATUS_NULL_POINTER);
+    bad_in.half_angle = 0.0;
+    expect("add_keep_in_cones zero angle", dqrrt_planner_add_keep_in_cones(p, &bad_in, 1),
+           DQRRT_STATUS_INVALID_CONFIG);
+    expect("last_error_field", dqrrt_planner_last_error_field(p, &field), DQRRT_STATUS_OK);
+    check("field is KEEP_IN_INVALID", field == DQRRT_CONFIG_FIELD_KEEP_IN_INVALID);
+    bad_out.direction[2] = 0.0;
+    expect("add_keep_out_cones zero direction", dqrrt_planner_add_keep_out_cones(p, &bad_out, 1),
+           DQRRT_STATUS_INVALID_CONFIG);
+    expect("last_error_field", dqrrt_planner_last_error_field(p, &field), DQRRT_STATUS_OK);
+    check("field is KEEP_OUT_CONE_INVALID", field == DQRRT_CONFIG_FIELD_KEEP_OUT_CONE_INVALID);
+    expect("set_approach", dqrrt_planner_set_approach(p, &APPROACH), DQRRT_STATUS_OK);
+    expect("add_keep_in_cones", dqrrt_planner_add_keep_in_cones(p, &KEEP_IN, 1), DQRRT_STATUS_OK);
+    expect("set_start_goal", dqrrt_planner_set_start_goal(p, &SCENARIO_START, &SCENARIO_GOAL, &SCENARIO_TOLERANCE),
+           DQRRT_STATUS_OK);
+    /* READY: each call rebuilds */
+    expect("add_keep_out_cones", dqrrt_planner_add_keep_out_cones(p, &KEEP_OUT_CONE, 1), DQRRT_STATUS_OK);
+    expect("clear_approach", dqrrt_planner_clear_approach(p), DQRRT_STATUS_OK);
+    expect("set_approach again", dqrrt_planner_set_approach(p, &APPROACH), DQRRT_STATUS_OK);
+    expect("run constrained", dqrrt_planner_run(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    check("constrained iterations counted", pr.iterations == CHUNK);
+    expect("deinit", dqrrt_planner_deinit(p), DQRRT_STATUS_OK);
+    expect("set_approach after deinit", dqrrt_planner_set_approach(p, &APPROACH), DQRRT_STATUS_NOT_INITIALIZED);
+}
+
+/* The float twins, in malloc memory. */
+static void float_constraints_api(const dqrrt_sphere_f32 *zones, const dqrrt_pose_f32 *start,
+                                  const dqrrt_pose_f32 *goal, const dqrrt_goal_tolerance_f32 *tol) {
+    dqrrt_config_f32 cfg;
+    dqrrt_config_field field = DQRRT_CONFIG_FIELD_OTHER;
+    dqrrt_planner_f32 *p = NULL;
+    dqrrt_progress_f32 pr;
+    dqrrt_approach_f32 a;
+    dqrrt_keep_in_f32 k;
+    dqrrt_keep_out_cone_f32 o;
+    size_t bytes;
+    void *block32;
+    unsigned i;
+
+    for (i = 0; i < 3; i++) {
+        a.port[i] = (float)APPROACH.port[i];
+        a.axis[i] = (float)APPROACH.axis[i];
+        a.body_point[i] = (float)APPROACH.body_point[i];
+        a.body_axis[i] = (float)APPROACH.body_axis[i];
+        k.body_axis[i] = (float)KEEP_IN.body_axis[i];
+        k.target[i] = (float)KEEP_IN.target[i];
+        o.body_axis[i] = (float)KEEP_OUT_CONE.body_axis[i];
+        o.direction[i] = (float)KEEP_OUT_CONE.direction[i];
+    }
+    a.half_angle = (float)APPROACH.half_angle;
+    a.radius = (float)APPROACH.radius;
+    a.alignment_half_angle = (float)APPROACH.alignment_half_angle;
+    k.half_angle = (float)KEEP_IN.half_angle;
+    o.half_angle = (float)KEEP_OUT_CONE.half_angle;
+    expect("config_default_f32", dqrrt_config_default_f32(&cfg), DQRRT_STATUS_OK);
+    cfg.max_nodes = NODES;
+    cfg.max_keep_out = SCENARIO_KEEP_OUT_COUNT;
+    bytes = dqrrt_planner_size_for_f32(&cfg);
+    block32 = malloc(bytes);
+    if (block32 == NULL) {
+        check("malloc", 0);
+        return;
+    }
+    expect("init_f32 constrained", dqrrt_planner_init_f32(block32, bytes, &cfg, &p), DQRRT_STATUS_OK);
+    expect("add_keep_out_f32", dqrrt_planner_add_keep_out_f32(p, zones, SCENARIO_KEEP_OUT_COUNT), DQRRT_STATUS_OK);
+    a.radius = -1.0f;
+    expect("set_approach_f32 negative radius", dqrrt_planner_set_approach_f32(p, &a), DQRRT_STATUS_INVALID_CONFIG);
+    expect("last_error_field_f32", dqrrt_planner_last_error_field_f32(p, &field), DQRRT_STATUS_OK);
+    check("float field is APPROACH_INVALID", field == DQRRT_CONFIG_FIELD_APPROACH_INVALID);
+    a.radius = (float)APPROACH.radius;
+    expect("set_approach_f32", dqrrt_planner_set_approach_f32(p, &a), DQRRT_STATUS_OK);
+    expect("clear_approach_f32", dqrrt_planner_clear_approach_f32(p), DQRRT_STATUS_OK);
+    expect("set_approach_f32 again", dqrrt_planner_set_approach_f32(p, &a), DQRRT_STATUS_OK);
+    expect("add_keep_in_cones_f32", dqrrt_planner_add_keep_in_cones_f32(p, &k, 1), DQRRT_STATUS_OK);
+    expect("set_start_goal_f32", dqrrt_planner_set_start_goal_f32(p, start, goal, tol), DQRRT_STATUS_OK);
+    o.half_angle = 3.5f;
+    expect("add_keep_out_cones_f32 angle", dqrrt_planner_add_keep_out_cones_f32(p, &o, 1),
+           DQRRT_STATUS_INVALID_CONFIG);
+    expect("last_error_field_f32", dqrrt_planner_last_error_field_f32(p, &field), DQRRT_STATUS_OK);
+    check("float field is KEEP_OUT_CONE_INVALID", field == DQRRT_CONFIG_FIELD_KEEP_OUT_CONE_INVALID);
+    o.half_angle = (float)KEEP_OUT_CONE.half_angle;
+    expect("add_keep_out_cones_f32", dqrrt_planner_add_keep_out_cones_f32(p, &o, 1), DQRRT_STATUS_OK);
+    expect("run_f32 constrained", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    check("float constrained iterations counted", pr.iterations == CHUNK);
+    expect("deinit_f32", dqrrt_planner_deinit_f32(p), DQRRT_STATUS_OK);
+    free(block32);
+}
+
 static void float_api(void) {
     dqrrt_config_f32 cfg;
     dqrrt_config_field field = DQRRT_CONFIG_FIELD_OTHER;
@@ -492,6 +613,7 @@ static void float_api(void) {
     free(path32);
     free(block32);
     float_body_api(zones, &start, &goal, &tol);
+    float_constraints_api(zones, &start, &goal, &tol);
 }
 
 int main(void) {
@@ -505,6 +627,7 @@ int main(void) {
               strcmp(dqrrt_config_field_name(DQRRT_CONFIG_FIELD_MAX_ELLIPSOIDS), "MAX_ELLIPSOIDS") == 0);
     double_api();
     double_body_api();
+    double_constraints_api();
     float_api();
     trajectory_float();
     if (failures != 0) {
