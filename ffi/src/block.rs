@@ -5,9 +5,9 @@
 //! # Two kinds of block
 //! A configuration with no room for body spheres and keep-out ellipsoids
 //! (`max_body_spheres` and `max_ellipsoids` both 0) makes a **point block**:
-//! its header is `Inner<P, PointKind>`, byte for byte the header of the
-//! blocks before bodies existed, and it holds today's planner. Any other
-//! makes a **body block**: header `Inner<P, BodyKind>` (the regions of the
+//! its header is `Inner<P, PointKind>` (the common fields only), and it
+//! holds today's planner (under the block's constraints, `kind.rs`). Any
+//! other makes a **body block**: header `Inner<P, BodyKind>` (the regions of the
 //! body spheres and ellipsoids, and a slot for the planner of each world,
 //! `kind.rs`), and those two regions at the end. The magic word at offset 0
 //! tells them apart (`P::MAGIC`, `P::MAGIC_BODY`); every header field

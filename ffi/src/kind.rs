@@ -18,10 +18,12 @@
 //! Both planners' worlds are wrapped in a [`ConstrainedWorld`] holding the
 //! block's approach and cones (`dqrrt_planner_set_approach`,
 //! `..._add_keep_in_cones`, `..._add_keep_out_cones`). With none of them
-//! the wrapper answers every question with its inner world's answer (its
-//! own docs: `is_empty`), so the plans are the bits of the unwrapped
-//! world's; `ffi/tests/parity.rs` and `parity_body.rs` compare them with
-//! the Rust API's `Planner::new` and `Planner::with_world(BodyWorld)`.
+//! the wrapper answers every question with its inner world's answer (the
+//! library's `ConstrainedWorld` docs), so the plans are the bits of the
+//! unwrapped world's; `ffi/tests/parity.rs` and `parity_body.rs` compare
+//! them with the Rust API's `Planner::new` and
+//! `Planner::with_world(BodyWorld)`, `parity_constraints.rs` the
+//! constrained plans with `Planner::with_world(ConstrainedWorld)`.
 
 use crate::precision::Precision;
 use crate::settings::{Ends, Settings};
