@@ -65,6 +65,8 @@ if [ -f ffi/Cargo.toml ] && [ -f examples/c/every_export.c ]; then
         done
         python3 .ci/callgraph.py "$out/ffi.dis" --roots '^dqrrt_[a-z0-9_]+$' --stack \
             dqrrt_planner_init dqrrt_planner_init_f32 dqrrt_planner_set_start_goal dqrrt_planner_set_start_goal_f32 \
+            dqrrt_planner_set_approach dqrrt_planner_set_approach_f32 \
+            dqrrt_planner_add_keep_in_cones dqrrt_planner_add_keep_out_cones \
             dqrrt_planner_run dqrrt_planner_run_f32 dqrrt_planner_path dqrrt_planner_dense_path "${traj[@]}" |
             tee "$out/ffi-stack.txt" | grep -E '^(callgraph|stack|RECURSION|INDIRECT)'
         # a stack root missing from the binary would be skipped silently
