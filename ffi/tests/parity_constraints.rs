@@ -679,3 +679,71 @@ fn a_point_block_plans_the_rust_constrained_sphere_world_f64() {
 fn a_point_block_plans_the_rust_constrained_sphere_world_f32() {
     point_block::<F32>();
 }
+
+/// Constraints given to a READY planner rebuild it over the block's cone
+/// room (the tree restarts: 0 iterations, one node), and the rebuilt
+/// planner runs; a small problem (`common::ready`), so that Miri can run it
+/// (`DQRRT_CI_MIRI=1 bash .ci/capi.sh` runs the `_in_ready` tests).
+fn rebuilds_in_ready<A: ConsApi>() {
+    let mut block = Block::new(unsafe { A::size_for(&A::config(&base_config())) }, 0);
+    let p = ready::<A>(&mut block, &base_config());
+    let approach = A::approach(&dqrrt_approach {
+        port: [0.0, 0.0, 100.0],
+        axis: [0.0, 0.0, 1.0],
+        half_angle: 0.5,
+        radius: 1.0,
+        body_point: [0.0; 3],
+        body_axis: [0.0, 0.0, -1.0],
+        alignment_half_angle: 0.5,
+    });
+    let keep_in = A::keep_in(&dqrrt_keep_in {
+        body_axis: [1.0, 0.0, 0.0],
+        target: [30.0, 30.0, 30.0],
+        half_angle: 3.0,
+    });
+    let keep_out = A::keep_out_cone(&dqrrt_keep_out_cone {
+        body_axis: [0.0, 0.0, 1.0],
+        direction: [0.0, 0.0, -1.0],
+        half_angle: 0.5,
+    });
+    let restarted = |p: *mut A::Planner, what: &str| {
+        let (it, nodes, ..) = A::parts(&progress::<A>(p));
+        assert_eq!(
+            (it, nodes),
+            (0, 1),
+            "{} {what}: the tree restarted",
+            A::NAME
+        );
+        assert_eq!(unsafe { A::run(p, 12, null_mut()) }, dqrrt_status::Ok);
+        let (it, ..) = A::parts(&progress::<A>(p));
+        assert_eq!(it, 12, "{} {what}", A::NAME);
+        assert_eq!(
+            field::<A>(p),
+            dqrrt_config_field::None,
+            "{} {what}",
+            A::NAME
+        );
+    };
+    unsafe {
+        assert_eq!(A::run(p, 12, null_mut()), dqrrt_status::Ok);
+        assert_eq!(A::add_keep_out_cones(p, &keep_out, 1), dqrrt_status::Ok);
+        restarted(p, "keep-out cone");
+        assert_eq!(A::add_keep_in_cones(p, &keep_in, 1), dqrrt_status::Ok);
+        restarted(p, "keep-in cone");
+        assert_eq!(A::set_approach(p, &approach), dqrrt_status::Ok);
+        restarted(p, "approach");
+        assert_eq!(A::clear_approach(p), dqrrt_status::Ok);
+        restarted(p, "cleared approach");
+        assert_eq!(A::deinit(p), dqrrt_status::Ok);
+    }
+}
+
+#[test]
+fn constraints_rebuild_in_ready_f64() {
+    rebuilds_in_ready::<F64>();
+}
+
+#[test]
+fn constraints_rebuild_in_ready_f32() {
+    rebuilds_in_ready::<F32>();
+}
