@@ -168,8 +168,9 @@ if [ "${DQRRT_CI_MIRI:-0}" = 1 ]; then
         # the trajectory calls' status tests, both precisions (the one that
         # reads source files cannot run under Miri's isolation)
         cargo +nightly miri test -p dqrrt-ffi --target s390x-unknown-linux-gnu --test trajectory_status -- _api::
-        # the constraint calls: a READY planner rebuilt over the cone room
-        cargo +nightly miri test -p dqrrt-ffi --target s390x-unknown-linux-gnu --test parity_constraints -- _in_ready
+        # the constraint calls: a READY planner rebuilt over the cone room, and
+        # their pointer and state errors
+        cargo +nightly miri test -p dqrrt-ffi --target s390x-unknown-linux-gnu --test parity_constraints -- _in_ready pointers_and_states
     else
         skip "miri cannot be installed: the FFI's unsafe code did not run under Miri"
     fi
