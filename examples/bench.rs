@@ -7,7 +7,7 @@
 //!     [--precision f64|f32] [--scaling] [--no-shortcut] [--max-neighbours N]
 //!     [--chaser file|point|enclosing-sphere]
 //!     [--anytime [--checkpoints 10,20,...] [--iteration-checkpoints 1000,...] [--max-nodes N]]
-//!     [--no-informed] [--no-goal-edge] [--no-ancestors]
+//!     [--no-informed] [--no-goal-edge] [--no-ancestors] [--no-k-nearest]
 //!     [--no-prune] [--no-reclaim]
 //! ```
 //! `--help` is the manual: every flag with its default, and the keys of the
@@ -196,6 +196,10 @@ struct Args {
     /// The ancestor shortcut of new nodes off.
     #[arg(long, verbatim_doc_comment)]
     no_ancestors: bool,
+    /// The k-nearest neighbour cap (at most ceil(K_RRT ln n) neighbours)
+    /// off: every iteration then considers up to --max-neighbours.
+    #[arg(long, verbatim_doc_comment)]
+    no_k_nearest: bool,
     /// Print this manual.
     #[arg(short, long, action = clap::ArgAction::HelpLong)]
     help: Option<bool>,
@@ -307,6 +311,7 @@ fn real_main() -> Result<(), String> {
                         no_informed: a.no_informed,
                         no_goal_edge: a.no_goal_edge,
                         no_ancestors: a.no_ancestors,
+                        no_k_nearest: a.no_k_nearest,
                         budget_ms: if a.anytime {
                             a.checkpoints
                                 .iter()
@@ -404,6 +409,7 @@ fn anytime_line(
                 "informed": !a.no_informed,
                 "goal_edge": !a.no_goal_edge,
                 "ancestors": !a.no_ancestors,
+                "k_nearest": !a.no_k_nearest,
             },
             "max_nodes": s.planner.max_nodes,
             "budget_ms": a.checkpoints.iter().copied().fold(0.0, f64::max),

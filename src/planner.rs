@@ -11,7 +11,8 @@
 //!    proportional to `alpha`, so its new pose can lie somewhat further, at
 //!    most `pi/2 max_step`);
 //! 3. gather the neighbours within the rewire radius (the closest
-//!    `max_neighbours`), sort them by the cost they would give the new node,
+//!    `min(max_neighbours, ceil(K_RRT ln n))`, the k-nearest RRT* rule,
+//!    [`set_k_nearest`](Planner::set_k_nearest)), sort them by the cost they would give the new node,
 //!    and take the first whose edge is collision-free as the parent (the
 //!    radius query proves membership with bounds and leaves most distances
 //!    as lower bounds: only the candidates that come up, here and in step 4,
@@ -97,7 +98,7 @@
 //! without reclaiming seed 5 never is.
 //!
 //! # Worst-case work of one iteration
-//! With `n` nodes, `K = max_neighbours`, `Z` keep-out zones, `E` checked poses
+//! With `n` nodes, `K = max_neighbours` (the k-nearest cap only lowers it), `Z` keep-out zones, `E` checked poses
 //! per edge (at most `ceil(pi/2 * r / (w_t * edge_resolution))` for an edge of
 //! metric length `r`; a helix is at most `pi/2` times its chord): one sample,
 //! two index queries (O(n) for [`Linear`]; O(cells + n) for [`Grid`](crate::nn::Grid), whose
@@ -150,7 +151,9 @@ use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
 use reclaim::Memory;
 
 mod anytime;
-pub use anytime::{ANCESTOR_DEPTH, GOAL_INSET, INFORMED_TRIES, MAX_NODES_PER_STEP};
+pub use anytime::{
+    ANCESTOR_DEPTH, GOAL_INSET, INFORMED_BACKOFF_MAX, INFORMED_TRIES, K_RRT, MAX_NODES_PER_STEP,
+};
 
 /// How the neighbourhood radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -782,7 +785,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         if !self.world.pose_free(&self.limits, &new, Scope::Prepared) {
             return;
         }
-        self.nbrs.reset(self.config.max_neighbours as usize);
+        self.nbrs.reset(self.neighbour_cap());
         self.index.within(
             self.tree.nodes(),
             &self.metric,
@@ -910,7 +913,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         let radius = self.radius();
         self.world
             .prepare(&self.limits, &pose, radius / self.metric.w_t);
-        self.nbrs.reset(self.config.max_neighbours as usize);
+        self.nbrs.reset(self.neighbour_cap());
         self.index.within(
             self.tree.nodes(),
             &self.metric,

@@ -1,5 +1,5 @@
 //! The anytime steps (informed sampling, the goal edge, the ancestor
-//! shortcut): the goal edge finds the free start-goal motion when the planner
+//! shortcut, the k-nearest neighbour cap): the goal edge finds the free start-goal motion when the planner
 //! is made, each step can be switched off from Rust, and (release, `_slow`)
 //! the best cost keeps falling between 4,000 and 100,000 iterations.
 //! Every path found passes the independent checker of `common/checker.rs`.
@@ -143,6 +143,53 @@ fn the_anytime_steps_can_be_switched_off() {
     assert!(
         on != run(true, false),
         "the ancestor shortcut off changed nothing"
+    );
+}
+
+/// The k-nearest cap `ceil(K_RRT ln n)` lowers the neighbour count only:
+/// with `max_neighbours` 3, at or below `k(n)` for every `n >= 2`, switching
+/// it off changes nothing; with the scenario's 64 it changes the plan of
+/// multi-obstacle-3d (k(1500) = 26 < 64). Every path passes the checker.
+#[test]
+fn the_k_nearest_cap_never_raises_max_neighbours() {
+    assert!((dqrrt::planner::K_RRT * 2f64.ln()).ceil() >= 3.0);
+    assert!((dqrrt::planner::K_RRT * 1500f64.ln()).ceil() < 64.0);
+    let sc = load("multi-obstacle-3d");
+    let zones = sc.spheres::<f64>();
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<f64>();
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
+    let run = |k_nearest: bool, max_neighbours: u32| {
+        let mut config = sc.config::<f64>(Steering::Decoupled, 2);
+        config.max_neighbours = max_neighbours;
+        let mut nodes = vec![Node::<f64>::EMPTY; sc.planner.max_nodes];
+        let mut p: Planner<'_, f64> = Planner::new(problem, config, &mut nodes, dqrrt::Linear)
+            .unwrap_or_else(|e| panic!("{e}"));
+        p.set_k_nearest(k_nearest);
+        p.run(1500);
+        let spec = Spec::new(&problem, &config);
+        let path = path_of(&p);
+        check_path(&spec, &path, Expect::default()).unwrap_or_else(|e| panic!("{e}"));
+        (
+            p.best_cost().map(f64::to_bits),
+            p.nodes()
+                .iter()
+                .map(|n| n.pose().translation.x.to_bits())
+                .collect::<Vec<_>>(),
+        )
+    };
+    assert!(
+        run(true, 3) == run(false, 3),
+        "the cap raised max_neighbours 3"
+    );
+    assert!(
+        run(true, 64) != run(false, 64),
+        "the cap changed nothing at 64"
     );
 }
 

@@ -108,6 +108,8 @@ pub struct Extras {
     pub no_informed: bool,
     pub no_goal_edge: bool,
     pub no_ancestors: bool,
+    /// The k-nearest neighbour cap off (`Planner::set_k_nearest(false)`).
+    pub no_k_nearest: bool,
     /// Anytime mode: run until both this wall-clock budget (ms) and
     /// `RunOptions::iterations` are spent, recording every improvement of
     /// the best cost in `RunResult::improvements` (0: a plain run of
@@ -322,6 +324,7 @@ fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
     planner.set_informed_sampling(!x.no_informed);
     planner.set_ancestor_shortcut(!x.no_ancestors);
     planner.set_goal_edge(!x.no_goal_edge);
+    planner.set_k_nearest(!x.no_k_nearest);
     if x.budget_ms > 0.0 {
         return drive_anytime(s, o, x, planner, extra_bytes, t_build);
     }

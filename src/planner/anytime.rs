@@ -56,12 +56,27 @@ pub const GOAL_INSET: f64 = 1e-3;
 /// Most tries of the informed sampler per sample before the plain sampler.
 pub const INFORMED_TRIES: u32 = 32;
 
+/// The k-nearest RRT* constant `k_rrt` of [`K_RRT`]'s rule: OMPL's
+/// `1.1 e (1 + 1/d)` for `d = 6`, above the `e (1 + 1/d)` that asymptotic
+/// optimality needs (Karaman & Frazzoli 2011, Theorem 38).
+pub const K_RRT: f64 = 1.1 * core::f64::consts::E * (1.0 + 1.0 / 6.0);
+
+/// Longest run of plain draws after failed informed draws (see
+/// [`Planner::set_informed_sampling`]).
+pub const INFORMED_BACKOFF_MAX: u32 = 1024;
+
 /// Which anytime steps run (all by default).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) struct Anytime {
     pub informed: bool,
     pub goal_edge: bool,
     pub ancestors: bool,
+    pub k_nearest: bool,
+    /// Iterations left that draw plainly after the informed sampler failed.
+    pub informed_skip: u32,
+    /// The last skip length (doubled on each failure in a row, 0 after a
+    /// success).
+    pub informed_backoff: u32,
 }
 
 impl Anytime {
@@ -69,12 +84,20 @@ impl Anytime {
         informed: true,
         goal_edge: true,
         ancestors: true,
+        k_nearest: true,
+        informed_skip: 0,
+        informed_backoff: 0,
     };
 }
 
 impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R, I, K, W> {
     /// Turns informed sampling (module docs of [`informed`](crate::informed))
     /// on or off; on by default. Off, every sample is uniform over the space.
+    /// On, a draw whose [`INFORMED_TRIES`] tries all fail is made plainly,
+    /// and so are the next 1, 2, 4, ... (at most [`INFORMED_BACKOFF_MAX`])
+    /// draws after each such failure in a row; a success ends the backoff.
+    /// A set that rejection hardly hits (a best cost at the goal region's
+    /// lower bound) so costs no more than plain sampling.
     pub fn set_informed_sampling(&mut self, on: bool) {
         self.anytime.informed = on;
     }
@@ -90,14 +113,50 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         self.anytime.ancestors = on;
     }
 
+    /// Turns the k-nearest neighbour cap on or off; on by default. On, an
+    /// iteration considers at most `k(n) = ceil(K_RRT ln n)` neighbours
+    /// (`n` nodes, at least 1) within the rewire radius, and never more than
+    /// `max_neighbours`; off, `max_neighbours`.
+    pub fn set_k_nearest(&mut self, on: bool) {
+        self.anytime.k_nearest = on;
+    }
+
+    /// The neighbour cap of this iteration (see
+    /// [`set_k_nearest`](Self::set_k_nearest)). Informed sampling packs the
+    /// nodes where a better path can be, so a fixed radius holds ever more
+    /// of them; the k-nearest rule keeps the count logarithmic, which is
+    /// what asymptotic optimality needs, and so the per-iteration work.
+    pub(super) fn neighbour_cap(&self) -> usize {
+        let cap = self.config.max_neighbours as usize;
+        if !self.anytime.k_nearest {
+            return cap;
+        }
+        let n = R::from_u32(self.tree.len().max(2));
+        let k = (R::from_f64(K_RRT) * n.ln()).ceil();
+        // k <= K_RRT ln(2^32) < 90, so the cast is exact
+        let k = k.to_f64() as usize;
+        if k < cap { k.max(1) } else { cap }
+    }
+
     /// This iteration's target: once solved (and informed sampling on), a
     /// pose of the informed set; otherwise the plain sampler's.
     pub(super) fn draw_target(&mut self) -> Pose<R> {
         if self.anytime.informed
             && let Some(c) = self.best_cost()
-            && let Some(x) = self.informed.sample(&mut self.rng, c, INFORMED_TRIES)
         {
-            return x;
+            if self.anytime.informed_skip > 0 {
+                self.anytime.informed_skip -= 1;
+            } else if let Some(x) = self.informed.sample(&mut self.rng, c, INFORMED_TRIES) {
+                self.anytime.informed_backoff = 0;
+                return x;
+            } else {
+                // the set is (nearly) empty: a best cost at the region's
+                // lower bound leaves a thin shell that 32 tries seldom hit;
+                // skip 1, 2, 4, ... iterations before trying again
+                let b = self.anytime.informed_backoff.saturating_mul(2).max(1);
+                self.anytime.informed_backoff = b.min(INFORMED_BACKOFF_MAX);
+                self.anytime.informed_skip = self.anytime.informed_backoff;
+            }
         }
         let mut target = space::sample(
             &mut self.rng,
