@@ -478,6 +478,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             reclaim_on: self.memory.reclaim_on,
             ..Memory::new()
         };
+        self.anytime.restart();
         self.consider_goal(0);
     }
 

@@ -193,6 +193,32 @@ fn the_k_nearest_cap_never_raises_max_neighbours() {
     );
 }
 
+/// clutter-300 is solved at the region's lower bound in iteration 1, so
+/// informed draws fail and back off; `reset` forgets the backoff: the run
+/// after it builds the same tree, bit for bit.
+#[test]
+fn reset_repeats_a_run_whose_informed_draws_back_off() {
+    let sc = load("clutter-300");
+    let zones = sc.spheres::<f64>();
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<f64>();
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
+    let config = sc.config::<f64>(Steering::Decoupled, 1);
+    let mut nodes = vec![Node::<f64>::EMPTY; sc.planner.max_nodes];
+    let mut p: Planner<'_, f64> =
+        Planner::new(problem, config, &mut nodes, dqrrt::Linear).unwrap_or_else(|e| panic!("{e}"));
+    p.run(400);
+    let first = p.nodes().to_vec();
+    p.reset();
+    p.run(400);
+    assert!(p.nodes() == first.as_slice(), "the run after reset differs");
+}
+
 /// The median best cost over seeds 1-5 (screw steering, an arena that does
 /// not fill) is strictly lower after 100,000 iterations than after 4,000, on
 /// multi-obstacle-3d and narrow-gap; clutter-300 is at its lower bound from

@@ -88,6 +88,13 @@ impl Anytime {
         informed_skip: 0,
         informed_backoff: 0,
     };
+
+    /// Keeps the switches, forgets the informed backoff (for
+    /// [`Planner::reset`]: the next steps repeat the first run).
+    pub(super) fn restart(&mut self) {
+        self.informed_skip = 0;
+        self.informed_backoff = 0;
+    }
 }
 
 impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R, I, K, W> {
