@@ -56,7 +56,8 @@ pub const GOAL_INSET: f64 = 1e-3;
 /// Most tries of the informed sampler per sample before the plain sampler.
 pub const INFORMED_TRIES: u32 = 32;
 
-/// The k-nearest RRT* constant `k_rrt` of [`K_RRT`]'s rule: OMPL's
+/// The constant `k_rrt` of the k-nearest RRT* rule `k(n) = ceil(k_rrt ln n)`
+/// ([`Planner::set_k_nearest`]): OMPL's
 /// `1.1 e (1 + 1/d)` for `d = 6`, above the `e (1 + 1/d)` that asymptotic
 /// optimality needs (Karaman & Frazzoli 2011, Theorem 38).
 pub const K_RRT: f64 = 1.1 * core::f64::consts::E * (1.0 + 1.0 / 6.0);
