@@ -73,8 +73,8 @@
 pub struct ReadmeDoctests;
 
 pub mod error;
-pub mod informed;
 mod heuristic;
+pub mod informed;
 pub mod math;
 pub mod metrics;
 pub mod nn;

@@ -235,7 +235,8 @@ fn watch<R: Real>(
         }
         assert_eq!(now.iterations, prev.iterations + 1, "{at}");
         assert!(
-            now.nodes + gone >= prev.nodes && now.nodes + gone <= prev.nodes + dqrrt::planner::MAX_NODES_PER_STEP,
+            now.nodes + gone >= prev.nodes
+                && now.nodes + gone <= prev.nodes + dqrrt::planner::MAX_NODES_PER_STEP,
             "{at}: nodes {} -> {} with {gone} removed",
             prev.nodes,
             now.nodes
