@@ -256,6 +256,9 @@ typedef uint32_t dqrrt_rewire;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
+/// The anytime switches a block keeps for its planners.
+typedef struct Switches Switches;
+
 /// A planner in double precision, living in caller memory (opaque).
 typedef struct dqrrt_planner dqrrt_planner;
 
@@ -666,6 +669,8 @@ typedef struct dqrrt_cw_state_f32 {
   float velocity[3];
 } dqrrt_cw_state_f32;
 
+
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -963,6 +968,56 @@ dqrrt_status dqrrt_planner_last_error_field(const struct dqrrt_planner *p, dqrrt
 /// # Safety
 /// As `dqrrt_planner_add_keep_out`.
 dqrrt_status dqrrt_planner_deinit(struct dqrrt_planner *p);
+
+/// Turns informed sampling on or off (on from init): once a path exists,
+/// each iteration draws its target from the poses that could lie on a
+/// cheaper path (the informed set of the best cost) instead of the whole
+/// bounds. Off, the targets are drawn as before the first path. Any state
+/// after init; it applies to the current planner and to every one the
+/// block builds later, and `dqrrt_planner_reset` keeps it. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`. Work: O(1).
+///
+/// # Safety
+/// `p` is NULL or a handle from `dqrrt_planner_init` that no other call
+/// uses at the same time.
+dqrrt_status dqrrt_planner_set_informed_sampling(struct dqrrt_planner *p, bool on);
+
+/// Turns the goal edge on or off (on from init): a new node (and the
+/// start, in the first iteration) whose cost plus its distance to the goal
+/// region beats the best cost also tries the edge to the nearest pose of
+/// the goal region, and adds it when free. As `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_goal_edge(struct dqrrt_planner *p, bool on);
+
+/// Turns the ancestor shortcut on or off (on from init): a new node is
+/// hung on its parent's parent when that edge is free and cheaper. As
+/// `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_ancestor_shortcut(struct dqrrt_planner *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_informed_sampling`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`, with a `dqrrt_planner_f32`
+/// handle.
+dqrrt_status dqrrt_planner_set_informed_sampling_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_goal_edge`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_goal_edge`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_goal_edge_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_ancestor_shortcut`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_ancestor_shortcut`, with a `dqrrt_planner_f32`
+/// handle.
+dqrrt_status dqrrt_planner_set_ancestor_shortcut_f32(struct dqrrt_planner_f32 *p, bool on);
 
 /// Float twin of `dqrrt_planner_size` (smaller nodes: 46 bytes with the
 /// index instead of 78).

@@ -310,6 +310,15 @@ static void double_api(void) {
     expect("set_pruning on", dqrrt_planner_set_pruning(p, true), DQRRT_STATUS_OK);
     expect("set_reclaim on", dqrrt_planner_set_reclaim(p, true), DQRRT_STATUS_OK);
     expect("set_pruning NULL", dqrrt_planner_set_pruning(NULL, true), DQRRT_STATUS_NULL_POINTER);
+    /* the anytime switches: off, a run, on again, and NULL */
+    expect("set_informed_sampling off", dqrrt_planner_set_informed_sampling(p, false), DQRRT_STATUS_OK);
+    expect("set_goal_edge off", dqrrt_planner_set_goal_edge(p, false), DQRRT_STATUS_OK);
+    expect("set_ancestor_shortcut off", dqrrt_planner_set_ancestor_shortcut(p, false), DQRRT_STATUS_OK);
+    expect("run without anytime steps", dqrrt_planner_run(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    expect("set_informed_sampling on", dqrrt_planner_set_informed_sampling(p, true), DQRRT_STATUS_OK);
+    expect("set_goal_edge on", dqrrt_planner_set_goal_edge(p, true), DQRRT_STATUS_OK);
+    expect("set_ancestor_shortcut on", dqrrt_planner_set_ancestor_shortcut(p, true), DQRRT_STATUS_OK);
+    expect("set_goal_edge NULL", dqrrt_planner_set_goal_edge(NULL, true), DQRRT_STATUS_NULL_POINTER);
     /* a point block has no room for body spheres or ellipsoids */
     expect("add_body_spheres on a point block", dqrrt_planner_add_body_spheres(p, BODY, 1),
            DQRRT_STATUS_CAPACITY_REACHED);
@@ -432,6 +441,12 @@ static void float_body_api(const dqrrt_sphere_f32 *zones, const dqrrt_pose_f32 *
     expect("run_f32 body", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
     check("float body iterations counted", pr.iterations == CHUNK);
     expect("set_reclaim_f32 NULL", dqrrt_planner_set_reclaim_f32(NULL, true), DQRRT_STATUS_NULL_POINTER);
+    expect("set_informed_sampling_f32 off", dqrrt_planner_set_informed_sampling_f32(p, false), DQRRT_STATUS_OK);
+    expect("set_goal_edge_f32 off", dqrrt_planner_set_goal_edge_f32(p, false), DQRRT_STATUS_OK);
+    expect("set_ancestor_shortcut_f32 off", dqrrt_planner_set_ancestor_shortcut_f32(p, false), DQRRT_STATUS_OK);
+    expect("run_f32 body without anytime steps", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    expect("set_ancestor_shortcut_f32 NULL", dqrrt_planner_set_ancestor_shortcut_f32(NULL, true),
+           DQRRT_STATUS_NULL_POINTER);
     expect("deinit_f32", dqrrt_planner_deinit_f32(p), DQRRT_STATUS_OK);
     free(block32);
 }

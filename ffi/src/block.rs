@@ -427,6 +427,9 @@ pub(crate) struct Inner<P: Precision, K: Kind<P>> {
     /// builds.
     pub prune: bool,
     pub reclaim: bool,
+    /// The anytime switches of the planner (`api_anytime.rs`; all on from
+    /// init, as in the library), applied to every planner the block builds.
+    pub anytime: crate::api_anytime::Switches,
     /// The planner (`Option<Planner>` in a point block, as before bodies).
     pub planner: K::Slot,
 }
@@ -483,6 +486,7 @@ pub(crate) unsafe fn create<P: Precision, K: Kind<P>>(
         ptr::addr_of_mut!((*inner).kind).write(K::from_rooms(rooms));
         ptr::addr_of_mut!((*inner).prune).write(true);
         ptr::addr_of_mut!((*inner).reclaim).write(true);
+        ptr::addr_of_mut!((*inner).anytime).write(crate::api_anytime::Switches::ON);
         ptr::addr_of_mut!((*inner).planner).write(K::EMPTY);
     }
 }

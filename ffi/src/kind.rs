@@ -91,6 +91,13 @@ impl<P: Precision> LiveMut<'_, P> {
             p.set_reclaim(reclaim);
         })
     }
+    pub fn set_anytime(&mut self, s: crate::api_anytime::Switches) {
+        on_live!(self, LiveMut, p => {
+            p.set_informed_sampling(s.informed);
+            p.set_goal_edge(s.goal_edge);
+            p.set_ancestor_shortcut(s.ancestors);
+        })
+    }
     pub fn as_ref(&self) -> LiveRef<'_, P> {
         match self {
             LiveMut::Point(p) => LiveRef::Point(p),

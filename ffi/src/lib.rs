@@ -32,7 +32,7 @@
 //! kinds, layout, header and regions), `handle` (pointer and handle checks), `state` (each export's
 //! work as a state machine), `api` (double-precision and shared exports),
 //! `api_f32` (float exports), `api_reclaim` (the slot-reuse switches, both
-//! precisions); `panic` (the optional handler) stands apart.
+//! precisions), `api_anytime` (the anytime switches, both precisions); `panic` (the optional handler) stands apart.
 //! The unsafe code is in `block`, `handle` and `state`, plus the thin
 //! forwarding in the API files.
 
@@ -53,6 +53,7 @@
 extern crate std;
 
 pub mod api;
+pub mod api_anytime;
 pub mod api_f32;
 pub mod api_reclaim;
 pub mod api_trajectory;
@@ -69,6 +70,7 @@ pub mod types;
 pub mod types_trajectory;
 
 pub use api::*;
+pub use api_anytime::*;
 pub use api_f32::*;
 pub use api_reclaim::*;
 pub use api_trajectory::*;

@@ -210,6 +210,7 @@ unsafe fn rebuild<P: Precision, K: Kind<P>>(
         Ok(()) => {
             if let Some(mut p) = K::live_mut(&mut inner.planner) {
                 p.set_memory(inner.prune, inner.reclaim);
+                p.set_anytime(inner.anytime);
             }
             inner.ends = Some(ends);
             inner.set_counts(counts);

@@ -97,7 +97,9 @@ fn every_export_is_declared_and_documented() {
     let mut exports = exports_of("api.rs");
     exports.extend(exports_of("api_f32.rs"));
     exports.extend(exports_of("api_trajectory.rs"));
-    assert!(exports.len() >= 62, "{exports:?}");
+    exports.extend(exports_of("api_reclaim.rs"));
+    exports.extend(exports_of("api_anytime.rs"));
+    assert!(exports.len() >= 72, "{exports:?}");
     let lines: Vec<&str> = h.lines().collect();
     for e in exports {
         let at = lines

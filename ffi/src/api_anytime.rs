@@ -1,0 +1,162 @@
+//! The anytime switches of a planner, both precisions:
+//! `dqrrt_planner_set_informed_sampling`, `dqrrt_planner_set_goal_edge` and
+//! `dqrrt_planner_set_ancestor_shortcut` (and their `_f32` twins), the C
+//! side of `Planner::set_informed_sampling`, `Planner::set_goal_edge` and
+//! `Planner::set_ancestor_shortcut`. All are on from `dqrrt_planner_init`,
+//! as in the library; a switch is kept in the block's header and applies to
+//! the planner at once (when there is one) and to every planner the block
+//! builds later (`dqrrt_planner_set_start_goal`, and the calls that add
+//! shapes to a ready planner); `dqrrt_planner_reset` keeps it, so it holds
+//! until it is switched again or the block is released.
+
+use crate::block::{Inner, Kind};
+use crate::handle::{Block, header};
+use crate::precision::{F32, F64, Precision};
+use crate::types::*;
+
+/// The anytime switches a block keeps for its planners.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Switches {
+    pub informed: bool,
+    pub goal_edge: bool,
+    pub ancestors: bool,
+}
+
+impl Switches {
+    /// The library's defaults: every anytime step runs.
+    pub const ON: Self = Self {
+        informed: true,
+        goal_edge: true,
+        ancestors: true,
+    };
+}
+
+/// Which switch.
+#[derive(Clone, Copy)]
+enum Switch {
+    Informed,
+    GoalEdge,
+    Ancestors,
+}
+
+/// Sets one switch on the block at `h`.
+///
+/// # Safety
+/// As `dqrrt_planner_add_keep_out`: `h` is NULL or a handle of this
+/// precision that no other call uses at the same time.
+unsafe fn set<P: Precision>(h: *mut u8, which: Switch, on: bool) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    match unsafe { header::<P>(h) } {
+        Ok(Block::Point(i)) => set_on::<P, _>(i, which, on),
+        Ok(Block::Body(i)) => set_on::<P, _>(i, which, on),
+        Err(s) => s,
+    }
+}
+
+fn set_on<P: Precision, K: Kind<P>>(
+    inner: &mut Inner<P, K>,
+    which: Switch,
+    on: bool,
+) -> dqrrt_status {
+    match which {
+        Switch::Informed => inner.anytime.informed = on,
+        Switch::GoalEdge => inner.anytime.goal_edge = on,
+        Switch::Ancestors => inner.anytime.ancestors = on,
+    }
+    if let Some(mut p) = K::live_mut(&mut inner.planner) {
+        p.set_anytime(inner.anytime);
+    }
+    dqrrt_status::Ok
+}
+
+/// Turns informed sampling on or off (on from init): once a path exists,
+/// each iteration draws its target from the poses that could lie on a
+/// cheaper path (the informed set of the best cost) instead of the whole
+/// bounds. Off, the targets are drawn as before the first path. Any state
+/// after init; it applies to the current planner and to every one the
+/// block builds later, and `dqrrt_planner_reset` keeps it. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`. Work: O(1).
+///
+/// # Safety
+/// `p` is NULL or a handle from `dqrrt_planner_init` that no other call
+/// uses at the same time.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_informed_sampling(
+    p: *mut dqrrt_planner,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F64>(p.cast(), Switch::Informed, on) }
+}
+
+/// Turns the goal edge on or off (on from init): a new node (and the
+/// start, in the first iteration) whose cost plus its distance to the goal
+/// region beats the best cost also tries the edge to the nearest pose of
+/// the goal region, and adds it when free. As `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_goal_edge(
+    p: *mut dqrrt_planner,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F64>(p.cast(), Switch::GoalEdge, on) }
+}
+
+/// Turns the ancestor shortcut on or off (on from init): a new node is
+/// hung on its parent's parent when that edge is free and cheaper. As
+/// `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_ancestor_shortcut(
+    p: *mut dqrrt_planner,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F64>(p.cast(), Switch::Ancestors, on) }
+}
+
+/// Float twin of `dqrrt_planner_set_informed_sampling`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`, with a `dqrrt_planner_f32`
+/// handle.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_informed_sampling_f32(
+    p: *mut dqrrt_planner_f32,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F32>(p.cast(), Switch::Informed, on) }
+}
+
+/// Float twin of `dqrrt_planner_set_goal_edge`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_goal_edge`, with a `dqrrt_planner_f32` handle.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_goal_edge_f32(
+    p: *mut dqrrt_planner_f32,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F32>(p.cast(), Switch::GoalEdge, on) }
+}
+
+/// Float twin of `dqrrt_planner_set_ancestor_shortcut`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_ancestor_shortcut`, with a `dqrrt_planner_f32`
+/// handle.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_ancestor_shortcut_f32(
+    p: *mut dqrrt_planner_f32,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F32>(p.cast(), Switch::Ancestors, on) }
+}
