@@ -92,7 +92,7 @@ pub use math::quat::Quat;
 pub use math::real::Real;
 pub use math::vec3::Vec3;
 pub use nn::{Grid, GridStorage, Linear, NearestIndex, Neighbour, Neighbours, Query};
-pub use planner::{Config, Planner, Problem, Progress, Rewire, validate_capacity};
+pub use planner::{Config, Cost, Planner, Problem, Progress, Rewire, validate_capacity};
 pub use rng::Rng;
 pub use space::{Bounds, Edge, GoalTolerance, Steering};
 pub use trajectory::{

@@ -96,6 +96,27 @@
 //! (tests/planner_memory.rs; docs/performance.md has the table), where
 //! without reclaiming seed 5 never is.
 //!
+//! # Cost: the chord or the flown motion
+//! An edge costs the seed paper's metric between its end poses by default
+//! ([`Cost::Chord`]). [`Planner::set_cost`]`(`[`Cost::Motion`]`)` makes it
+//! the length of the motion actually flown instead: `w_t` times the arc
+//! length of the translation along the edge (the helix of a screw edge; the
+//! line of a decoupled edge, where it equals the chord) plus the same
+//! rotation term. Set it before the first step: a change resets the tree.
+//! The motion cost is at least the metric (a helix is at least its chord),
+//! so every metric distance the planner uses is a lower bound of an edge
+//! cost: choose-parent is a branch and bound over the candidates in
+//! `cost + metric` order (it stops once that bound is no better than the
+//! cheapest free true cost found, so it still finds the cheapest free
+//! parent, with at most one edge check per candidate as before); rewiring,
+//! the shortcuts, the goal edge and propagation use the true cost; pruning's
+//! `h` and the informed set stay admissible. The argument is in
+//! `planner/cost.rs`. With the chord cost the plans are the same bits as
+//! before the option. Work: a motion cost is one screw set-up (a dual
+//! quaternion log) per edge cost evaluated, in choose-parent, rewiring and
+//! propagation; docs/screw-vs-decoupled.md ("What is flown") has the
+//! figures.
+//!
 //! # Worst-case work of one iteration
 //! With `n` nodes, `K = max_neighbours`, `Z` keep-out zones, `E` checked poses
 //! per edge (at most `ceil(pi/2 * r / (w_t * edge_resolution))` for an edge of
@@ -135,6 +156,7 @@
 //! and the ancestor shortcut hang a node on one of its own ancestors, which
 //! is never in its subtree; the goal edge only adds new leaves.
 
+mod cost;
 mod reclaim;
 
 use crate::error::{ConfigError, PathError};
@@ -147,6 +169,8 @@ use crate::rng::Rng;
 use crate::space::{self, Bounds, Edge, GoalTolerance, Steering};
 use crate::tree::{Node, NodeId, Tree};
 use crate::world::{EdgeQuery, Limits, Scope, Sphere, SphereWorld, World};
+pub use cost::Cost;
+use cost::edge_cost;
 use reclaim::Memory;
 
 mod anytime;
@@ -288,6 +312,8 @@ pub struct Planner<
     informed: crate::informed::Informed<R>,
     /// Slot reuse: pruning and reclaiming (module docs, "Memory").
     memory: Memory,
+    /// What an edge costs ([`Cost`]; the chord by default).
+    cost: Cost,
 }
 
 const NONE_ID: NodeId = NodeId::MAX;
@@ -446,6 +472,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
                 metric,
             ),
             memory: Memory::new(),
+            cost: Cost::Chord,
         };
         p.consider_goal(0);
         Ok(p)
@@ -476,6 +503,28 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             ..Memory::new()
         };
         self.consider_goal(0);
+    }
+
+    /// Chooses what an edge costs (module docs, "Cost"; [`Cost::Chord`] by
+    /// default). The tree's costs are sums of edge costs, so a different
+    /// cost restarts the tree: the planner is [`reset`](Self::reset) (the
+    /// same seed, the other switches kept). Call it before the first step;
+    /// the same cost again changes nothing.
+    pub fn set_cost(&mut self, cost: Cost) {
+        if cost != self.cost {
+            self.cost = cost;
+            self.reset();
+        }
+    }
+
+    /// What an edge costs ([`set_cost`](Self::set_cost)).
+    pub fn cost_kind(&self) -> Cost {
+        self.cost
+    }
+
+    /// The cost of the edge `a -> b`.
+    fn edge_cost(&self, a: &Pose<R>, b: &Pose<R>) -> R {
+        edge_cost(self.cost, self.config.steering, &self.metric, a, b)
     }
 
     /// Turns the best-path shortcut (step 6 of the module docs) on or off;
@@ -732,7 +781,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             return;
         };
         let (xp, ppp) = (*self.tree.get(x).pose(), *self.tree.get(pp).pose());
-        let c = self.tree.get(pp).cost() + self.metric.distance(&ppp, &xp);
+        let c = self.tree.get(pp).cost() + self.edge_cost(&ppp, &xp);
         if c < self.tree.get(x).cost()
             && self.world.edge_free(
                 &self.limits,
@@ -827,9 +876,26 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             root_tight: self.root_tight,
             to: pose,
         };
-        self.nbrs
-            .cheapest_first(query, |id| tree.get(id).cost())
-            .find(|&(id, _)| edges.from(id, tree.get(id).pose()))
+        let mut candidates = self.nbrs.cheapest_first(query, |id| tree.get(id).cost());
+        let (kind, steering, metric) = (self.cost, self.config.steering, self.metric);
+        if kind == Cost::Chord {
+            return candidates.find(|&(id, _)| edges.from(id, tree.get(id).pose()));
+        }
+        // branch and bound: `cost + metric` is a lower bound of the true
+        // cost (module `cost`), handed out in increasing order; once it is
+        // no better than the best free candidate, none after it is either
+        let mut best: Option<(NodeId, R)> = None;
+        for (id, bound) in candidates {
+            if best.is_some_and(|(_, b)| !(bound < b)) {
+                break;
+            }
+            let from = tree.get(id).pose();
+            let c = tree.get(id).cost() + edge_cost(kind, steering, &metric, from, pose);
+            if best.is_none_or(|(_, b)| c < b) && edges.from(id, from) {
+                best = Some((id, c));
+            }
+        }
+        best
     }
 
     /// Moves every neighbour that `id` makes cheaper under `id`.
@@ -856,12 +922,17 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
             let Some(&c) = self.nbrs.as_slice().get(i) else {
                 break;
             };
-            // `c.distance` is the metric from `c` to `id` (symmetric to the bit)
-            let new_cost = base + c.distance;
+            let to = *self.tree.get(c.id).pose();
+            // `c.distance` is the metric from `c` to `id` (symmetric to the
+            // bit), the chord cost; the motion cost is at least it, so the
+            // list kept every neighbour that cost could improve
+            let new_cost = match self.cost {
+                Cost::Chord => base + c.distance,
+                Cost::Motion => base + self.edge_cost(&pose, &to),
+            };
             if !(new_cost < self.tree.get(c.id).cost()) {
                 continue;
             }
-            let to = *self.tree.get(c.id).pose();
             if self.edge_free(id, &pose, &to) {
                 self.reparent(c.id, id, new_cost);
             }
@@ -879,14 +950,14 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
 
     /// After `top`'s cost fell: recompute its subtree and watch the goal.
     fn propagate(&mut self, top: NodeId) {
-        let metric = self.metric;
+        let (kind, steering, metric) = (self.cost, self.config.steering, self.metric);
         let goal = self.problem.goal;
         let tol = self.problem.goal_tolerance;
         let mut best = self.best.map(|b| (b, self.tree.get(b).cost()));
         let mut improved = false;
         self.tree.propagate(
             top,
-            |a, b| metric.distance(a, b),
+            |a, b| edge_cost(kind, steering, &metric, a, b),
             |id, n| {
                 if tol.contains(&goal, n.pose()) && best.is_none_or(|(_, c)| n.cost() < c) {
                     best = Some((id, n.cost()));

@@ -170,7 +170,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         for _ in 0..ANCESTOR_DEPTH {
             let Some(g) = up else { return };
             let gp = *self.tree.get(g).pose();
-            let c = self.tree.get(g).cost() + self.metric.distance(&gp, &pose);
+            let c = self.tree.get(g).cost() + self.edge_cost(&gp, &pose);
             if !(c < self.tree.get(v).cost()) || !self.edge_free(g, &gp, &pose) {
                 return;
             }
@@ -227,7 +227,7 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         let Some(target) = self.goal_target(&from) else {
             return;
         };
-        let c = self.tree.get(v).cost() + self.metric.distance(&from, &target);
+        let c = self.tree.get(v).cost() + self.edge_cost(&from, &target);
         if !self.beats(c) || !self.world.pose_free(&self.limits, &target, Scope::Anywhere) {
             return;
         }
@@ -252,8 +252,8 @@ impl<'a, R: Real, I: NearestIndex<R>, const K: usize, W: World<R>> Planner<'a, R
         {
             return;
         }
-        let cc = self.tree.get(v).cost() + self.metric.distance(&from, &corner);
-        let c2 = cc + self.metric.distance(&corner, &target);
+        let cc = self.tree.get(v).cost() + self.edge_cost(&from, &corner);
+        let c2 = cc + self.edge_cost(&corner, &target);
         let corner_ok = self.world.edge_free(
             &self.limits,
             &EdgeQuery {

@@ -211,6 +211,30 @@ pub fn metric(w_t: f64, w_r: f64, a: &P64, b: &P64) -> f64 {
 // Edges
 // ---------------------------------------------------------------------------
 
+/// The motion cost of the edge `a -> b` (poses in the planner's precision):
+/// `w_t` times the arc length of the rebuilt edge's translation (helix or
+/// line, [`Path64::length`]) plus `w_r acos(|q1 . q2|)`, from the
+/// definitions here.
+pub fn motion_edge_cost<R: Real>(
+    steering: Steering,
+    w_t: f64,
+    w_r: f64,
+    a: &Pose<R>,
+    b: &Pose<R>,
+) -> f64 {
+    let flip = a.rotation.dot(b.rotation) < R::ZERO;
+    let (pa, pb) = (p64(a), p64(b));
+    w_t * Path64::new(steering, &pa, &pb, flip).length() + w_r * half_angle(pa.q, pb.q)
+}
+
+/// The motion cost of a path: the sum of [`motion_edge_cost`] over its
+/// edges.
+pub fn motion_cost<R: Real>(steering: Steering, w_t: f64, w_r: f64, path: &[Pose<R>]) -> f64 {
+    path.windows(2)
+        .map(|w| motion_edge_cost(steering, w_t, w_r, &w[0], &w[1]))
+        .sum()
+}
+
 /// Below this relative rotation angle the screw axis is not used (see the
 /// module docs).
 pub const SMALL_THETA: f64 = 1e-12;
@@ -837,6 +861,29 @@ pub fn check_tree<R: Real>(
     w_r: f64,
     rel_tol: f64,
 ) -> Result<Vec<u32>, String> {
+    check_tree_by(nodes, rel_tol, |a, b| metric(w_t, w_r, &p64(a), &p64(b)))
+}
+
+/// [`check_tree`] with the motion cost ([`motion_edge_cost`]) as the edge
+/// cost.
+pub fn check_tree_motion<R: Real>(
+    nodes: &[Node<R>],
+    steering: Steering,
+    w_t: f64,
+    w_r: f64,
+    rel_tol: f64,
+) -> Result<Vec<u32>, String> {
+    check_tree_by(nodes, rel_tol, |a, b| {
+        motion_edge_cost(steering, w_t, w_r, a, b)
+    })
+}
+
+/// [`check_tree`] with the edge cost `edge(parent pose, child pose)`.
+pub fn check_tree_by<R: Real>(
+    nodes: &[Node<R>],
+    rel_tol: f64,
+    edge: impl Fn(&Pose<R>, &Pose<R>) -> f64,
+) -> Result<Vec<u32>, String> {
     let n = nodes.len();
     let root = nodes.first().ok_or("no root")?;
     if root.parent().is_some() {
@@ -845,7 +892,6 @@ pub fn check_tree<R: Real>(
     if root.cost() != R::ZERO {
         return Err(format!("the root's cost is {}", root.cost()));
     }
-    let poses: Vec<P64> = nodes.iter().map(|x| p64(x.pose())).collect();
     for (i, x) in nodes.iter().enumerate().skip(1) {
         let p = x.parent().ok_or(format!("node {i} has no parent"))? as usize;
         if p >= n {
@@ -854,7 +900,7 @@ pub fn check_tree<R: Real>(
         if p == i {
             return Err(format!("node {i} is its own parent"));
         }
-        let want = nodes[p].cost().to_f64() + metric(w_t, w_r, &poses[p], &poses[i]);
+        let want = nodes[p].cost().to_f64() + edge(nodes[p].pose(), x.pose());
         let got = x.cost().to_f64();
         if !((got - want).abs() <= rel_tol * want.max(1.0)) {
             return Err(format!(
