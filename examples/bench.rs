@@ -8,7 +8,7 @@
 //!     [--chaser file|point|enclosing-sphere]
 //!     [--anytime [--checkpoints 10,20,...] [--iteration-checkpoints 1000,...] [--max-nodes N]]
 //!     [--no-informed] [--no-goal-edge] [--no-ancestors]
-//!     [--no-prune] [--no-reclaim]
+//!     [--no-prune] [--no-reclaim] [--cost chord|motion]
 //! ```
 //! `--help` is the manual: every flag with its default, and the keys of the
 //! JSON lines (of a run, and of `--scaling`'s per-block and summary lines).
@@ -126,6 +126,17 @@ struct Args {
     /// above, on scale-50k unless --scenario is given.
     #[arg(long, verbatim_doc_comment)]
     scaling: bool,
+    /// Edge cost: `chord` (the metric between an edge's end poses, the seed paper's)
+    /// or `motion` (w_t times the flown translation's arc length, a screw edge's
+    /// helix, plus the same rotation term). Default: chord. Lines of a motion-cost run carry `"cost_kind": "motion"`.
+    #[arg(
+        long,
+        value_name = "chord|motion",
+        default_value = "chord",
+        value_parser = cli::cost,
+        verbatim_doc_comment
+    )]
+    cost: dqrrt::Cost,
     /// Plain RRT*: the planner's best-path shortcut off. Default: on.
     #[arg(long, verbatim_doc_comment)]
     no_shortcut: bool,
@@ -302,6 +313,7 @@ fn real_main() -> Result<(), String> {
                         checkpoint_every: if a.scaling { 1000 } else { 0 },
                         no_shortcut: a.no_shortcut,
                         no_prune: a.no_prune,
+                        cost: a.cost,
                         no_reclaim: a.no_reclaim,
                         max_neighbours,
                         no_informed: a.no_informed,
@@ -334,6 +346,9 @@ fn real_main() -> Result<(), String> {
                             s.config::<f64>(steering, seed).max_neighbours
                         },
                     });
+                    if a.cost != dqrrt::Cost::Chord {
+                        merge(&mut base, json!({ "cost_kind": cli::cost_name(a.cost) }));
+                    }
                     if a.chaser != Chaser::File {
                         merge(&mut base, json!({ "chaser": a.chaser.name() }));
                     }

@@ -5,7 +5,7 @@
 //! ```text
 //! cargo run --release --example compare -- [--scenario FILE] [--seeds N] [--first-seed S]
 //!     [--iterations N] [--csv FILE] [--table FILE] [--svg FILE] [--cost-svg FILE]
-//!     [--picture-seed S] [--chaser file|point|enclosing-sphere]
+//!     [--picture-seed S] [--chaser file|point|enclosing-sphere] [--cost chord|motion]
 //! ```
 //! Without `--scenario` it runs the built-in default (the seed paper's
 //! multi-obstacle scene) with 30 seeds (1..=30) and the scenario's iteration
@@ -39,7 +39,7 @@ use dqrrt::{
     Margins, Pose, Rng, Scope, Sphere, SphereWorld, Steering, Vec3, World,
 };
 use plot::{CostTraces, Scene};
-use runner::{RunOptions, RunResult, run_linear};
+use runner::{Extras, RunOptions, RunResult, run_linear_with};
 use scenario::{Chaser, Scenario, steering_name};
 use std::fmt::Write as _;
 use std::process::ExitCode;
@@ -150,6 +150,17 @@ struct Args {
         verbatim_doc_comment
     )]
     chaser: Chaser,
+    /// Edge cost: `chord` (the metric between an edge's end poses, the seed paper's)
+    /// or `motion` (w_t times the flown translation's arc length, a screw edge's
+    /// helix, plus the same rotation term). Default: chord.
+    #[arg(
+        long,
+        value_name = "chord|motion",
+        default_value = "chord",
+        value_parser = cli::cost,
+        verbatim_doc_comment
+    )]
+    cost: dqrrt::Cost,
     /// Print this manual.
     #[arg(short, long, action = clap::ArgAction::HelpLong)]
     help: Option<bool>,
@@ -653,7 +664,11 @@ fn real_main() -> Result<ExitCode, String> {
                 trace: args.cost_svg.is_some(),
                 keep_tree,
             };
-            let run = run_linear::<f64>(&sc, opts)?;
+            let x = Extras {
+                cost: args.cost,
+                ..Extras::default()
+            };
+            let run = run_linear_with::<f64>(&sc, opts, x)?;
             let metrics = if run.solved {
                 let m = match &gap {
                     Some(g) => path_metrics(&run.path, steering, &metric, g, CLEARANCE_SPACING),

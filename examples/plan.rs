@@ -3,7 +3,7 @@
 //! ```text
 //! cargo run --release --example plan -- [--scenario FILE] [--steering screw|decoupled]
 //!     [--seed N] [--iterations N] [--out FILE] [--svg FILE] [--index linear|grid]
-//!     [--trajectory FILE.csv] [--dt SECONDS]
+//!     [--trajectory FILE.csv] [--dt SECONDS] [--cost chord|motion]
 //! ```
 //! Without `--scenario` it plans the built-in default (the seed paper's
 //! multi-obstacle scene). `--out` writes the JSON documented in the README.
@@ -59,6 +59,17 @@ struct Args {
     /// Default: the built-in multi-obstacle scene.
     #[arg(long, value_name = "FILE", verbatim_doc_comment)]
     scenario: Option<String>,
+    /// Edge cost: `chord` (the metric between an edge's end poses, the seed paper's)
+    /// or `motion` (w_t times the flown translation's arc length, a screw edge's
+    /// helix, plus the same rotation term). Default: chord.
+    #[arg(
+        long,
+        value_name = "chord|motion",
+        default_value = "chord",
+        value_parser = cli::cost,
+        verbatim_doc_comment
+    )]
+    cost: dqrrt::Cost,
     /// Steering between poses: `screw` (ScLERP: translation and rotation along one
     /// screw motion) or `decoupled` (straight-line translation, SLERP rotation).
     #[arg(
@@ -153,7 +164,11 @@ fn real_main() -> Result<ExitCode, String> {
         trace: false,
         keep_tree: args.svg.is_some(),
     };
-    let r = run_with::<f64>(&sc, opts, args.index, Extras::default())?;
+    let x = Extras {
+        cost: args.cost,
+        ..Extras::default()
+    };
+    let r = run_with::<f64>(&sc, opts, args.index, x)?;
     println!("scenario   {}", sc.name);
     println!("steering   {}", steering_name(args.steering));
     println!("index      {}", args.index.name());
@@ -234,6 +249,7 @@ fn real_main() -> Result<ExitCode, String> {
             "iterations": r.iterations,
             "nodes": r.nodes,
             "cost": r.cost,
+            "cost_kind": cli::cost_name(args.cost),
             "wall_ms": r.wall_ms,
             "first_solution_iteration": r.first_solution_iteration,
             "path": path,

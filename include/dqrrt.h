@@ -256,8 +256,27 @@ typedef uint32_t dqrrt_rewire;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
-/// The anytime switches a block keeps for its planners.
-typedef struct Switches Switches;
+/// What an edge costs, the values of `dqrrt_planner_set_cost`'s `cost`.
+enum dqrrt_cost
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /// The metric between the edge's end poses,
+  /// `w_t |dt| + w_r acos|q1.q2|` (the default).
+  DQRRT_COST_CHORD = 0,
+  /// `w_t` times the translation's arc length along the flown motion
+  /// (the helix of a screw edge, the line of a decoupled one) plus the
+  /// same rotation term.
+  DQRRT_COST_MOTION = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum dqrrt_cost dqrrt_cost;
+#else
+typedef uint32_t dqrrt_cost;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
 
 /// A planner in double precision, living in caller memory (opaque).
 typedef struct dqrrt_planner dqrrt_planner;
@@ -669,8 +688,6 @@ typedef struct dqrrt_cw_state_f32 {
   float velocity[3];
 } dqrrt_cw_state_f32;
 
-
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1018,6 +1035,25 @@ dqrrt_status dqrrt_planner_set_goal_edge_f32(struct dqrrt_planner_f32 *p, bool o
 /// As `dqrrt_planner_set_ancestor_shortcut`, with a `dqrrt_planner_f32`
 /// handle.
 dqrrt_status dqrrt_planner_set_ancestor_shortcut_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Sets the edge cost (`cost` a `dqrrt_cost` value; `DQRRT_COST_CHORD`
+/// from init). Any state after init; it applies to every planner the block
+/// builds later and is kept across `dqrrt_planner_reset`. A different cost
+/// on a ready planner restarts its tree from the seed (as
+/// `dqrrt_planner_reset`): set it before the first run. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`, `INVALID_ARGUMENT`
+/// (an unknown `cost`; nothing changes). Work: O(1), plus the reset when
+/// the cost changes on a ready planner.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_cost(struct dqrrt_planner *p, uint32_t cost);
+
+/// Float twin of `dqrrt_planner_set_cost`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_cost`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_cost_f32(struct dqrrt_planner_f32 *p, uint32_t cost);
 
 /// Float twin of `dqrrt_planner_size` (smaller nodes: 46 bytes with the
 /// index instead of 78).

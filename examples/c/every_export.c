@@ -319,6 +319,10 @@ static void double_api(void) {
     expect("set_goal_edge on", dqrrt_planner_set_goal_edge(p, true), DQRRT_STATUS_OK);
     expect("set_ancestor_shortcut on", dqrrt_planner_set_ancestor_shortcut(p, true), DQRRT_STATUS_OK);
     expect("set_goal_edge NULL", dqrrt_planner_set_goal_edge(NULL, true), DQRRT_STATUS_NULL_POINTER);
+    expect("set_cost motion", dqrrt_planner_set_cost(p, DQRRT_COST_MOTION), DQRRT_STATUS_OK);
+    expect("run with the motion cost", dqrrt_planner_run(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    expect("set_cost unknown", dqrrt_planner_set_cost(p, 7u), DQRRT_STATUS_INVALID_ARGUMENT);
+    expect("set_cost chord", dqrrt_planner_set_cost(p, DQRRT_COST_CHORD), DQRRT_STATUS_OK);
     /* a point block has no room for body spheres or ellipsoids */
     expect("add_body_spheres on a point block", dqrrt_planner_add_body_spheres(p, BODY, 1),
            DQRRT_STATUS_CAPACITY_REACHED);
@@ -445,6 +449,9 @@ static void float_body_api(const dqrrt_sphere_f32 *zones, const dqrrt_pose_f32 *
     expect("set_goal_edge_f32 off", dqrrt_planner_set_goal_edge_f32(p, false), DQRRT_STATUS_OK);
     expect("set_ancestor_shortcut_f32 off", dqrrt_planner_set_ancestor_shortcut_f32(p, false), DQRRT_STATUS_OK);
     expect("run_f32 body without anytime steps", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    expect("set_cost_f32 motion", dqrrt_planner_set_cost_f32(p, DQRRT_COST_MOTION), DQRRT_STATUS_OK);
+    expect("run_f32 body with the motion cost", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
+    expect("set_cost_f32 NULL", dqrrt_planner_set_cost_f32(NULL, DQRRT_COST_CHORD), DQRRT_STATUS_NULL_POINTER);
     expect("set_ancestor_shortcut_f32 NULL", dqrrt_planner_set_ancestor_shortcut_f32(NULL, true),
            DQRRT_STATUS_NULL_POINTER);
     expect("deinit_f32", dqrrt_planner_deinit_f32(p), DQRRT_STATUS_OK);

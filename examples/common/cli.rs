@@ -86,6 +86,23 @@ pub fn steering(s: &str) -> Result<Steering, String> {
     parse_steering(s)
 }
 
+/// `chord` or `motion` (the edge cost, `Planner::set_cost`).
+pub fn cost(s: &str) -> Result<dqrrt::Cost, String> {
+    match s {
+        "chord" => Ok(dqrrt::Cost::Chord),
+        "motion" => Ok(dqrrt::Cost::Motion),
+        _ => Err(format!("unknown cost `{s}` (chord or motion)")),
+    }
+}
+
+/// The flag value of a cost ([`cost`]'s inverse).
+pub fn cost_name(c: dqrrt::Cost) -> &'static str {
+    match c {
+        dqrrt::Cost::Chord => "chord",
+        dqrrt::Cost::Motion => "motion",
+    }
+}
+
 /// `file`, `point` or `enclosing-sphere`.
 pub fn chaser(s: &str) -> Result<Chaser, String> {
     Chaser::parse(s)

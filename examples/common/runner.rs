@@ -108,6 +108,8 @@ pub struct Extras {
     pub no_informed: bool,
     pub no_goal_edge: bool,
     pub no_ancestors: bool,
+    /// The edge cost (`Planner::set_cost`; the chord by default).
+    pub cost: dqrrt::Cost,
     /// Anytime mode: run until both this wall-clock budget (ms) and
     /// `RunOptions::iterations` are spent, recording every improvement of
     /// the best cost in `RunResult::improvements` (0: a plain run of
@@ -322,6 +324,8 @@ fn drive<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
     planner.set_informed_sampling(!x.no_informed);
     planner.set_ancestor_shortcut(!x.no_ancestors);
     planner.set_goal_edge(!x.no_goal_edge);
+    // before the first step: a change resets the (fresh) tree
+    planner.set_cost(x.cost);
     if x.budget_ms > 0.0 {
         return drive_anytime(s, o, x, planner, extra_bytes, t_build);
     }
@@ -450,6 +454,15 @@ fn drive_anytime<R: Real, I: NearestIndex<R>, const K: usize, W: World<R>>(
 /// Runs with the linear index.
 pub fn run_linear<R: Real>(s: &Scenario, o: RunOptions) -> Result<RunResult<R>, String> {
     run::<R, Linear>(s, o, Linear)
+}
+
+/// [`run_linear`] with extras.
+pub fn run_linear_with<R: Real>(
+    s: &Scenario,
+    o: RunOptions,
+    x: Extras,
+) -> Result<RunResult<R>, String> {
+    run_impl::<R, Linear, NARROW_K>(s, o, Linear, 0, x)
 }
 
 /// Unused helper kept for the arena type (a compile-time-capacity example).

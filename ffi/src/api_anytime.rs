@@ -8,26 +8,47 @@
 //! builds later (`dqrrt_planner_set_start_goal`, and the calls that add
 //! shapes to a ready planner); `dqrrt_planner_reset` keeps it, so it holds
 //! until it is switched again or the block is released.
+//!
+//! The edge cost (`dqrrt_planner_set_cost`, the C side of
+//! `Planner::set_cost`) is kept the same way; changing it on a ready
+//! planner restarts the tree (the library's `set_cost` resets), since the
+//! tree's costs are sums of the old edge costs.
 
 use crate::block::{Inner, Kind};
 use crate::handle::{Block, header};
 use crate::precision::{F32, F64, Precision};
 use crate::types::*;
 
-/// The anytime switches a block keeps for its planners.
+/// What an edge costs, the values of `dqrrt_planner_set_cost`'s `cost`.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(non_camel_case_types)]
+pub enum dqrrt_cost {
+    /// The metric between the edge's end poses,
+    /// `w_t |dt| + w_r acos|q1.q2|` (the default).
+    Chord = 0,
+    /// `w_t` times the translation's arc length along the flown motion
+    /// (the helix of a screw edge, the line of a decoupled one) plus the
+    /// same rotation term.
+    Motion = 1,
+}
+
+/// The anytime switches and the edge cost a block keeps for its planners.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Switches {
     pub informed: bool,
     pub goal_edge: bool,
     pub ancestors: bool,
+    pub cost: dqrrt::Cost,
 }
 
 impl Switches {
-    /// The library's defaults: every anytime step runs.
+    /// The library's defaults: every anytime step runs, chord cost.
     pub const ON: Self = Self {
         informed: true,
         goal_edge: true,
         ancestors: true,
+        cost: dqrrt::Cost::Chord,
     };
 }
 
@@ -37,6 +58,7 @@ enum Switch {
     Informed,
     GoalEdge,
     Ancestors,
+    Cost(dqrrt::Cost),
 }
 
 /// Sets one switch on the block at `h`.
@@ -62,6 +84,7 @@ fn set_on<P: Precision, K: Kind<P>>(
         Switch::Informed => inner.anytime.informed = on,
         Switch::GoalEdge => inner.anytime.goal_edge = on,
         Switch::Ancestors => inner.anytime.ancestors = on,
+        Switch::Cost(c) => inner.anytime.cost = c,
     }
     if let Some(mut p) = K::live_mut(&mut inner.planner) {
         p.set_anytime(inner.anytime);
@@ -159,4 +182,58 @@ pub unsafe extern "C" fn dqrrt_planner_set_ancestor_shortcut_f32(
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
     unsafe { set::<F32>(p.cast(), Switch::Ancestors, on) }
+}
+
+/// The library's cost for a C value; `None` for an unknown one.
+fn cost_of(cost: u32) -> Option<dqrrt::Cost> {
+    match cost {
+        x if x == dqrrt_cost::Chord as u32 => Some(dqrrt::Cost::Chord),
+        x if x == dqrrt_cost::Motion as u32 => Some(dqrrt::Cost::Motion),
+        _ => None,
+    }
+}
+
+/// Sets the edge cost (`cost` a `dqrrt_cost` value; `DQRRT_COST_CHORD`
+/// from init). Any state after init; it applies to every planner the block
+/// builds later and is kept across `dqrrt_planner_reset`. A different cost
+/// on a ready planner restarts its tree from the seed (as
+/// `dqrrt_planner_reset`): set it before the first run. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`, `INVALID_ARGUMENT`
+/// (an unknown `cost`; nothing changes). Work: O(1), plus the reset when
+/// the cost changes on a ready planner.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_cost(p: *mut dqrrt_planner, cost: u32) -> dqrrt_status {
+    let Some(c) = cost_of(cost) else {
+        // the handle's errors first, as every call reports them
+        // SAFETY: forwarded contract.
+        return match unsafe { header::<F64>(p.cast()) } {
+            Ok(_) => dqrrt_status::InvalidArgument,
+            Err(s) => s,
+        };
+    };
+    // SAFETY: forwarded contract; the switch's bool is unused.
+    unsafe { set::<F64>(p.cast(), Switch::Cost(c), true) }
+}
+
+/// Float twin of `dqrrt_planner_set_cost`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_cost`, with a `dqrrt_planner_f32` handle.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_cost_f32(
+    p: *mut dqrrt_planner_f32,
+    cost: u32,
+) -> dqrrt_status {
+    let Some(c) = cost_of(cost) else {
+        // SAFETY: forwarded contract.
+        return match unsafe { header::<F32>(p.cast()) } {
+            Ok(_) => dqrrt_status::InvalidArgument,
+            Err(s) => s,
+        };
+    };
+    // SAFETY: forwarded contract; the switch's bool is unused.
+    unsafe { set::<F32>(p.cast(), Switch::Cost(c), true) }
 }

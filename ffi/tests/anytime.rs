@@ -4,14 +4,16 @@
 //! the default scenario), a switch set before the start and goal holds for
 //! the planner they build and survives `dqrrt_planner_reset` (the rerun
 //! repeats the bits), each switch changes the run (it is not ignored), and
-//! NULL is refused.
+//! NULL is refused. The same for the edge cost (`dqrrt_planner_set_cost`
+//! with `DQRRT_COST_MOTION` = `Planner::set_cost(Cost::Motion)`), whose
+//! unknown values are refused with nothing changed.
 
 mod common;
 #[path = "../../examples/common/scenario.rs"]
 mod scenario;
 
 use common::*;
-use dqrrt::{Linear, Node, Planner, Pose, Problem, Real, Steering};
+use dqrrt::{Cost, Linear, Node, Planner, Pose, Problem, Real, Steering};
 use dqrrt_ffi::*;
 use scenario::Scenario;
 use std::ptr::null_mut;
@@ -27,6 +29,8 @@ enum Off {
     Informed,
     GoalEdge,
     Ancestors,
+    /// Not a switch off: the motion cost on.
+    Motion,
 }
 
 #[derive(Debug, PartialEq)]
@@ -65,6 +69,7 @@ fn rust_run<R: Real>(sc: &Scenario, off: Option<Off>) -> Run {
         Some(Off::Informed) => p.set_informed_sampling(false),
         Some(Off::GoalEdge) => p.set_goal_edge(false),
         Some(Off::Ancestors) => p.set_ancestor_shortcut(false),
+        Some(Off::Motion) => p.set_cost(Cost::Motion),
         None => {}
     }
     let pr = p.run(ITERATIONS);
@@ -97,7 +102,7 @@ fn c_figures<A: Api>(p: *mut A::Planner) -> Run {
 
 /// Through the C API: the switch off after init (before the start and goal
 /// build the planner), a run, then a reset and the same run again.
-fn c_run<A: Api>(sc: &Scenario, set: Option<Setter<A>>) -> (Run, Run) {
+fn c_run<A: Api>(sc: &Scenario, set: Option<&dyn Fn(*mut A::Planner)>) -> (Run, Run) {
     let mut c = base_config();
     let pl = &sc.planner;
     c.bounds = dqrrt_bounds {
@@ -144,7 +149,7 @@ fn c_run<A: Api>(sc: &Scenario, set: Option<Setter<A>>) -> (Run, Run) {
             dqrrt_status::Ok
         );
         if let Some(set) = set {
-            assert_eq!(set(p, false), dqrrt_status::Ok);
+            set(p);
         }
         assert_eq!(
             A::add_keep_out(p, zones.as_ptr(), zones.len()),
@@ -169,7 +174,8 @@ fn switches<A: Api, R: Real>(setters: [(Off, Setter<A>); 3]) {
     for (off, set) in setters {
         let label = format!("{} {off:?} off", A::NAME);
         let rust = rust_run::<R>(&sc, Some(off));
-        let (c, after_reset) = c_run::<A>(&sc, Some(set));
+        let off_c = |p| assert_eq!(unsafe { set(p, false) }, dqrrt_status::Ok);
+        let (c, after_reset) = c_run::<A>(&sc, Some(&off_c));
         assert_eq!(c, rust, "{label}: C and Rust");
         assert_eq!(after_reset, rust, "{label}: after reset");
         assert_ne!(rust, default, "{label}: the switch changes nothing");
@@ -179,6 +185,51 @@ fn switches<A: Api, R: Real>(setters: [(Off, Setter<A>); 3]) {
             "{label}"
         );
     }
+}
+
+type CostSetter<A> = unsafe extern "C" fn(*mut <A as Api>::Planner, u32) -> dqrrt_status;
+
+fn cost<A: Api, R: Real>(set: CostSetter<A>) {
+    let sc = Scenario::default_scenario();
+    let default = rust_run::<R>(&sc, None);
+    let rust = rust_run::<R>(&sc, Some(Off::Motion));
+    assert_ne!(
+        rust,
+        default,
+        "{}: the motion cost changes nothing",
+        A::NAME
+    );
+    // an unknown value first: refused, the cost stays the chord
+    let motion = |p| unsafe {
+        assert_eq!(set(p, 2), dqrrt_status::InvalidArgument);
+        assert_eq!(set(p, dqrrt_cost::Motion as u32), dqrrt_status::Ok);
+    };
+    let (c, after_reset) = c_run::<A>(&sc, Some(&motion));
+    assert_eq!(c, rust, "{}: C and Rust", A::NAME);
+    assert_eq!(after_reset, rust, "{}: after reset", A::NAME);
+    let refused = |p| unsafe {
+        assert_eq!(set(p, u32::MAX), dqrrt_status::InvalidArgument);
+    };
+    let (c, _) = c_run::<A>(&sc, Some(&refused));
+    assert_eq!(c, default, "{}: a refused cost changed the run", A::NAME);
+    for v in [dqrrt_cost::Chord as u32, 5] {
+        assert_eq!(
+            unsafe { set(null_mut(), v) },
+            dqrrt_status::NullPointer,
+            "{}",
+            A::NAME
+        );
+    }
+}
+
+#[test]
+fn cost_f64() {
+    cost::<F64, f64>(dqrrt_planner_set_cost);
+}
+
+#[test]
+fn cost_f32() {
+    cost::<F32, f32>(dqrrt_planner_set_cost_f32);
 }
 
 #[test]
