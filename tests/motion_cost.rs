@@ -202,3 +202,84 @@ fn motion_cost_decoupled() {
     motion_checked("multi-obstacle-3d", Steering::Decoupled, 1, 1500);
     motion_checked("narrow-gap", Steering::Decoupled, 2, 1500);
 }
+
+/// The branch and bound of choose-parent against a slow oracle: after each
+/// step that adds one node `v`, no node `u` within the rewire radius (when
+/// the radius holds at most the neighbour cap) whose edge to `v` is free
+/// gives `v` a cheaper motion cost: `cost(v) <= cost(u) + motion(u, v)`.
+/// The steps that change costs elsewhere after choose-parent are off (the
+/// best-path shortcut, pruning, reclaiming, the goal edge); rewiring
+/// through `v` only lowers nodes to above `cost(v)`, and the ancestor
+/// shortcut only lowers `cost(v)`, so neither can break the inequality.
+#[test]
+fn choose_parent_finds_the_cheapest_free_parent_under_the_motion_cost() {
+    use dqrrt::{EdgeQuery, Limits, Rewire, Scope, World};
+    let sc = load("multi-obstacle-3d");
+    let zones = sc.spheres::<f64>();
+    let (bounds, start, goal, goal_tolerance) = sc.parts::<f64>();
+    let problem = Problem {
+        bounds,
+        start,
+        goal,
+        goal_tolerance,
+        keep_out: &zones,
+    };
+    let (w_t, w_r) = (sc.planner.w_t, sc.planner.w_r);
+    let mut checked = 0u32;
+    for steering in [Steering::Screw, Steering::Decoupled] {
+        let config = sc.config::<f64>(steering, 2);
+        let Rewire::Fixed(radius) = config.rewire else {
+            panic!("the scenario has a fixed radius");
+        };
+        let metric = config.metric();
+        let limits = Limits::new(bounds, config.edge_resolution);
+        let mut nodes = vec![Node::<f64>::EMPTY; sc.planner.max_nodes];
+        let mut p: Planner<'_, f64> =
+            Planner::new(problem, config, &mut nodes, Linear).expect("valid");
+        p.set_cost(Cost::Motion);
+        p.set_path_shortcut(false);
+        p.set_pruning(false);
+        p.set_reclaim(false);
+        p.set_goal_edge(false);
+        for i in 0..600 {
+            let before = p.nodes().len();
+            p.step();
+            let tree = p.nodes();
+            if tree.len() != before + 1 {
+                continue;
+            }
+            let vid = tree.len() - 1;
+            let v = &tree[vid];
+            let near: Vec<usize> = (0..vid)
+                .filter(|&u| metric.distance(tree[u].pose(), v.pose()) <= radius * (1.0 - 1e-9))
+                .collect();
+            if near.len() > config.max_neighbours as usize {
+                continue;
+            }
+            for u in near {
+                let free = p.world().edge_free(
+                    &limits,
+                    &EdgeQuery {
+                        steering,
+                        from: tree[u].pose(),
+                        to: v.pose(),
+                        from_checked: u != 0,
+                        scope: Scope::Anywhere,
+                    },
+                );
+                if !free {
+                    continue;
+                }
+                let via = tree[u].cost()
+                    + checker::motion_edge_cost(steering, w_t, w_r, tree[u].pose(), v.pose());
+                assert!(
+                    v.cost() <= via * (1.0 + 1e-9),
+                    "{steering:?} step {i}: node {vid} costs {} but {u} gives {via}",
+                    v.cost()
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 1000, "only {checked} candidate edges checked");
+}
