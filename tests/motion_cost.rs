@@ -7,6 +7,8 @@
 //! `Cost::Chord` stays the default: a planner switched to the motion cost
 //! and back plans the default's bits (same cost and path bits), on several
 //! scenarios, seeds and both steerings; switching resets the tree.
+//! Choose-parent's branch and bound is held to a slow oracle: no free node
+//! within the radius would have given a new node a cheaper motion cost.
 
 #[path = "common/checker.rs"]
 mod checker;
