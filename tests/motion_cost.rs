@@ -211,8 +211,8 @@ fn motion_cost_decoupled() {
 /// gives `v` a cheaper motion cost: `cost(v) <= cost(u) + motion(u, v)`.
 /// The steps that change costs elsewhere after choose-parent are off (the
 /// best-path shortcut, pruning, reclaiming, the goal edge); rewiring
-/// through `v` only lowers nodes to above `cost(v)`, and the ancestor
-/// shortcut only lowers `cost(v)`, so neither can break the inequality.
+/// through `v` only lowers nodes to above `cost(v)`; the ancestor shortcut
+/// is off too, so that choose-parent's answer is the one checked.
 #[test]
 fn choose_parent_finds_the_cheapest_free_parent_under_the_motion_cost() {
     use dqrrt::{EdgeQuery, Limits, Rewire, Scope, World};
@@ -228,8 +228,13 @@ fn choose_parent_finds_the_cheapest_free_parent_under_the_motion_cost() {
     };
     let (w_t, w_r) = (sc.planner.w_t, sc.planner.w_r);
     let mut checked = 0u32;
-    for steering in [Steering::Screw, Steering::Decoupled] {
-        let config = sc.config::<f64>(steering, 2);
+    for (steering, seed) in [
+        (Steering::Screw, 1),
+        (Steering::Screw, 2),
+        (Steering::Screw, 3),
+        (Steering::Decoupled, 2),
+    ] {
+        let config = sc.config::<f64>(steering, seed);
         let Rewire::Fixed(radius) = config.rewire else {
             panic!("the scenario has a fixed radius");
         };
@@ -243,7 +248,8 @@ fn choose_parent_finds_the_cheapest_free_parent_under_the_motion_cost() {
         p.set_pruning(false);
         p.set_reclaim(false);
         p.set_goal_edge(false);
-        for i in 0..600 {
+        p.set_ancestor_shortcut(false);
+        for i in 0..2000 {
             let before = p.nodes().len();
             p.step();
             let tree = p.nodes();
