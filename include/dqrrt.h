@@ -260,6 +260,28 @@ typedef uint32_t dqrrt_rewire;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
+/// What an edge costs, the values of `dqrrt_planner_set_cost`'s `cost`.
+enum dqrrt_cost
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /// The metric between the edge's end poses,
+  /// `w_t |dt| + w_r acos|q1.q2|` (the default).
+  DQRRT_COST_CHORD = 0,
+  /// `w_t` times the translation's arc length along the flown motion
+  /// (the helix of a screw edge, the line of a decoupled one) plus the
+  /// same rotation term.
+  DQRRT_COST_MOTION = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum dqrrt_cost dqrrt_cost;
+#else
+typedef uint32_t dqrrt_cost;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
 /// A planner in double precision, living in caller memory (opaque).
 typedef struct dqrrt_planner dqrrt_planner;
 
@@ -1134,6 +1156,75 @@ dqrrt_status dqrrt_planner_last_error_field(const struct dqrrt_planner *p, dqrrt
 /// # Safety
 /// As `dqrrt_planner_add_keep_out`.
 dqrrt_status dqrrt_planner_deinit(struct dqrrt_planner *p);
+
+/// Turns informed sampling on or off (on from init): once a path exists,
+/// each iteration draws its target from the poses that could lie on a
+/// cheaper path (the informed set of the best cost) instead of the whole
+/// bounds. Off, the targets are drawn as before the first path. Any state
+/// after init; it applies to the current planner and to every one the
+/// block builds later, and `dqrrt_planner_reset` keeps it. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`. Work: O(1).
+///
+/// # Safety
+/// `p` is NULL or a handle from `dqrrt_planner_init` that no other call
+/// uses at the same time.
+dqrrt_status dqrrt_planner_set_informed_sampling(struct dqrrt_planner *p, bool on);
+
+/// Turns the goal edge on or off (on from init): a new node (and the
+/// start, in the first iteration) whose cost plus its distance to the goal
+/// region beats the best cost also tries the edge to the nearest pose of
+/// the goal region, and adds it when free. As `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_goal_edge(struct dqrrt_planner *p, bool on);
+
+/// Turns the ancestor shortcut on or off (on from init): a new node is
+/// hung on its parent's parent when that edge is free and cheaper. As
+/// `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_ancestor_shortcut(struct dqrrt_planner *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_informed_sampling`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`, with a `dqrrt_planner_f32`
+/// handle.
+dqrrt_status dqrrt_planner_set_informed_sampling_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_goal_edge`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_goal_edge`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_goal_edge_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_ancestor_shortcut`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_ancestor_shortcut`, with a `dqrrt_planner_f32`
+/// handle.
+dqrrt_status dqrrt_planner_set_ancestor_shortcut_f32(struct dqrrt_planner_f32 *p, bool on);
+
+/// Sets the edge cost (`cost` a `dqrrt_cost` value; `DQRRT_COST_CHORD`
+/// from init). Any state after init; it applies to every planner the block
+/// builds later and is kept across `dqrrt_planner_reset`. A different cost
+/// on a ready planner restarts its tree from the seed (as
+/// `dqrrt_planner_reset`): set it before the first run. Errors:
+/// `NULL_POINTER`, `NOT_INITIALIZED`, `MEMORY_MOVED`, `INVALID_ARGUMENT`
+/// (an unknown `cost`; nothing changes). Work: O(1), plus the reset when
+/// the cost changes on a ready planner.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_cost(struct dqrrt_planner *p, uint32_t cost);
+
+/// Float twin of `dqrrt_planner_set_cost`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_cost`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_cost_f32(struct dqrrt_planner_f32 *p, uint32_t cost);
 
 /// Float twin of `dqrrt_planner_size` (smaller nodes: 46 bytes with the
 /// index instead of 78).
