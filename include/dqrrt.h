@@ -1187,6 +1187,22 @@ dqrrt_status dqrrt_planner_set_goal_edge(struct dqrrt_planner *p, bool on);
 /// As `dqrrt_planner_set_informed_sampling`.
 dqrrt_status dqrrt_planner_set_ancestor_shortcut(struct dqrrt_planner *p, bool on);
 
+/// Turns the k-nearest neighbour cap on or off (on from init): each
+/// iteration considers at most `ceil(K_RRT ln n)` neighbours (never more
+/// than the configuration's `max_neighbours`), the k-nearest RRT* rule. Off,
+/// up to `max_neighbours` within the rewire radius. As
+/// `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+dqrrt_status dqrrt_planner_set_k_nearest(struct dqrrt_planner *p, bool on);
+
+/// Float twin of `dqrrt_planner_set_k_nearest`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_k_nearest`, with a `dqrrt_planner_f32` handle.
+dqrrt_status dqrrt_planner_set_k_nearest_f32(struct dqrrt_planner_f32 *p, bool on);
+
 /// Float twin of `dqrrt_planner_set_informed_sampling`.
 ///
 /// # Safety

@@ -314,10 +314,13 @@ static void double_api(void) {
     expect("set_informed_sampling off", dqrrt_planner_set_informed_sampling(p, false), DQRRT_STATUS_OK);
     expect("set_goal_edge off", dqrrt_planner_set_goal_edge(p, false), DQRRT_STATUS_OK);
     expect("set_ancestor_shortcut off", dqrrt_planner_set_ancestor_shortcut(p, false), DQRRT_STATUS_OK);
+    expect("set_k_nearest off", dqrrt_planner_set_k_nearest(p, false), DQRRT_STATUS_OK);
     expect("run without anytime steps", dqrrt_planner_run(p, CHUNK, &pr), DQRRT_STATUS_OK);
     expect("set_informed_sampling on", dqrrt_planner_set_informed_sampling(p, true), DQRRT_STATUS_OK);
     expect("set_goal_edge on", dqrrt_planner_set_goal_edge(p, true), DQRRT_STATUS_OK);
     expect("set_ancestor_shortcut on", dqrrt_planner_set_ancestor_shortcut(p, true), DQRRT_STATUS_OK);
+    expect("set_k_nearest on", dqrrt_planner_set_k_nearest(p, true), DQRRT_STATUS_OK);
+    expect("set_k_nearest NULL", dqrrt_planner_set_k_nearest(NULL, true), DQRRT_STATUS_NULL_POINTER);
     expect("set_goal_edge NULL", dqrrt_planner_set_goal_edge(NULL, true), DQRRT_STATUS_NULL_POINTER);
     expect("set_cost motion", dqrrt_planner_set_cost(p, DQRRT_COST_MOTION), DQRRT_STATUS_OK);
     expect("run with the motion cost", dqrrt_planner_run(p, CHUNK, &pr), DQRRT_STATUS_OK);
@@ -448,6 +451,8 @@ static void float_body_api(const dqrrt_sphere_f32 *zones, const dqrrt_pose_f32 *
     expect("set_informed_sampling_f32 off", dqrrt_planner_set_informed_sampling_f32(p, false), DQRRT_STATUS_OK);
     expect("set_goal_edge_f32 off", dqrrt_planner_set_goal_edge_f32(p, false), DQRRT_STATUS_OK);
     expect("set_ancestor_shortcut_f32 off", dqrrt_planner_set_ancestor_shortcut_f32(p, false), DQRRT_STATUS_OK);
+    expect("set_k_nearest_f32 off", dqrrt_planner_set_k_nearest_f32(p, false), DQRRT_STATUS_OK);
+    expect("set_k_nearest_f32 NULL", dqrrt_planner_set_k_nearest_f32(NULL, true), DQRRT_STATUS_NULL_POINTER);
     expect("run_f32 body without anytime steps", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);
     expect("set_cost_f32 motion", dqrrt_planner_set_cost_f32(p, DQRRT_COST_MOTION), DQRRT_STATUS_OK);
     expect("run_f32 body with the motion cost", dqrrt_planner_run_f32(p, CHUNK, &pr), DQRRT_STATUS_OK);

@@ -1,8 +1,9 @@
 //! The anytime switches of a planner, both precisions:
 //! `dqrrt_planner_set_informed_sampling`, `dqrrt_planner_set_goal_edge` and
-//! `dqrrt_planner_set_ancestor_shortcut` (and their `_f32` twins), the C
-//! side of `Planner::set_informed_sampling`, `Planner::set_goal_edge` and
-//! `Planner::set_ancestor_shortcut`. All are on from `dqrrt_planner_init`,
+//! `dqrrt_planner_set_ancestor_shortcut`, `dqrrt_planner_set_k_nearest`
+//! (and their `_f32` twins), the C side of `Planner::set_informed_sampling`,
+//! `Planner::set_goal_edge`, `Planner::set_ancestor_shortcut` and
+//! `Planner::set_k_nearest`. All are on from `dqrrt_planner_init`,
 //! as in the library; a switch is kept in the block's header and applies to
 //! the planner at once (when there is one) and to every planner the block
 //! builds later (`dqrrt_planner_set_start_goal`, and the calls that add
@@ -39,6 +40,7 @@ pub(crate) struct Switches {
     pub informed: bool,
     pub goal_edge: bool,
     pub ancestors: bool,
+    pub k_nearest: bool,
     pub cost: dqrrt::Cost,
 }
 
@@ -48,6 +50,7 @@ impl Switches {
         informed: true,
         goal_edge: true,
         ancestors: true,
+        k_nearest: true,
         cost: dqrrt::Cost::Chord,
     };
 }
@@ -58,6 +61,7 @@ enum Switch {
     Informed,
     GoalEdge,
     Ancestors,
+    KNearest,
     Cost(dqrrt::Cost),
 }
 
@@ -84,6 +88,7 @@ fn set_on<P: Precision, K: Kind<P>>(
         Switch::Informed => inner.anytime.informed = on,
         Switch::GoalEdge => inner.anytime.goal_edge = on,
         Switch::Ancestors => inner.anytime.ancestors = on,
+        Switch::KNearest => inner.anytime.k_nearest = on,
         Switch::Cost(c) => inner.anytime.cost = c,
     }
     if let Some(mut p) = K::live_mut(&mut inner.planner) {
@@ -141,6 +146,36 @@ pub unsafe extern "C" fn dqrrt_planner_set_ancestor_shortcut(
 ) -> dqrrt_status {
     // SAFETY: forwarded contract.
     unsafe { set::<F64>(p.cast(), Switch::Ancestors, on) }
+}
+
+/// Turns the k-nearest neighbour cap on or off (on from init): each
+/// iteration considers at most `ceil(K_RRT ln n)` neighbours (never more
+/// than the configuration's `max_neighbours`), the k-nearest RRT* rule. Off,
+/// up to `max_neighbours` within the rewire radius. As
+/// `dqrrt_planner_set_informed_sampling` otherwise.
+///
+/// # Safety
+/// As `dqrrt_planner_set_informed_sampling`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_k_nearest(
+    p: *mut dqrrt_planner,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F64>(p.cast(), Switch::KNearest, on) }
+}
+
+/// Float twin of `dqrrt_planner_set_k_nearest`.
+///
+/// # Safety
+/// As `dqrrt_planner_set_k_nearest`, with a `dqrrt_planner_f32` handle.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn dqrrt_planner_set_k_nearest_f32(
+    p: *mut dqrrt_planner_f32,
+    on: bool,
+) -> dqrrt_status {
+    // SAFETY: forwarded contract.
+    unsafe { set::<F32>(p.cast(), Switch::KNearest, on) }
 }
 
 /// Float twin of `dqrrt_planner_set_informed_sampling`.

@@ -115,6 +115,7 @@ impl<P: Precision> LiveMut<'_, P> {
             p.set_informed_sampling(s.informed);
             p.set_goal_edge(s.goal_edge);
             p.set_ancestor_shortcut(s.ancestors);
+            p.set_k_nearest(s.k_nearest);
             p.set_cost(s.cost);
         })
     }

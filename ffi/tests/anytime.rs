@@ -29,6 +29,7 @@ enum Off {
     Informed,
     GoalEdge,
     Ancestors,
+    KNearest,
     /// Not a switch off: the motion cost on.
     Motion,
 }
@@ -69,6 +70,7 @@ fn rust_run<R: Real>(sc: &Scenario, off: Option<Off>) -> Run {
         Some(Off::Informed) => p.set_informed_sampling(false),
         Some(Off::GoalEdge) => p.set_goal_edge(false),
         Some(Off::Ancestors) => p.set_ancestor_shortcut(false),
+        Some(Off::KNearest) => p.set_k_nearest(false),
         Some(Off::Motion) => p.set_cost(Cost::Motion),
         None => {}
     }
@@ -166,7 +168,7 @@ fn c_run<A: Api>(sc: &Scenario, set: Option<&dyn Fn(*mut A::Planner)>) -> (Run, 
     (first, c_figures::<A>(p))
 }
 
-fn switches<A: Api, R: Real>(setters: [(Off, Setter<A>); 3]) {
+fn switches<A: Api, R: Real>(setters: [(Off, Setter<A>); 4]) {
     let sc = Scenario::default_scenario();
     let default = rust_run::<R>(&sc, None);
     let (c_default, _) = c_run::<A>(&sc, None);
@@ -238,6 +240,7 @@ fn switches_f64() {
         (Off::Informed, dqrrt_planner_set_informed_sampling),
         (Off::GoalEdge, dqrrt_planner_set_goal_edge),
         (Off::Ancestors, dqrrt_planner_set_ancestor_shortcut),
+        (Off::KNearest, dqrrt_planner_set_k_nearest),
     ]);
 }
 
@@ -247,5 +250,6 @@ fn switches_f32() {
         (Off::Informed, dqrrt_planner_set_informed_sampling_f32),
         (Off::GoalEdge, dqrrt_planner_set_goal_edge_f32),
         (Off::Ancestors, dqrrt_planner_set_ancestor_shortcut_f32),
+        (Off::KNearest, dqrrt_planner_set_k_nearest_f32),
     ]);
 }
