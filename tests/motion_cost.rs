@@ -212,7 +212,9 @@ fn motion_cost_decoupled() {
 /// The steps that change costs elsewhere after choose-parent are off (the
 /// best-path shortcut, pruning, reclaiming, the goal edge); rewiring
 /// through `v` only lowers nodes to above `cost(v)`; the ancestor shortcut
-/// is off too, so that choose-parent's answer is the one checked.
+/// is off too, so that choose-parent's answer is the one checked, and so is
+/// the k-nearest cap, so that the cap is the configuration's
+/// `max_neighbours` the oracle counts against.
 #[test]
 fn choose_parent_finds_the_cheapest_free_parent_under_the_motion_cost() {
     use dqrrt::{EdgeQuery, Limits, Rewire, Scope, World};
@@ -249,6 +251,7 @@ fn choose_parent_finds_the_cheapest_free_parent_under_the_motion_cost() {
         p.set_reclaim(false);
         p.set_goal_edge(false);
         p.set_ancestor_shortcut(false);
+        p.set_k_nearest(false);
         for i in 0..2000 {
             let before = p.nodes().len();
             p.step();
