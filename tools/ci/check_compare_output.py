@@ -16,7 +16,7 @@ header = ("scenario,steering,seed,iterations,solved,nodes,first_solution_iterati
           "wall_ms,us_per_iteration,cost,path_poses,translation_length_m,chord_length_m,rotation_angle_rad,"
           "direct_rotation_rad,excess_rotation_rad,linear_turn_sum_rad,linear_turn_max_rad,"
           "linear_turn_total_rad,body_turn_total_rad,angular_turn_sum_rad,angular_turn_max_rad,screw_axis_angle_mean_rad,"
-          "screw_axis_distance_mean_m,screw_axis_pairs,min_clearance_m").split(",")
+          "screw_axis_distance_mean_m,screw_axis_pairs,min_clearance_m,motion_cost").split(",")
 rows = list(csv.reader(open(f"{out}/runs.csv")))
 assert rows and rows[0] == header, f"CSV header differs: {rows[:1]}"
 body = rows[1:]
